@@ -1,0 +1,3 @@
+from kctool.cli import main
+
+raise SystemExit(main())

@@ -1,0 +1,59 @@
+"""The `kctool` command line.
+
+Each sub-command family lives in its own module exposing ``register(subparsers)``; a module
+sets ``func`` on its parser with ``set_defaults(func=...)``, and that function returns the exit
+code. Errors of the project's own types are printed as one sentence, never as a traceback.
+The CLI imports no Qt: the bare ``kctool`` (no sub-command) hands over to the GUI lazily.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from collections.abc import Sequence
+
+from kctool import __version__
+from kctool.errors import KctoolError
+
+#: Sub-command modules, in the order their commands appear in ``kctool --help``.
+COMMAND_MODULES = (
+    "kctool.cli.protocol_cmds",
+    "kctool.cli.map_cmds",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="kctool",
+        description="Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0).",
+    )
+    parser.add_argument("--version", action="version", version=f"kctool {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in COMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:  # a family not built yet must not break the rest
+            if exc.name != name:
+                raise
+            continue
+        module.register(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    func = getattr(args, "func", None)
+    if func is None:
+        parser.print_help()
+        return 0
+    try:
+        return int(func(args) or 0)
+    except KctoolError as exc:
+        print(f"kctool: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:
+        return 0

@@ -1,0 +1,129 @@
+"""The one way kctool turns map bytes into an lxml tree, hardened against hostile files.
+
+No DTD is loaded, no entity is expanded, nothing is fetched (network or local), libxml2's
+size and depth safety limits stay on (``huge_tree=False``), and a document that declares a
+DOCTYPE at all is refused: `.xmap` files never carry one, and refusing it closes XXE, external
+DTDs and entity-expansion bombs in one rule. Every failure is a MapFileError naming file and
+line.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+from pathlib import Path
+
+from lxml import etree
+
+from kctool.maps.errors import MapFileError
+
+#: Files above this are refused before any byte is parsed (override per call / --max-size).
+DEFAULT_MAX_BYTES = 100 * 1024 * 1024
+
+
+class _RefuseResolver(etree.Resolver):
+    """Answers every external fetch libxml2 might still attempt with an empty document."""
+
+    def resolve(self, system_url, public_id, context):  # noqa: ANN001 - lxml's signature
+        return self.resolve_string("", context)
+
+
+def _parser() -> etree.XMLParser:
+    # A fresh parser per call: lxml parsers keep state and are not safe to share across threads.
+    parser = etree.XMLParser(
+        resolve_entities=False,
+        no_network=True,
+        load_dtd=False,
+        dtd_validation=False,
+        huge_tree=False,
+        collect_ids=False,
+        remove_blank_text=False,
+        remove_comments=False,
+        remove_pis=False,
+        strip_cdata=False,
+    )
+    parser.resolvers.add(_RefuseResolver())
+    return parser
+
+
+def _mb(n: int) -> str:
+    return f"{n / (1024 * 1024):.1f} MB"
+
+
+def read_limited(path: str | os.PathLike[str], max_bytes: int = DEFAULT_MAX_BYTES) -> bytes:
+    """The file's bytes, refusing files over `max_bytes` before reading them."""
+    name = str(path)
+    try:
+        size = os.stat(path).st_size
+        if Path(path).is_dir():
+            raise MapFileError("is a directory, not a map file", path=name)
+        if size > max_bytes:
+            raise MapFileError(
+                f"file is {_mb(size)}; map files over {_mb(max_bytes)} are refused "
+                "(raise the limit with --max-size if this map is genuine)",
+                path=name,
+            )
+        with open(path, "rb") as fh:
+            data = fh.read(max_bytes + 1)  # the file may grow between stat and read
+    except FileNotFoundError:
+        raise MapFileError("no such file", path=name) from None
+    except PermissionError:
+        raise MapFileError("permission denied", path=name) from None
+    except IsADirectoryError:
+        raise MapFileError("is a directory, not a map file", path=name) from None
+    except OSError as exc:
+        raise MapFileError(f"cannot read: {exc.strerror or exc}", path=name) from None
+    if len(data) > max_bytes:
+        raise MapFileError(f"file grew past the {_mb(max_bytes)} limit while reading", path=name)
+    return data
+
+
+_WHERE = re.compile(r",? line \d+, column \d+\s*$")
+_DOCTYPE = b"<!DOCTYPE"
+
+
+def _line_of(data: bytes, offset: int) -> int:
+    return data.count(b"\n", 0, offset) + 1
+
+
+def parse_document(
+    data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES
+) -> etree._Element:
+    """Parse `data` into its root element, or raise MapFileError (never anything else)."""
+    if len(data) > max_bytes:
+        raise MapFileError(
+            f"map data is {_mb(len(data))}; more than {_mb(max_bytes)} is refused", path=source
+        )
+    if not data.strip():
+        raise MapFileError("file is empty", path=source)
+    # Cheap early refusal for ASCII-compatible encodings; the docinfo check below covers the rest.
+    at = data.find(_DOCTYPE, 0, 1 << 16)
+    if at >= 0:
+        raise _doctype_error(source, _line_of(data, at))
+    try:
+        root = etree.fromstring(data, _parser())
+    except etree.XMLSyntaxError as exc:
+        msg = _WHERE.sub("", str(exc.msg or exc)).strip()
+        col = exc.position[1] if exc.position else None
+        where = f" (column {col})" if col else ""
+        hint = ""
+        if "encoding" in msg.lower() or "utf-8" in msg.lower():
+            hint = "; save the map as UTF-8 or declare its encoding in <?xml … encoding=…?>"
+        raise MapFileError(
+            f"not well-formed XML: {msg}{where}{hint}", path=source, line=exc.lineno or None
+        ) from None
+    except (ValueError, LookupError) as exc:  # e.g. an unknown encoding name
+        raise MapFileError(f"cannot decode: {exc}", path=source) from None
+    docinfo = root.getroottree().docinfo
+    if docinfo.doctype or docinfo.internalDTD is not None or docinfo.externalDTD is not None:
+        raise _doctype_error(source, 1)
+    return root
+
+
+def _doctype_error(source: str, line: int) -> MapFileError:
+    return MapFileError(
+        "DOCTYPE declarations are refused in map files (no DTDs or entities, for safety)",
+        path=source,
+        line=line,
+        element="!DOCTYPE",
+    )

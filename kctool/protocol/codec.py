@@ -1,0 +1,280 @@
+"""Whole datagrams: header + data area, both ways.
+
+`decode` never raises on any input bytes: it returns a `Packet` holding whatever could be
+decoded and the `Diagnostic`s that say what was wrong and where. `Packet.raise_for_errors()`
+turns error-level findings into a `RemoteProtocolError` for callers that want one. Encoding
+refuses anything the protocol does not allow with a `LocalProtocolError` naming the field,
+the value and the allowed range.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
+
+from kctool.errors import LocalProtocolError, RemoteProtocolError
+from kctool.protocol.commands import ALL
+from kctool.protocol.diagnostics import Diagnostic, Severity, Span
+from kctool.protocol.header import (
+    HEADER_SIZE, MAX_DATA, REPLY, REQUEST, SERVICE_CODE, SPEC_AUTH_CODE, VERSION, Header, exec_meaning,
+)
+from kctool.protocol.plan import compile_layout, decode_area, encode_area
+from kctool.protocol.registry import Command, Registry
+
+REGISTRY = Registry(ALL)
+_HEADER_PLAN = compile_layout(Header)
+_HEADER_STRUCT = _HEADER_PLAN.ops[0].struct  # the header is one fixed chunk
+
+
+@dataclass
+class Packet:
+    """A decoded datagram."""
+
+    raw: bytes
+    header: dict[str, Any] | None
+    command: Command | None
+    body: dict[str, Any]
+    diagnostics: list[Diagnostic]
+    spans: list[Span] | None = None
+    #: values a command's reply hook derived (0x02: values split by the request's members)
+    derived: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def message_type(self) -> int | None:
+        return None if self.header is None else self.header.get("message_type")
+
+    @property
+    def is_reply(self) -> bool:
+        return self.message_type == REPLY
+
+    @property
+    def exec_code(self) -> int | None:
+        return None if self.header is None else self.header.get("exec_code")
+
+    def exec_meaning(self, lang: str = "en") -> str:
+        return "" if self.exec_code is None else exec_meaning(self.exec_code, lang)
+
+    @property
+    def ok(self) -> bool:
+        """True when no finding is an error."""
+        return not any(d.severity is Severity.ERROR for d in self.diagnostics)
+
+    def errors(self) -> list[Diagnostic]:
+        return [d for d in self.diagnostics if d.severity is Severity.ERROR]
+
+    def raise_for_errors(self) -> None:
+        errs = self.errors()
+        if errs:
+            raise RemoteProtocolError(str(errs[0]), offset=errs[0].offset)
+
+    def summary(self, lang: str = "en") -> str:
+        """One line for logs: command, direction, sequence, exec code."""
+        if self.header is None:
+            return f"{len(self.raw)}-byte datagram, no header"
+        name = self.command.name(lang) if self.command else "?"
+        direction = "reply" if self.is_reply else "request"
+        s = f"0x{self.header['command']:02X} {name} {direction} seq={self.header['sequence']}"
+        if self.is_reply:
+            s += f" exec=0x{self.exec_code:02X} {self.exec_meaning(lang)}"
+        return s
+
+
+def _as_mapping(body: Any) -> dict:
+    if body is None:
+        return {}
+    if dataclasses.is_dataclass(body) and not isinstance(body, type):
+        return dataclasses.asdict(body)
+    return body
+
+
+def resolve_command(command: Command | int | str) -> Command:
+    return command if isinstance(command, Command) else REGISTRY.lookup(command)
+
+
+def encode_body(command: Command | int | str, message_type: int, body: Any = None, *,
+                keep_counts: bool = False, unchecked: bool = False) -> bytes:
+    """The data area of a request (message_type 0) or reply (1) from plain values."""
+    cmd = resolve_command(command)
+    layout = cmd.layout(message_type)
+    body = _as_mapping(body)
+    if layout is None:
+        if body:
+            raise LocalProtocolError(f"{cmd.hex} {cmd.en}: the spec defines no data for this "
+                                     f"{'reply' if message_type else 'request'}; got fields {sorted(body)}")
+        return b""
+    data = encode_area(compile_layout(layout), body, keep_counts=keep_counts, unchecked=unchecked)
+    if len(data) > MAX_DATA and not unchecked:
+        raise LocalProtocolError(f"{cmd.hex} {cmd.en}: the data area would be {len(data)} bytes; the "
+                                 f"protocol allows at most {MAX_DATA} (header field data_length, spec §3.1)")
+    return data
+
+
+def build_datagram(command: int, message_type: int, data: bytes, *, sequence: int = 0,
+                   auth_code: bytes = SPEC_AUTH_CODE, exec_code: int = 0,
+                   overrides: dict[str, Any] | None = None, big_endian_length: bool = False) -> bytes:
+    """Header + data. `overrides` replaces header fields (fault testing: version, service,
+    data_length, reserved bytes …)."""
+    if len(auth_code) != 16:
+        raise LocalProtocolError(f"auth_code: {len(auth_code)} bytes given, the header takes exactly 16",
+                                 field="auth_code")
+    if not 0 <= sequence <= 0xFFFF:
+        raise LocalProtocolError(f"sequence: {sequence} is out of range 0..65535", field="sequence")
+    length = len(data)
+    if big_endian_length:
+        length = int.from_bytes(length.to_bytes(2, "big"), "little")
+    h = {"auth_code": auth_code, "version": VERSION, "message_type": message_type, "sequence": sequence,
+         "service": SERVICE_CODE, "command": command, "exec_code": exec_code, "data_length": length}
+    if overrides:
+        h.update(overrides)
+    return encode_area(_HEADER_PLAN, h, unchecked=True) + data
+
+
+def encode_request(command: Command | int | str, body: Any = None, *, sequence: int = 0,
+                   auth_code: bytes = SPEC_AUTH_CODE, keep_counts: bool = False, unchecked: bool = False,
+                   overrides: dict[str, Any] | None = None) -> bytes:
+    cmd = resolve_command(command)
+    data = encode_body(cmd, REQUEST, body, keep_counts=keep_counts, unchecked=unchecked)
+    return build_datagram(cmd.code, REQUEST, data, sequence=sequence, auth_code=auth_code, overrides=overrides)
+
+
+def encode_reply(command: Command | int | str, body: Any = None, *, sequence: int = 0,
+                 auth_code: bytes = SPEC_AUTH_CODE, exec_code: int = 0, keep_counts: bool = False,
+                 unchecked: bool = False, big_endian_length: bool = False,
+                 overrides: dict[str, Any] | None = None) -> bytes:
+    cmd = resolve_command(command)
+    data = encode_body(cmd, REPLY, body, keep_counts=keep_counts, unchecked=unchecked)
+    return build_datagram(cmd.code, REPLY, data, sequence=sequence, auth_code=auth_code, exec_code=exec_code,
+                          overrides=overrides, big_endian_length=big_endian_length)
+
+
+def _note(diags: list, sev: Severity, code: str, msg: str, offset: int | None, fld: str | None = None) -> None:
+    diags.append(Diagnostic(sev, code, msg, offset, fld))
+
+
+def decode_header(data: bytes) -> dict[str, Any] | None:
+    """The header fields alone (fast path for matching replies), or None if too short."""
+    if len(data) < HEADER_SIZE:
+        return None
+    vals = _HEADER_STRUCT.unpack_from(data, 0)
+    return {"auth_code": vals[0], "version": vals[1], "message_type": vals[2], "sequence": vals[3],
+            "service": vals[4], "command": vals[5], "exec_code": vals[6], "data_length": vals[8]}
+
+
+def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None = None,
+           explain: bool = False) -> Packet:
+    """Decode a datagram. `request` (its body or Packet) lets a 0x02 reply split its values;
+    `explain` records field spans; `strict` turns warnings into errors."""
+    data = bytes(data)
+    diags: list[Diagnostic] = []
+    spans: list[Span] | None = [] if explain else None
+    if len(data) < HEADER_SIZE:
+        header, _, hdiags, hspans = decode_area(_HEADER_PLAN, data, 0, explain, prefix="header.")
+        diags.extend(hdiags)
+        _note(diags, Severity.ERROR, "truncated",
+              f"datagram is {len(data)} byte(s); the header alone is {HEADER_SIZE}", len(data) or 0)
+        if spans is not None:
+            spans.extend(hspans)
+        return _finish(Packet(data, header or None, None, {}, diags, spans), strict)
+
+    header, _, hdiags, hspans = decode_area(_HEADER_PLAN, data[:HEADER_SIZE], 0, explain, prefix="header.")
+    diags.extend(d for d in hdiags if d.code != "enum-unknown")  # exec codes are checked below
+    if spans is not None:
+        spans.extend(hspans)
+    if header["version"] != VERSION:
+        _note(diags, Severity.WARNING, "bad-version",
+              f"protocol version is 0x{header['version']:02X}, should be 0x01", 0x10, "header.version")
+    if header["service"] != SERVICE_CODE:
+        _note(diags, Severity.WARNING, "bad-service",
+              f"service code is 0x{header['service']:02X}, should be 0x10", 0x14, "header.service")
+    mtype = header["message_type"]
+    if mtype not in (REQUEST, REPLY):
+        _note(diags, Severity.ERROR, "bad-message-type",
+              f"message type is 0x{mtype:02X}; 0x00 is a request, 0x01 a reply", 0x11, "header.message_type")
+
+    actual = len(data) - HEADER_SIZE
+    declared = header["data_length"]
+    area_len = actual
+    if declared != actual:
+        swapped = int.from_bytes(declared.to_bytes(2, "little"), "big")
+        if swapped == actual:
+            _note(diags, Severity.WARNING, "big-endian-length",
+                  f"data_length bytes {declared.to_bytes(2, 'little').hex(' ')} read little-endian give "
+                  f"{declared}; only big-endian ({swapped}) matches the {actual} data byte(s)",
+                  0x18, "header.data_length")
+        elif declared < actual:
+            _note(diags, Severity.WARNING, "length-mismatch",
+                  f"data_length says {declared}, the datagram carries {actual} data byte(s)",
+                  0x18, "header.data_length")
+            area_len = declared
+        else:
+            _note(diags, Severity.ERROR, "length-mismatch",
+                  f"data_length says {declared}, only {actual} data byte(s) arrived", 0x18, "header.data_length")
+    if actual > MAX_DATA:
+        _note(diags, Severity.WARNING, "too-long",
+              f"data area is {actual} bytes; the protocol allows at most {MAX_DATA}", HEADER_SIZE)
+
+    area = data[HEADER_SIZE:HEADER_SIZE + area_len]
+    cmd = REGISTRY.get(header["command"])
+    body: dict[str, Any] = {}
+    packet = Packet(data, header, cmd, body, diags, spans)
+    exec_code = header["exec_code"]
+    if mtype == REPLY and exec_code != 0:
+        sev = Severity.INFO
+        _note(diags, sev, "exec-code", f"exec code 0x{exec_code:02X}: {exec_meaning(exec_code)}",
+              0x16, "header.exec_code")
+    elif mtype == REQUEST and exec_code != 0:
+        _note(diags, Severity.WARNING, "exec-code", f"requests carry exec code 0, this one 0x{exec_code:02X}",
+              0x16, "header.exec_code")
+
+    if cmd is None:
+        _note(diags, Severity.ERROR, "unknown-command",
+              f"command code 0x{header['command']:02X} is not in the protocol", 0x15, "header.command")
+        body["raw"] = area
+    elif mtype in (REQUEST, REPLY):
+        layout = cmd.layout(mtype)
+        if layout is None:
+            if area:
+                _note(diags, Severity.WARNING, "trailing-bytes",
+                      f"{cmd.hex} {'reply' if mtype else 'request'} has no data in the spec, "
+                      f"but {len(area)} byte(s) follow the header", HEADER_SIZE)
+                body["trailing"] = area
+        elif area or not (mtype == REPLY and exec_code != 0):
+            plan = compile_layout(layout)
+            value, consumed, bdiags, bspans = decode_area(plan, area, HEADER_SIZE, explain, prefix="body.")
+            body.update(value)
+            diags.extend(bdiags)
+            if spans is not None:
+                spans.extend(bspans)
+            if consumed < len(area):
+                _note(diags, Severity.WARNING, "trailing-bytes",
+                      f"{len(area) - consumed} byte(s) after the end of the {plan.title} layout "
+                      f"({consumed} byte(s))" + _trailing_hint(plan, body, len(area) - consumed),
+                      HEADER_SIZE + consumed)
+                body["trailing"] = area[consumed:]
+        if mtype == REPLY and cmd.reply_hook is not None and cmd.reply is not None:
+            req = request.body if isinstance(request, Packet) else request
+            extra, hdiags2 = cmd.reply_hook(body, req)
+            packet.derived.update(extra)
+            diags.extend(hdiags2)
+    if area_len < actual:
+        _note(diags, Severity.WARNING, "trailing-bytes",
+              f"{actual - area_len} byte(s) beyond data_length", HEADER_SIZE + area_len)
+    return _finish(packet, strict)
+
+
+def _trailing_hint(plan, body: dict, extra: int) -> str:
+    """Name the likely cause when trailing bytes would be whole table elements."""
+    from kctool.protocol.plan import TableOp
+
+    for op in plan.ops:
+        if isinstance(op, TableOp) and op.count_ref and op.elem_size and extra % op.elem_size == 0:
+            return (f": as many as {extra // op.elem_size} more '{op.name}' element(s) than "
+                    f"'{op.count_ref}' = {body.get(op.count_ref)} says")
+    return ""
+
+
+def _finish(packet: Packet, strict: bool) -> Packet:
+    if strict:
+        packet.diagnostics = [d.escalated() for d in packet.diagnostics]
+    return packet

@@ -1,0 +1,50 @@
+"""What the decoder noticed about a datagram, with where it noticed it."""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+
+class Severity(enum.IntEnum):
+    INFO = 0
+    WARNING = 1
+    ERROR = 2
+
+    @property
+    def label(self) -> str:
+        return self.name.lower()
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    """One finding. `offset` is the byte offset in the whole datagram (header included)."""
+
+    severity: Severity
+    code: str  # stable identifier, e.g. "trailing-bytes"; tests and tools match on it
+    message: str
+    offset: int | None = None
+    field: str | None = None
+
+    def escalated(self) -> "Diagnostic":
+        """The strict-mode version: warnings become errors."""
+        if self.severity is Severity.WARNING:
+            return Diagnostic(Severity.ERROR, self.code, self.message, self.offset, self.field)
+        return self
+
+    def __str__(self) -> str:
+        where = f" @0x{self.offset:02X}" if self.offset is not None else ""
+        return f"{self.severity.label}{where} [{self.code}] {self.message}"
+
+
+@dataclass(frozen=True)
+class Span:
+    """Where one decoded field sits in the datagram: what the hex view links to the tree."""
+
+    path: str  # "header.sequence", "body.segments[2].speed"
+    offset: int
+    size: int
+    meta: object  # FieldMeta (typed loosely to keep this module import-free)
+    value: object
+    wire: str  # spec type name: "U16", "FLOAT", "U8[16]", "struct Landmark"
+    group: bool = False  # True for a whole struct/table, False for a leaf

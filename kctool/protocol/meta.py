@@ -1,0 +1,73 @@
+"""Field metadata: what a human needs to know about a field, beside how it is laid out.
+
+Every field of every packet carries one `FieldMeta`. The GUI builds its forms from it (labels,
+units, ranges, combo boxes), the CLI its help, the hex view its tooltips, the JSON output its
+enum labels and the codec its range checks — so none of them re-types a label or a limit.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass, field
+from typing import Any
+
+
+@dataclass(frozen=True)
+class Choice:
+    """One allowed code of an enumerated field, with its bilingual label."""
+
+    code: int
+    zh: str
+    en: str
+
+
+class FieldKind(enum.Enum):
+    VALUE = "value"  # an ordinary value the user sets or reads
+    RESERVED = "reserved"  # must be zero; hidden in forms, checked on decode
+    COUNT = "count"  # derived from the length of another field on encode
+    SIZE = "size"  # derived from the byte size of another field on encode
+
+
+@dataclass(frozen=True)
+class FieldMeta:
+    zh: str
+    en: str
+    unit: str | None = None
+    #: inclusive (low, high); None means "whatever the wire type holds"
+    range: tuple[float, float] | None = None
+    choices: tuple[Choice, ...] = ()
+    #: True where codes beyond `choices` are legal (e.g. "others: cancel task")
+    open_choices: bool = False
+    default: Any = None
+    help_zh: str = ""
+    help_en: str = ""
+    kind: FieldKind = FieldKind.VALUE
+    #: set on fields a later edition put into bytes our spec reserves (supplement, last section)
+    later_edition: bool = False
+    extra: dict[str, Any] = field(default_factory=dict, compare=False, hash=False)
+
+    def label(self, lang: str = "en") -> str:
+        return self.zh if lang == "zh" else self.en
+
+    def help(self, lang: str = "en") -> str:
+        return self.help_zh if lang == "zh" else self.help_en
+
+    def choice(self, code: int) -> Choice | None:
+        for c in self.choices:
+            if c.code == code:
+                return c
+        return None
+
+    @property
+    def codes(self) -> frozenset[int]:
+        return frozenset(c.code for c in self.choices)
+
+
+def choices(table: dict[int, tuple[str, str]]) -> tuple[Choice, ...]:
+    """Build choices from ``{code: (zh, en)}``, the shape the spec's tables have."""
+    return tuple(Choice(code, zh, en) for code, (zh, en) in table.items())
+
+
+#: 0/1 flags that read "no/yes".
+NO_YES = choices({0: ("否", "no"), 1: ("是", "yes")})
+DISABLE_ENABLE = choices({0: ("不启用", "disabled"), 1: ("启用", "enabled")})
