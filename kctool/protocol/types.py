@@ -68,11 +68,10 @@ def align4(n: int) -> int:
 class Reserved(cs.Construct):
     """Bytes the spec says to set to 0. Builds zeros unless given bytes (fault testing)."""
 
-    flagbuildnone = True
-
     def __init__(self, size: int) -> None:
         super().__init__()
         self.size = size
+        self.flagbuildnone = True  # after Construct.__init__, which sets it False per instance
 
     def _parse(self, stream, context, path):
         return cs.stream_read(stream, self.size, path)
@@ -178,11 +177,10 @@ class Count(cs.Subconstruct):
     write the given value instead — the override for fault testing.
     """
 
-    flagbuildnone = True
-
     def __init__(self, subcon: cs.Construct, of: str) -> None:
         super().__init__(subcon)
         self.of = of
+        self.flagbuildnone = True
 
     def _build(self, obj, stream, context, path):
         if obj is None or not context._params.get("keep_counts", False):
@@ -193,12 +191,11 @@ class Count(cs.Subconstruct):
 class SizeOf(cs.Subconstruct):
     """A byte length derived on build from the encoded size of the `Sized` field `of`."""
 
-    flagbuildnone = True
-
     def __init__(self, subcon: cs.Construct, of: str, target: "Sized") -> None:
         super().__init__(subcon)
         self.of = of
         self.target = target
+        self.flagbuildnone = True
 
     def _build(self, obj, stream, context, path):
         if obj is None or not context._params.get("keep_counts", False):

@@ -53,7 +53,7 @@ MagneticTaskRequest = T.struct(
     "MagneticTaskRequest",
     T.count("landmark_count", T.U16, "landmarks", "路段数量", "segment count"),
     T.count("tagmark_count", T.U16, "tagmarks", "路标数量", "tag count"),
-    T.f32("stop_distance", "停止距离", "stop distance", unit="cm"),
+    T.f32("stop_distance", "停止距离", "stop distance", help_en="the spec gives no unit"),
     T.reserved(4),
     T.reserved(4),
     T.table("landmarks", MagneticLandmark, "路段信息", "segments", count="landmark_count"),
