@@ -19,6 +19,8 @@ from kctool.errors import KctoolError
 #: Sub-command modules, in the order their commands appear in ``kctool --help``.
 COMMAND_MODULES = (
     "kctool.cli.protocol_cmds",
+    "kctool.cli.session_cmds",
+    "kctool.cli.sim_cmd",
     "kctool.cli.map_cmds",
 )
 

@@ -203,8 +203,7 @@ class Point:
         return _find_property(self.properties, name)
 
 
-@dataclass(frozen=True, slots=True)
-class CurveEnd:
+class CurveEnd(NamedTuple):
     """An end of a curve: the point id, plus the coordinates the file embeds beside it
     (a copy that can be stale; the point's own coordinates are authoritative)."""
 

@@ -105,7 +105,7 @@ class _Reader:
         plan = self._plans.get(cache_key)
         if plan is None:
             plan = self._plan(spec, names)
-        shared_names, present, defaults = plan
+        shared_names, present, defaults, missing = plan
         values = tuple(el.values())
         kw.update(defaults)
         for name, index, parse, f in present:
@@ -113,12 +113,12 @@ class _Reader:
             if text:
                 try:
                     kw[name] = parse(text)
-                except ValueError:
-                    raise self.error(
-                        el, f"attribute {f.xml}={text!r} is not a {f.codec.name}"
-                    ) from None
+                except ValueError as exc:
+                    raise self.error(el, f"attribute {f.xml}={text!r} is {exc}") from None
             elif f.required:
                 raise self.error(el, f"attribute {f.xml} is missing or empty")
+        if missing:
+            raise self.error(el, f"attribute {missing[0].xml} is missing or empty")
         return Attrs(shared_names, values)
 
     def _plan(self, spec: tuple[AttrField, ...], names: tuple[str, ...]) -> tuple:
@@ -132,12 +132,10 @@ class _Reader:
             defaults[f.name] = f.default
             if index is not None:
                 present.append((f.name, index, f.codec.parse, f))
-        missing = [f for f in spec if f.required and low.get(f.xml.lower()) is None]
+        missing = tuple(f for f in spec if f.required and low.get(f.xml.lower()) is None)
         plan = (names, tuple(present), defaults, missing)
-        self._plans[(id(spec), names)] = plan[:3]
-        if missing:  # do not cache a layout that can never parse
-            del self._plans[(id(spec), names)]
-        return plan[:3] if not missing else (names, tuple(present), defaults)
+        self._plans[(id(spec), names)] = plan
+        return plan
 
     def xy(self, el: etree._Element) -> Vec2:
         get = el.get
@@ -275,17 +273,12 @@ class _Reader:
                 point_id = None
         if point_id is None:
             raise self.error(el, f"attribute id={text!r} does not name a point")
-        pos = el.find("pos")
-        if pos is None:
-            for child in el:
-                tag = child.tag
-                if isinstance(tag, str) and tag.lower() == "pos":
-                    pos = child
-                    break
-            else:
-                return CurveEnd(point_id)
-        x, y = self.xy(pos)
-        return CurveEnd(point_id, x, y)
+        for child in el:
+            tag = child.tag
+            if tag == "pos" or (isinstance(tag, str) and tag.lower() == "pos"):
+                x, y = self.xy(child)
+                return _new_tuple(CurveEnd, (point_id, x, y))
+        return CurveEnd(point_id)
 
     _CURVE_CHILD = {
         "start_pos": "start", "end_pos": "end", "control1_pos": "control1",
@@ -308,15 +301,15 @@ class _Reader:
                     props.append(self.prop(child))
                     continue
                 slot = slot_of.get(low)
-                if slot is None:
+                if slot is None or slot in kw:
                     continue
-            if slot in ("start", "end"):
+            if slot == "start" or slot == "end":
                 kw[slot] = self.curve_end(child)
             else:
                 kw[slot] = self.xy(child)
         if "start" not in kw or "end" not in kw:
-            end = "start" if "start" not in kw else "end"
-            raise self.error(el, f"has no <{end}_pos> child, so the curve has no {end}")
+            which = "start" if "start" not in kw else "end"
+            raise self.error(el, f"has no <{which}_pos> child, so the curve has no {which}")
         return Curve(
             properties=tuple(props), attrs=attrs, line=el.sourceline, source_index=index, **kw
         )

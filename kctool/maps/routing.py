@@ -113,7 +113,7 @@ class RouteGraph:
                     back[nxt] = (node, ci)
                     heapq.heappush(heap, (nd, nxt))
         if to_id not in back:
-            raise RouteError(f"no route from point {from_id} to point {to_id}")
+            raise RouteError(f"no route from point {from_id} to point {to_id}{self._why()}")
         steps: list[Step] = []
         node = to_id
         while node != from_id:
@@ -129,6 +129,15 @@ class RouteGraph:
             length=dist[to_id],
             steps=tuple(steps),
         )
+
+    def _why(self) -> str:
+        if not self.excluded:
+            return ""
+        reasons: dict[str, int] = {}
+        for reason in self.excluded.values():
+            reasons[reason] = reasons.get(reason, 0) + 1
+        parts = ", ".join(f"{n} {r}" for r, n in sorted(reasons.items()))
+        return f" (curves left out: {parts})"
 
     def reachable_from(self, point_id: int) -> set[int]:
         seen = {point_id}

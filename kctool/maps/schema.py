@@ -23,16 +23,23 @@ def _parse_int(text: str) -> int:
     try:
         return int(text)
     except ValueError:
+        pass
+    try:
         value = float(text)  # "3.0" is seen in hand-edited files
-        if not value.is_integer():
-            raise ValueError(f"{text!r} is not an integer") from None
-        return int(value)
+    except ValueError:
+        raise ValueError("not an integer") from None
+    if not value.is_integer():
+        raise ValueError("not an integer")
+    return int(value)
 
 
 def _parse_float(text: str) -> float:
-    value = float(text)
+    try:
+        value = float(text)
+    except ValueError:
+        raise ValueError("not a number") from None
     if not math.isfinite(value):
-        raise ValueError(f"{text!r} is not a finite number")
+        raise ValueError("not a finite number")
     return value
 
 
@@ -46,7 +53,10 @@ def _parse_bool(text: str) -> bool:
         return True
     if low in _FALSE:
         return False
-    return _parse_int(low) != 0
+    try:
+        return _parse_int(low) != 0
+    except ValueError:
+        raise ValueError("not a 0/1 flag") from None
 
 
 def format_float(value: float) -> str:
@@ -91,8 +101,8 @@ class AttrField:
             return self.default
         try:
             return self.codec.parse(text)
-        except ValueError:
-            raise ValueError(f"is {text!r}, not a {self.codec.name}") from None
+        except ValueError as exc:
+            raise ValueError(f"is {text!r}, {exc}") from None
 
 
 F = AttrField

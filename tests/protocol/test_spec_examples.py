@@ -338,6 +338,8 @@ def test_spec_example(row: Row) -> None:
     if row.data is None:  # a listing-only example: encode the listed values first
         assert example["hex"] is None
         kwargs = {"exec_code": h["exec_code"]} if h["message_type"] == 1 else {}
+        if "enum-unknown" in row.deviations:  # re-encoding a value outside the table needs the fault mode
+            kwargs["unchecked"] = True
         data = _encoder(h["message_type"])(h["command"], row.body, sequence=h["sequence"],
                                            auth_code=h["auth_code"], **kwargs)
         expected = bytes.fromhex(row.data_hex.replace(" ", ""))
@@ -357,6 +359,8 @@ def test_spec_example(row: Row) -> None:
     # encode -------------------------------------------------------------------------------------
     if row.encode is not None:
         kwargs = {"exec_code": h["exec_code"]} if h["message_type"] == 1 else {}
+        if "enum-unknown" in row.deviations:  # re-encoding a value outside the table needs the fault mode
+            kwargs["unchecked"] = True
         body = row.encode_body if row.encode_body is not None else _without_trailing(row.body)
         out = _encoder(h["message_type"])(example["command"], body, sequence=h["sequence"],
                                           auth_code=h["auth_code"], **kwargs)
