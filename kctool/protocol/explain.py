@@ -76,3 +76,76 @@ def explain_text(packet: Packet, lang: str = "en") -> str:
     for d in packet.diagnostics:
         lines.append(str(d))
     return "\n".join(lines)
+
+
+def _walk(info, value, scope, lang, depth, out, prefix=""):
+    from kctool.protocol.schema import StructInfo, VariantInfo, pick_case
+
+    inner = (value, scope)
+    for f in info.fields:
+        if f.name not in value or f.shape == "reserved":
+            continue
+        v = value[f.name]
+        label = f.meta.label(lang) or f.name
+        pad = "  " * depth
+        if f.shape == "struct" and isinstance(v, dict):
+            out.append((depth, f"{prefix}{f.name}", f"{pad}{label}:"))
+            _walk(f.struct, v, inner, lang, depth + 1, out, f"{prefix}{f.name}.")
+        elif f.shape == "variant" and isinstance(v, dict):
+            case = pick_case(f.variant, inner)
+            out.append((depth, f"{prefix}{f.name}", f"{pad}{label}:"))
+            if case is not None:
+                _walk(case, v, inner, lang, depth + 1, out, f"{prefix}{f.name}.")
+        elif f.shape == "table":
+            out.append((depth, f"{prefix}{f.name}", f"{pad}{label}: {len(v)}"))
+            for i, item in enumerate(v):
+                el = f.element
+                if isinstance(el, VariantInfo):
+                    el = pick_case(el, inner)
+                if isinstance(el, StructInfo) and isinstance(item, dict):
+                    out.append((depth + 1, f"{prefix}{f.name}[{i}]", f"{pad}  [{i}]"))
+                    _walk(el, item, inner, lang, depth + 2, out, f"{prefix}{f.name}[{i}].")
+        elif f.shape == "bits" and isinstance(v, dict):
+            parts = [f"{b.meta.label(lang)}={value_text(b.meta, v.get(b.name, 0), lang)}" for b in f.bits]
+            out.append((depth, f"{prefix}{f.name}", f"{pad}{label}: " + ", ".join(parts)))
+        elif f.shape == "list":
+            out.append((depth, f"{prefix}{f.name}", f"{pad}{label}: {list(v)}"))
+        else:
+            out.append((depth, f"{prefix}{f.name}", f"{pad}{label} = {value_text(f.meta, v, lang)}"))
+
+
+def body_lines(packet: Packet, lang: str = "en") -> list[str]:
+    """The body as indented "label = value" lines (CLI output, bug reports)."""
+    from kctool.protocol.schema import schema_of
+
+    cmd = packet.command
+    if cmd is None or packet.message_type not in (0, 1) or cmd.layout(packet.message_type) is None:
+        return [f"{k} = {value_text(FieldMeta('', ''), v, lang)}" for k, v in packet.body.items()]
+    out: list = []
+    _walk(schema_of(cmd.layout(packet.message_type)), packet.body, None, lang, 0, out)
+    lines = [text for _, _, text in out]
+    if "trailing" in packet.body:
+        lines.append(f"trailing = {packet.body['trailing'].hex(' ')}")
+    return lines
+
+
+def body_line(packet: Packet, lang: str = "en", fields: list[str] | None = None, width: int = 160) -> str:
+    """One line of top-level values for logs and `kctool poll` (enums by label, units dropped)."""
+    from kctool.protocol.schema import schema_of
+
+    cmd = packet.command
+    if cmd is None or packet.message_type not in (0, 1) or cmd.layout(packet.message_type) is None:
+        return ""
+    out: list = []
+    _walk(schema_of(cmd.layout(packet.message_type)), packet.body, None, lang, 0, out)
+    items = []
+    for depth, path, text in out:
+        if fields is not None and path not in fields:
+            continue
+        if fields is None and (depth > 1 or text.endswith(":")):
+            continue
+        name = path.rsplit(".", 1)[-1]
+        val = text.split(" = ", 1)[1] if " = " in text else text.split(": ", 1)[-1]
+        items.append(f"{path if fields is not None else name}={val}")
+    line = " ".join(items)
+    return line if len(line) <= width else line[: width - 1] + "…"

@@ -1,0 +1,319 @@
+"""The client session, sans-I/O: bytes and time in, events and datagrams out.
+
+Shaped like aioquic's connection: the adapter calls
+
+- ``request(...)`` to queue an exchange (encoding errors surface here, at once);
+- ``datagrams_to_send(now)`` and sends what it returns;
+- ``receive_datagram(data, addr, now)`` for every datagram that arrives;
+- ``get_timer()`` / ``handle_timer(now)`` to wake up for pacing, timeouts and renewals;
+- ``next_event()`` until it returns None.
+
+The core owns sequence numbers (+1 per request, wrapping after 65535), matches replies by peer
+address + sequence + command, paces requests to each endpoint (the controller handles one every
+50-500 ms), times out and retries (automatically only for read-only queries), and renews 0xB1
+subscriptions. Every request ends in exactly one `ReplyReceived`, `TimedOut` or `Cancelled`;
+late, duplicate, unsolicited and unmatched replies are reported as such, never mis-matched.
+"""
+
+from __future__ import annotations
+
+import itertools
+import uuid as uuidlib
+from collections import deque
+from typing import Any
+
+from kctool import protocol as p
+from kctool.errors import LocalProtocolError
+from kctool.protocol.registry import Command, Effect
+from kctool.session.events import (
+    BadDatagram, Cancelled, DatagramReceived, DatagramSent, DuplicateReply, Event, Exchange, ExchangeState,
+    LateReply, Pushed, ReplyReceived, Retrying, Subscription, SubscriptionChanged, TimedOut, UnmatchedReply,
+)
+from kctool.session.profile import ConnectionProfile, Endpoint
+
+SUBSCRIBE = 0xB1
+#: how long answered/timed-out exchanges are remembered to recognise late and duplicate replies
+HISTORY_S = 30.0
+#: renew a subscription when this share of its duration has passed
+RENEW_AT = 0.6
+
+
+class _SubscriptionTag:
+    """Marks the 0xB1 exchanges the core sends for a subscription."""
+
+    def __init__(self, sub: Subscription, caller_tag: Any) -> None:
+        self.sub, self.caller_tag = sub, caller_tag
+
+
+class Session:
+    def __init__(self, profile: ConnectionProfile, *, first_sequence: int = 1) -> None:
+        self.profile = profile
+        self._seq = (first_sequence - 1) & 0xFFFF
+        self._ids = itertools.count(1)
+        self._queues: dict[Endpoint, deque[Exchange]] = {}
+        self._next_slot: dict[Endpoint, float] = {}
+        self._in_flight: dict[tuple, Exchange] = {}
+        self._deadlines: dict[int, float] = {}
+        self._recent: dict[tuple, tuple[Exchange, float]] = {}
+        self._outbox: list[tuple[bytes, tuple[str, int]]] = []
+        self._events: deque[Event] = deque()
+        self._subs: dict[int, Subscription] = {}
+        self._sub_ids = itertools.count(1)
+
+    # ---------------------------------------------------------------------------------------
+    # requests
+
+    def next_sequence(self) -> int:
+        self._seq = (self._seq + 1) & 0xFFFF
+        return self._seq
+
+    def request(self, command: Command | int | str, body: Any = None, *, now: float, retries: int | None = None,
+                timeout_ms: int | None = None, tag: Any = None, urgent: bool = False, keep_counts: bool = False,
+                unchecked: bool = False, overrides: dict | None = None) -> Exchange:
+        """Queue one exchange. `retries` defaults to the profile's for read-only queries and to 0
+        for anything that moves the vehicle or writes state; `urgent` jumps the queue (STOP)."""
+        cmd = p.resolve_command(command)
+        if retries is None:
+            retries = self.profile.read_retries if cmd.effect is Effect.READ else 0
+        if retries < 0:
+            raise LocalProtocolError(f"retries must be 0 or more, got {retries}")
+        body = dict(body or {})
+        seq = self.next_sequence()
+        datagram = p.encode_request(cmd, body, sequence=seq, auth_code=self.profile.auth_code,
+                                    keep_counts=keep_counts, unchecked=unchecked, overrides=overrides)
+        ex = Exchange(next(self._ids), cmd, body, self.profile.endpoint_for(cmd), seq, datagram, now,
+                      (timeout_ms or self.profile.timeout_ms) / 1000.0, retries, tag)
+        q = self._queues.setdefault(ex.endpoint, deque())
+        if urgent:  # ahead of everything queued, but still paced: the controller drops what comes too fast
+            q.appendleft(ex)
+        else:
+            q.append(ex)
+        self._pump(now)
+        return ex
+
+    def cancel(self, exchange: Exchange, now: float) -> None:
+        """Stop waiting for an exchange; a reply that still comes is reported as late."""
+        if exchange.done:
+            return
+        q = self._queues.get(exchange.endpoint)
+        if q is not None and exchange in q:
+            q.remove(exchange)
+        if self._in_flight.get(exchange.key) is exchange:
+            del self._in_flight[exchange.key]
+            self._deadlines.pop(exchange.id, None)
+            self._recent[exchange.key] = (exchange, now + HISTORY_S)
+        exchange.state = ExchangeState.CANCELLED
+        self._events.append(Cancelled(exchange))
+
+    def cancel_all(self, now: float) -> None:
+        for q in list(self._queues.values()):
+            for ex in list(q):
+                self.cancel(ex, now)
+        for ex in list(self._in_flight.values()):
+            self.cancel(ex, now)
+
+    @property
+    def pending(self) -> int:
+        """Exchanges queued or in flight."""
+        return sum(len(q) for q in self._queues.values()) + len(self._in_flight)
+
+    # ---------------------------------------------------------------------------------------
+    # subscriptions
+
+    def subscribe(self, items: list[tuple[int, int, int]], *, now: float, uuid: str | None = None,
+                  tag: Any = None) -> Subscription:
+        """Subscribe to pushed replies: items of (command 0xAF/0xB0, interval ms, duration ms)."""
+        if not items or len(items) > 8:
+            raise LocalProtocolError("a subscription takes 1 to 8 items (0xB1 has 8 slots)")
+        for code, interval, duration in items:
+            cmd = p.REGISTRY.get(code)
+            if cmd is None or not cmd.pushable:
+                raise LocalProtocolError(f"0x{code:02X} cannot be subscribed to; only 0xAF and 0xB0 are pushed")
+            if interval <= 0 or duration <= 0:
+                raise LocalProtocolError("subscription interval and duration must be positive")
+        ep = self.profile.endpoint_for(p.REGISTRY.get(SUBSCRIBE))
+        sub = Subscription(next(self._sub_ids), uuid or uuidlib.uuid4().hex, ep, tuple(items), tag=tag)
+        self._subs[sub.id] = sub
+        self._send_subscription(sub, now)
+        self._events.append(SubscriptionChanged(sub, "requested"))
+        return sub
+
+    def unsubscribe(self, sub: Subscription, now: float) -> None:
+        """Stop renewing, and tell the controller (same uuid, no slots in use)."""
+        if not sub.active:
+            return
+        sub.active = False
+        self._subs.pop(sub.id, None)
+        self.request(SUBSCRIBE, {"subscriptions": [], "uuid": sub.uuid}, now=now, tag=_SubscriptionTag(sub, None))
+        self._events.append(SubscriptionChanged(sub, "cancelled"))
+
+    @property
+    def subscriptions(self) -> list[Subscription]:
+        return list(self._subs.values())
+
+    def _send_subscription(self, sub: Subscription, now: float) -> None:
+        body = {"subscriptions": [{"command": c, "interval": i, "duration": d} for c, i, d in sub.items],
+                "uuid": sub.uuid}
+        self.request(SUBSCRIBE, body, now=now, tag=_SubscriptionTag(sub, sub.tag))
+        sub.renew_at = now + sub.duration * RENEW_AT
+        if sub.expires_at < now:
+            sub.expires_at = now + sub.duration
+
+    # ---------------------------------------------------------------------------------------
+    # I/O boundary
+
+    def datagrams_to_send(self, now: float) -> list[tuple[bytes, tuple[str, int]]]:
+        self._pump(now)
+        out, self._outbox = self._outbox, []
+        return out
+
+    def get_timer(self) -> float | None:
+        """The next time `handle_timer` has work to do, or None."""
+        times = [self._next_slot[ep] for ep, q in self._queues.items() if q]
+        times.extend(self._deadlines.values())
+        times.extend(s.renew_at for s in self._subs.values() if s.active)
+        return min(times) if times else None
+
+    def handle_timer(self, now: float) -> None:
+        for ex_id, deadline in list(self._deadlines.items()):
+            if deadline <= now:
+                self._expire(ex_id, now)
+        for sub in list(self._subs.values()):
+            if not sub.active:
+                continue
+            if now >= sub.renew_at:
+                self._events.append(SubscriptionChanged(sub, "renewing"))
+                self._send_subscription(sub, now)
+        if len(self._recent) > 256:
+            for key, (_, until) in list(self._recent.items()):
+                if until < now:
+                    del self._recent[key]
+        self._pump(now)
+
+    def receive_datagram(self, data: bytes, addr: tuple, now: float) -> None:
+        addr = (addr[0], addr[1])
+        header = p.decode_header(data)
+        key = None if header is None else (addr, header["sequence"], header["command"])
+        ex = self._in_flight.get(key) if key else None
+        packet = p.decode(data, request=ex.body if ex is not None else self._request_body(key))
+        self._events.append(DatagramReceived(data, addr, now, packet, ex or self._recent_exchange(key)))
+        if header is None:
+            self._events.append(BadDatagram(data, addr, packet, f"{len(data)} bytes: shorter than a header"))
+            return
+        if header["message_type"] != p.REPLY:
+            self._events.append(BadDatagram(data, addr, packet, "not a reply (message type "
+                                            f"0x{header['message_type']:02X})"))
+            return
+        if ex is not None:
+            self._complete(ex, packet, now)
+            return
+        recent = self._recent_exchange(key)
+        if recent is not None:
+            if recent.state is ExchangeState.ANSWERED:
+                self._events.append(DuplicateReply(recent, packet))
+            else:
+                self._events.append(LateReply(recent, packet))
+            return
+        sub = self._subscription_for(header["command"], addr)
+        if sub is not None:
+            sub.pushes += 1
+            sub.last_push = now
+            sub.expires_at = max(sub.expires_at, now)
+            self._events.append(Pushed(sub, packet))
+            return
+        self._events.append(UnmatchedReply(packet, addr, self._why_unmatched(header, addr)))
+
+    def next_event(self) -> Event | None:
+        return self._events.popleft() if self._events else None
+
+    def events(self) -> list[Event]:
+        out = list(self._events)
+        self._events.clear()
+        return out
+
+    # ---------------------------------------------------------------------------------------
+    # internals
+
+    def _pump(self, now: float) -> None:
+        pacing = self.profile.pacing_ms / 1000.0
+        for ep, q in self._queues.items():
+            if q and now >= self._next_slot.get(ep, now):
+                self._transmit(q.popleft(), now)
+                self._next_slot[ep] = now + pacing
+
+    def _transmit(self, ex: Exchange, now: float) -> None:
+        ex.attempts += 1
+        ex.state = ExchangeState.IN_FLIGHT
+        if ex.first_sent is None:
+            ex.first_sent = now
+        ex.last_sent = now
+        self._in_flight[ex.key] = ex
+        self._deadlines[ex.id] = now + ex.timeout
+        self._outbox.append((ex.datagram, ex.endpoint.addr))
+        self._events.append(DatagramSent(ex.datagram, ex.endpoint.addr, now, ex, ex.attempts))
+
+    def _expire(self, ex_id: int, now: float) -> None:
+        del self._deadlines[ex_id]
+        ex = next((e for e in self._in_flight.values() if e.id == ex_id), None)
+        if ex is None:
+            return
+        del self._in_flight[ex.key]
+        if ex.retries > 0:
+            ex.retries -= 1
+            ex.state = ExchangeState.QUEUED
+            self._events.append(Retrying(ex, ex.attempts + 1))
+            self._queues[ex.endpoint].appendleft(ex)
+            # a reply to the earlier attempt still matches: it carries the same sequence number
+            return
+        ex.state = ExchangeState.TIMED_OUT
+        self._recent[ex.key] = (ex, now + HISTORY_S)
+        self._events.append(TimedOut(ex))
+        if isinstance(ex.tag, _SubscriptionTag):
+            self._events.append(SubscriptionChanged(ex.tag.sub, "unanswered", "0xB1 got no reply"))
+
+    def _complete(self, ex: Exchange, packet: p.Packet, now: float) -> None:
+        del self._in_flight[ex.key]
+        self._deadlines.pop(ex.id, None)
+        ex.state = ExchangeState.ANSWERED
+        ex.reply = packet
+        ex.rtt = now - (ex.last_sent if ex.last_sent is not None else now)
+        self._recent[ex.key] = (ex, now + HISTORY_S)
+        self._events.append(ReplyReceived(ex, packet, ex.rtt))
+        if isinstance(ex.tag, _SubscriptionTag) and ex.tag.sub.active:
+            sub = ex.tag.sub
+            ok = packet.exec_code == 0 and packet.body.get("errcode", 0) == 0
+            if ok:
+                sub.confirmed = True
+                sub.expires_at = (ex.last_sent if ex.last_sent is not None else now) + sub.duration
+                self._events.append(SubscriptionChanged(sub, "confirmed"))
+            else:
+                sub.active = False
+                self._subs.pop(sub.id, None)
+                why = (f"exec 0x{packet.exec_code:02X} {packet.exec_meaning()}" if packet.exec_code
+                       else "errcode 1 (failed)")
+                self._events.append(SubscriptionChanged(sub, "refused", why))
+
+    def _recent_exchange(self, key: tuple | None) -> Exchange | None:
+        if key is None:
+            return None
+        hit = self._recent.get(key)
+        return hit[0] if hit else None
+
+    def _request_body(self, key: tuple | None) -> dict | None:
+        ex = self._recent_exchange(key)
+        return ex.body if ex is not None else None
+
+    def _subscription_for(self, command: int, addr: tuple) -> Subscription | None:
+        for sub in self._subs.values():
+            if sub.active and command in sub.commands and sub.endpoint.host == addr[0]:
+                return sub
+        return None
+
+    def _why_unmatched(self, header: dict, addr: tuple) -> str:
+        seq, code = header["sequence"], header["command"]
+        for (a, s, c), ex in self._in_flight.items():
+            if s == seq and c == code:
+                return f"sequence {seq} of 0x{code:02X} was sent to {a[0]}:{a[1]}, this came from {addr[0]}:{addr[1]}"
+            if s == seq and a == addr:
+                return f"sequence {seq} was a 0x{c:02X} request, this reply is for 0x{code:02X}"
+        return f"no request 0x{code:02X} with sequence {seq} is waiting for {addr[0]}:{addr[1]}"

@@ -1,0 +1,99 @@
+"""A blocking client around the session core, for the CLI and scripts.
+
+    with BlockingClient(ConnectionProfile.single("127.0.0.1")) as client:
+        ex = client.request(0x17)
+        print(ex.reply.body["x"], ex.rtt)
+"""
+
+from __future__ import annotations
+
+import select
+import time
+from collections.abc import Callable, Iterator
+from typing import Any
+
+from kctool.session.core import Session
+from kctool.session.events import Event, Exchange
+from kctool.session.profile import ConnectionProfile
+from kctool.transport.resolve import open_socket, resolved
+
+
+class BlockingClient:
+    def __init__(self, profile: ConnectionProfile, *, on_event: Callable[[Event], None] | None = None,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.profile = resolved(profile)
+        self.session = Session(self.profile)
+        self.sock = open_socket(self.profile)
+        self.sock.setblocking(False)
+        self.clock = clock
+        self.on_event = on_event
+        self.events: list[Event] = []  # everything since the last call, for callers that look
+
+    @property
+    def local_address(self) -> tuple[str, int]:
+        return self.sock.getsockname()
+
+    def close(self) -> None:
+        self.sock.close()
+
+    def __enter__(self) -> "BlockingClient":
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        self.close()
+
+    def request(self, command, body=None, **kw: Any) -> Exchange:
+        """Send one request and wait until it is answered or has timed out (after its retries)."""
+        ex = self.session.request(command, body, now=self.clock(), **kw)
+        self.run_until(lambda: ex.done)
+        return ex
+
+    def poll(self, command, body=None, *, interval: float, count: int | None = None,
+             **kw: Any) -> Iterator[Exchange]:
+        """Repeat an exchange every `interval` seconds (at least the pacing), yielding each result."""
+        n = 0
+        next_at = self.clock()
+        while count is None or n < count:
+            self.run_until(lambda: False, limit=max(0.0, next_at - self.clock()))
+            next_at = max(next_at + interval, self.clock())
+            yield self.request(command, body, **kw)
+            n += 1
+
+    def run_until(self, done: Callable[[], bool], limit: float | None = None) -> None:
+        """Drive sockets and timers until `done()` (or `limit` seconds pass)."""
+        end = None if limit is None else self.clock() + limit
+        s = self.session
+        while True:
+            now = self.clock()
+            for data, addr in s.datagrams_to_send(now):
+                try:
+                    self.sock.sendto(data, addr)
+                except OSError:
+                    pass  # unreachable network: the exchange times out and says so
+            self._dispatch()
+            if done() or (end is not None and now >= end):
+                return
+            timer = s.get_timer()
+            wait = 0.5 if timer is None else max(0.0, timer - now)
+            if end is not None:
+                wait = min(wait, max(0.0, end - now))
+            readable, _, _ = select.select([self.sock], [], [], wait)
+            now = self.clock()
+            if readable:
+                while True:
+                    try:
+                        data, addr = self.sock.recvfrom(65535)
+                    except BlockingIOError:
+                        break
+                    except (ConnectionResetError, ConnectionRefusedError):
+                        continue  # an ICMP error for an earlier datagram (Windows reports them)
+                    s.receive_datagram(data, addr, now)
+            timer = s.get_timer()
+            if timer is not None and timer <= now:
+                s.handle_timer(now)
+
+    def _dispatch(self) -> None:
+        for ev in self.session.events():
+            self.events.append(ev)
+            if self.on_event is not None:
+                self.on_event(ev)

@@ -1,0 +1,93 @@
+"""An in-memory network between the session core and a peer, with a fault manipulator
+(drop, duplicate, delay, reorder, corrupt), driven by a fake clock."""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import random
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from kctool import protocol as p
+
+
+@dataclass
+class Faults:
+    drop: float = 0.0
+    duplicate: float = 0.0
+    corrupt: float = 0.0
+    delay: float = 0.0  # seconds added to every datagram
+    jitter: float = 0.0  # random extra delay up to this (reorders datagrams)
+
+
+class Link:
+    """Carries datagrams both ways with faults; `peer(data, addr, now) -> list[(data, delay)]`."""
+
+    def __init__(self, session, peer: Callable, peer_addr=("10.0.0.2", 17800), client_addr=("10.0.0.1", 40000),
+                 faults: Faults | None = None, seed: int = 0) -> None:
+        self.session, self.peer = session, peer
+        self.peer_addr, self.client_addr = peer_addr, client_addr
+        self.faults = faults or Faults()
+        self.rng = random.Random(seed)
+        self.now = 0.0
+        self._q: list = []
+        self._n = itertools.count()
+        self.events: list = []
+
+    def _carry(self, data: bytes, to: str, at: float) -> None:
+        f = self.faults
+        if self.rng.random() < f.drop:
+            return
+        copies = 2 if self.rng.random() < f.duplicate else 1
+        for _ in range(copies):
+            d = bytearray(data)
+            if d and self.rng.random() < f.corrupt:
+                d[self.rng.randrange(len(d))] ^= 1 << self.rng.randrange(8)
+            t = at + f.delay + self.rng.random() * f.jitter
+            heapq.heappush(self._q, (t, next(self._n), to, bytes(d)))
+
+    def flush(self) -> None:
+        for data, addr in self.session.datagrams_to_send(self.now):
+            self._carry(data, "peer", self.now)
+        self.events.extend(self.session.events())
+
+    def run(self, until: float, step_events: Callable | None = None) -> None:
+        self.flush()
+        while True:
+            timer = self.session.get_timer()
+            nxt = self._q[0][0] if self._q else None
+            cands = [t for t in (timer, nxt) if t is not None]
+            if not cands or min(cands) > until:
+                self.now = until
+                self.flush()
+                return
+            self.now = max(self.now, min(cands))
+            if nxt is not None and nxt <= self.now:
+                _, _, to, data = heapq.heappop(self._q)
+                if to == "peer":
+                    for reply, delay in self.peer(data, self.client_addr, self.now):
+                        self._carry(reply, "client", self.now + delay)
+                else:
+                    self.session.receive_datagram(data, self.peer_addr, self.now)
+            if timer is not None and timer <= self.now:
+                self.session.handle_timer(self.now)
+            self.flush()
+
+
+def echo_peer(delay: float = 0.005, bodies: dict | None = None):
+    """A minimal controller: answers every request with its command's default reply."""
+    bodies = bodies or {}
+
+    def peer(data: bytes, addr, now):
+        pk = p.decode(data)
+        if pk.header is None or not pk.ok or pk.command is None:
+            return []
+        body = bodies.get(pk.command.code, {})
+        if callable(body):
+            body = body(pk)
+        if pk.command.code == 0xB1:
+            body = {"uuid": pk.body.get("uuid", ""), "errcode": 0}
+        return [(p.encode_reply(pk.command, body, sequence=pk.header["sequence"],
+                                auth_code=pk.header["auth_code"]), delay)]
+    return peer
