@@ -1,0 +1,183 @@
+"""The Qt adapter for the session core: a QUdpSocket, a QTimer, and signals.
+
+Nothing here blocks the GUI thread: datagrams are read when Qt says they are ready, and the
+core is woken exactly when its timer says (pacing slots, timeouts, subscription renewals).
+Widgets connect to the signals below and never see sockets or bytes they must parse.
+
+Signals:
+    reply_received(Exchange, Packet, float rtt_s)
+    timed_out(Exchange)
+    cancelled(Exchange)
+    retrying(Exchange, int attempt)
+    datagram_sent(DatagramSent)          every datagram that leaves (traffic log)
+    datagram_received(DatagramReceived)  every datagram that arrives (traffic log)
+    pushed(Subscription, Packet)         0xAF/0xB0 pushed by a 0xB1 subscription
+    anomaly(object)                      LateReply, DuplicateReply, UnmatchedReply, BadDatagram
+    subscription_changed(SubscriptionChanged)
+    socket_error(str)
+"""
+
+from __future__ import annotations
+
+import ipaddress
+import time
+from typing import Any
+
+from PySide6.QtCore import QObject, QTimer, Signal
+from PySide6.QtNetwork import QAbstractSocket, QHostAddress, QUdpSocket
+
+from kctool.session.core import Session
+from kctool.session.events import (
+    BadDatagram, Cancelled, DatagramReceived, DatagramSent, DuplicateReply, Exchange, LateReply, Pushed,
+    ReplyReceived, Retrying, Subscription, SubscriptionChanged, TimedOut, UnmatchedReply,
+)
+from kctool.session.profile import ConnectionProfile
+from kctool.transport.resolve import resolved
+
+
+def _needs_dns(profile: ConnectionProfile) -> bool:
+    for ep in profile.endpoints.values():
+        try:
+            ipaddress.ip_address(ep.host)
+        except ValueError:
+            return True
+    return False
+
+
+class SessionBridge(QObject):
+    reply_received = Signal(object, object, float)
+    timed_out = Signal(object)
+    cancelled = Signal(object)
+    retrying = Signal(object, int)
+    datagram_sent = Signal(object)
+    datagram_received = Signal(object)
+    pushed = Signal(object, object)
+    anomaly = Signal(object)
+    subscription_changed = Signal(object)
+    socket_error = Signal(str)
+
+    def __init__(self, profile: ConnectionProfile, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.timeout.connect(self.on_timer)
+        self._socket: QUdpSocket | None = None
+        self.session: Session
+        self.profile: ConnectionProfile
+        self._install(profile, first_sequence=1)
+
+    @staticmethod
+    def now() -> float:
+        return time.monotonic()
+
+    # public API ------------------------------------------------------------------------------
+    def set_profile(self, profile: ConnectionProfile) -> None:
+        """Switch vehicle/endpoints; pending exchanges are cancelled, sequence numbers go on."""
+        self.session.cancel_all(self.now())
+        self._service()
+        self._install(profile, first_sequence=self.session.next_sequence())
+
+    def request(self, command, body: Any = None, **kw: Any) -> Exchange:
+        """Queue a request (raises LocalProtocolError for values the protocol refuses)."""
+        ex = self.session.request(command, body, now=self.now(), **kw)
+        self._service()
+        return ex
+
+    def cancel(self, exchange: Exchange) -> None:
+        self.session.cancel(exchange, self.now())
+        self._service()
+
+    def cancel_all(self) -> None:
+        self.session.cancel_all(self.now())
+        self._service()
+
+    def subscribe(self, items: list[tuple[int, int, int]], **kw: Any) -> Subscription:
+        sub = self.session.subscribe(items, now=self.now(), **kw)
+        self._service()
+        return sub
+
+    def unsubscribe(self, sub: Subscription) -> None:
+        self.session.unsubscribe(sub, self.now())
+        self._service()
+
+    @property
+    def local_port(self) -> int:
+        return 0 if self._socket is None else self._socket.localPort()
+
+    def close(self) -> None:
+        self._timer.stop()
+        if self._socket is not None:
+            self._socket.close()
+
+    # internals -------------------------------------------------------------------------------
+    def _install(self, profile: ConnectionProfile, first_sequence: int) -> None:
+        # DNS for a host name blocks briefly; sites use IP addresses, so this is the rare path.
+        self.profile = resolved(profile) if _needs_dns(profile) else profile
+        self.session = Session(self.profile, first_sequence=first_sequence)
+        if self._socket is not None:
+            self._socket.close()
+            self._socket.deleteLater()
+        sock = QUdpSocket(self)
+        addr = QHostAddress(profile.bind_address) if profile.bind_address else QHostAddress(
+            QHostAddress.SpecialAddress.AnyIPv4)
+        if not sock.bind(addr, 0):
+            self.socket_error.emit(f"cannot bind {addr.toString()}: {sock.errorString()}")
+        sock.readyRead.connect(self.on_ready_read)
+        sock.errorOccurred.connect(self.on_socket_error)
+        self._socket = sock
+
+    def on_ready_read(self) -> None:
+        sock = self._socket
+        now = self.now()
+        while sock is not None and sock.hasPendingDatagrams():
+            dg = sock.receiveDatagram()
+            host = dg.senderAddress()
+            ip = host.toString()
+            if ip.startswith("::ffff:"):
+                ip = ip[7:]
+            self.session.receive_datagram(bytes(dg.data()), (ip, dg.senderPort()), now)
+        self._service()
+
+    def on_socket_error(self, error: QAbstractSocket.SocketError) -> None:
+        if error == QAbstractSocket.SocketError.ConnectionRefusedError:
+            return  # ICMP port unreachable for an earlier datagram: the exchange times out and says so
+        if self._socket is not None:
+            self.socket_error.emit(self._socket.errorString())
+
+    def on_timer(self) -> None:
+        self.session.handle_timer(self.now())
+        self._service()
+
+    def _service(self) -> None:
+        s = self.session
+        now = self.now()
+        for data, (host, port) in s.datagrams_to_send(now):
+            if self._socket is not None:
+                self._socket.writeDatagram(data, QHostAddress(host), port)
+        for ev in s.events():
+            self._emit(ev)
+        t = s.get_timer()
+        if t is None:
+            self._timer.stop()
+        else:
+            self._timer.start(max(0, int((t - self.now()) * 1000 + 0.999)))
+
+    def _emit(self, ev) -> None:
+        if isinstance(ev, DatagramSent):
+            self.datagram_sent.emit(ev)
+        elif isinstance(ev, DatagramReceived):
+            self.datagram_received.emit(ev)
+        elif isinstance(ev, ReplyReceived):
+            self.reply_received.emit(ev.exchange, ev.packet, ev.rtt)
+        elif isinstance(ev, TimedOut):
+            self.timed_out.emit(ev.exchange)
+        elif isinstance(ev, Cancelled):
+            self.cancelled.emit(ev.exchange)
+        elif isinstance(ev, Retrying):
+            self.retrying.emit(ev.exchange, ev.attempt)
+        elif isinstance(ev, Pushed):
+            self.pushed.emit(ev.subscription, ev.packet)
+        elif isinstance(ev, SubscriptionChanged):
+            self.subscription_changed.emit(ev)
+        elif isinstance(ev, (LateReply, DuplicateReply, UnmatchedReply, BadDatagram)):
+            self.anomaly.emit(ev)
