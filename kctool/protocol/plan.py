@@ -177,6 +177,9 @@ class _CountSlot(_NumSlot):
         v = value.get(self.name)
         if v is None or not es.keep_counts:
             target = resolve(scope, self.of)
+            if target is not None and not isinstance(target, (list, tuple)):
+                path = prefix + self.of
+                raise LocalProtocolError(f"{path}: expected a list, got {target!r}", field=path)
             v = len(target) if target is not None else 0
         args.append(v)
 
