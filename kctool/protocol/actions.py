@@ -84,7 +84,7 @@ _param_size, _params = T.sized(
 
 Action = T.struct(
     "Action",
-    T.u16("action_type", "动作类型", "action type", choices=ACTION_TYPES, open_choices=True,
+    T.u16("action_type", "动作类型", "action type", choices=ACTION_TYPES, open_choices=True, hex=True,
           default=PAUSE, help_en="see the action set; other types carry raw parameter bytes"),
     T.u8("exec_mode", "执行动作并行方式", "execution mode", choices=EXEC_MODES),
     T.reserved(1),

@@ -31,10 +31,13 @@ def value_text(meta: FieldMeta, value: object, lang: str = "en") -> str:
         return value.hex(" ") if value else "(empty)"
     if isinstance(value, bool) or value is None:
         return str(value)
+    shown = f"0x{value:02X}" if isinstance(value, int) and meta.hex else value
     if isinstance(value, int) and meta.choices:
         c = meta.choice(value)
         label = (c.zh if lang == "zh" else c.en) if c else ("未定义" if lang == "zh" else "undefined")
-        return f"{value} ({label})"
+        return f"{shown} ({label})"
+    if meta.hex and isinstance(value, int):
+        return str(shown)
     if isinstance(value, float):
         text = f"{value:.6g}"
     elif isinstance(value, (dict, list)):

@@ -44,6 +44,8 @@ class FieldMeta:
     kind: FieldKind = FieldKind.VALUE
     #: set on fields a later edition put into bytes our spec reserves (supplement, last section)
     later_edition: bool = False
+    #: codes people read in hex (command codes, event codes, action types)
+    hex: bool = False
     extra: dict[str, Any] = field(default_factory=dict, compare=False, hash=False)
 
     def label(self, lang: str = "en") -> str:

@@ -148,7 +148,7 @@ BatteryStatus = T.struct(
 
 AbnormalEvent = T.struct(
     "AbnormalEventStatusInfo",
-    T.u16("event_code", "事件码", "event code", choices=EVENT_CODES, open_choices=True),
+    T.u16("event_code", "事件码", "event code", choices=EVENT_CODES, open_choices=True, hex=True),
     T.u16("level", "异常等级", "level", choices=EVENT_LEVELS),
     T.reserved(8),
 )
@@ -206,7 +206,7 @@ LoadStatusReply = T.struct(
 # §8.4 ----------------------------------------------------------------------------------------
 Subscription = T.struct(
     "Info",
-    T.u16("command", "命令码", "command", choices={0: ("不订阅", "unused"), 0xAF: ("AGV状态", "AGV status (0xAF)"),
+    T.u16("command", "命令码", "command", hex=True, choices={0: ("不订阅", "unused"), 0xAF: ("AGV状态", "AGV status (0xAF)"),
                                                     0xB0: ("载货状态", "load status (0xB0)")},
           help_en="0 marks an unused slot", default=0xAF),
     T.u16("interval", "上报间隔时间", "interval", unit="ms", default=100),

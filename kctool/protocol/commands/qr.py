@@ -128,7 +128,7 @@ LongQrTaskReply = T.struct("LongQrTaskReply", *_TASK_INFO)
 # §6.5 ----------------------------------------------------------------------------------------
 TurntableAction = T.struct(
     "TurntableAction",
-    T.u16("turntable", "ActionType动作类型", "turntable action", choices=TURNTABLE_ACTIONS, open_choices=True),
+    T.u16("turntable", "ActionType动作类型", "turntable action", choices=TURNTABLE_ACTIONS, open_choices=True, hex=True),
     T.u8("blocking", "堵塞类型", "blocking", choices={0: ("不堵塞", "no"), 1: ("堵塞", "blocking")},
          help_en="blocking: navigation waits until the action is done"),
     T.reserved(1),
