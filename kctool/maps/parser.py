@@ -37,7 +37,7 @@ from kctool.maps.model import (
     SiteMap,
     Vec2,
 )
-from kctool.maps.safexml import DEFAULT_MAX_BYTES, parse_document, read_limited
+from kctool.maps.safexml import DEFAULT_MAX_BYTES, iter_top_level, read_limited
 from kctool.maps.schema import AttrField
 
 __all__ = ["load_map", "parse_map", "DEFAULT_MAX_BYTES"]
@@ -54,12 +54,12 @@ def parse_map(
     data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES
 ) -> SiteMap:
     """Parse map bytes; `source` names them in error messages."""
-    root = parse_document(data, source=source, max_bytes=max_bytes)
+    stream = iter_top_level(data, source=source, max_bytes=max_bytes)
     # The model is acyclic; pausing the cyclic GC while building ~10^5 objects saves ~30 %.
     was_enabled = gc.isenabled()
     gc.disable()
     try:
-        return _Reader(source).read(root, data)
+        return _Reader(source).read(stream, data)
     finally:
         if was_enabled:
             gc.enable()
@@ -165,9 +165,8 @@ class _Reader:
         return Property(attrs=attrs, **kw)
 
     # -- document -------------------------------------------------------------------------
-    def read(self, root: etree._Element, data: bytes) -> SiteMap:
-        if not isinstance(root.tag, str) or root.tag.upper() != "MAP":
-            raise self.error(root, "the root element must be <MAP>; this is not a .xmap map")
+    def read(self, stream, data: bytes) -> SiteMap:  # noqa: ANN001 - iter_top_level()
+        roots = 0
         header: Header | None = None
         templates: list[PathTemplate] = []
         points: list[Point] = []
@@ -177,10 +176,14 @@ class _Reader:
         others: list[OtherElement] = []
         point = self.point
         curve = self.curve
-        for index, el in enumerate(root):
-            tag = el.tag
-            if not isinstance(tag, str):  # comment or processing instruction: writer keeps it
+        for root, index, el in stream:
+            if index < 0:
+                roots += 1
+                if not isinstance(root.tag, str) or root.tag.upper() != "MAP":
+                    raise self.error(
+                        root, "the root element must be <MAP>; this is not a .xmap map")
                 continue
+            tag = el.tag
             low = tag.lower()
             if low == "advanced_point":
                 points.append(point(el, index))
@@ -201,6 +204,8 @@ class _Reader:
                         source_index=index,
                     )
                 )
+        if not roots:
+            raise MapFileError("no root element", path=self.source)
         return SiteMap(
             header=header or Header(),
             templates=tuple(templates),

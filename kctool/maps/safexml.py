@@ -9,8 +9,10 @@ line.
 
 from __future__ import annotations
 
+import io
 import os
 import re
+from collections.abc import Iterator
 from pathlib import Path
 
 from lxml import etree
@@ -28,20 +30,31 @@ class _RefuseResolver(etree.Resolver):
         return self.resolve_string("", context)
 
 
+_HARDENED = dict(
+    resolve_entities=False,
+    no_network=True,
+    load_dtd=False,
+    dtd_validation=False,
+    huge_tree=False,
+    collect_ids=False,
+    remove_blank_text=False,
+    remove_comments=False,
+    remove_pis=False,
+    strip_cdata=False,
+)
+
+#: Tags that occur only inside top-level map elements. Streaming skips them without asking
+#: for their parent; a top-level element with one of these names is ignored by the model
+#: (the writer still keeps it, as it keeps everything it is not told to change).
+NESTED_TAGS = frozenset({
+    "pos", "start_pos", "end_pos", "control1_pos", "control2_pos", "property",
+    "original_path", "posgroup", "param", "request_devices", "min_pos", "max_pos",
+})
+
+
 def _parser() -> etree.XMLParser:
     # A fresh parser per call: lxml parsers keep state and are not safe to share across threads.
-    parser = etree.XMLParser(
-        resolve_entities=False,
-        no_network=True,
-        load_dtd=False,
-        dtd_validation=False,
-        huge_tree=False,
-        collect_ids=False,
-        remove_blank_text=False,
-        remove_comments=False,
-        remove_pis=False,
-        strip_cdata=False,
-    )
+    parser = etree.XMLParser(**_HARDENED)
     parser.resolvers.add(_RefuseResolver())
     return parser
 
@@ -86,10 +99,7 @@ def _line_of(data: bytes, offset: int) -> int:
     return data.count(b"\n", 0, offset) + 1
 
 
-def parse_document(
-    data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES
-) -> etree._Element:
-    """Parse `data` into its root element, or raise MapFileError (never anything else)."""
+def _precheck(data: bytes, source: str, max_bytes: int) -> None:
     if len(data) > max_bytes:
         raise MapFileError(
             f"map data is {_mb(len(data))}; more than {_mb(max_bytes)} is refused", path=source
@@ -100,24 +110,109 @@ def parse_document(
     at = data.find(_DOCTYPE, 0, 1 << 16)
     if at >= 0:
         raise _doctype_error(source, _line_of(data, at))
-    try:
-        root = etree.fromstring(data, _parser())
-    except etree.XMLSyntaxError as exc:
-        msg = _WHERE.sub("", str(exc.msg or exc)).strip()
-        col = exc.position[1] if exc.position else None
-        where = f" (column {col})" if col else ""
-        hint = ""
-        if "encoding" in msg.lower() or "utf-8" in msg.lower():
-            hint = "; save the map as UTF-8 or declare its encoding in <?xml … encoding=…?>"
-        raise MapFileError(
-            f"not well-formed XML: {msg}{where}{hint}", path=source, line=exc.lineno or None
-        ) from None
-    except (ValueError, LookupError) as exc:  # e.g. an unknown encoding name
-        raise MapFileError(f"cannot decode: {exc}", path=source) from None
+
+
+def _syntax_error(exc: etree.XMLSyntaxError, source: str) -> MapFileError:
+    msg = _WHERE.sub("", str(exc.msg or exc)).strip()
+    col = exc.position[1] if exc.position else None
+    where = f" (column {col})" if col else ""
+    hint = ""
+    if "encoding" in msg.lower() or "utf-8" in msg.lower():
+        hint = "; save the map as UTF-8 or declare its encoding in <?xml … encoding=…?>"
+    return MapFileError(
+        f"not well-formed XML: {msg}{where}{hint}", path=source, line=exc.lineno or None
+    )
+
+
+def _check_doctype(root: etree._Element, source: str) -> None:
     docinfo = root.getroottree().docinfo
     if docinfo.doctype or docinfo.internalDTD is not None or docinfo.externalDTD is not None:
         raise _doctype_error(source, 1)
+
+
+def parse_document(
+    data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES
+) -> etree._Element:
+    """Parse `data` into its whole tree (for the writer), or raise MapFileError."""
+    _precheck(data, source, max_bytes)
+    try:
+        root = etree.fromstring(data, _parser())
+    except etree.XMLSyntaxError as exc:
+        raise _syntax_error(exc, source) from None
+    except (ValueError, LookupError) as exc:  # e.g. an unknown encoding name
+        raise MapFileError(f"cannot decode: {exc}", path=source) from None
+    _check_doctype(root, source)
     return root
+
+
+def top_level(root: etree._Element) -> list[etree._Element]:
+    """The root's element children as `iter_top_level` counts them (its `index`)."""
+    return [c for c in root if isinstance(c.tag, str) and c.tag not in NESTED_TAGS]
+
+
+#: Top-level tags the stream asks libxml2 for; anything else at top level (unknown or oddly
+#: cased elements) is found between them and yielded too.
+KNOWN_TOP = (
+    "header", "path_template", "advanced_point", "advanced_curve", "advanced_area",
+    "divide_area", "examine_area", "traffic_area", "resource_request_area", "annotation",
+)
+
+
+def iter_top_level(
+    data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES
+) -> Iterator[tuple[etree._Element, int, etree._Element]]:
+    """Stream ``(root, index, element)`` for each top-level element, complete with its
+    subtree, freeing each once the caller moves on — a 30 MB map never sits in memory as a
+    400 MB libxml2 tree. ``index`` counts as `top_level` does; the first item has index -1
+    and is the root itself, so the caller can check it before any work. Raises MapFileError
+    for anything unsafe or malformed."""
+    _precheck(data, source, max_bytes)
+    events = etree.iterparse(io.BytesIO(data), events=("end",), tag=KNOWN_TOP, **_HARDENED)
+    events.resolvers.add(_RefuseResolver())
+    root = None
+    last = None  # the known element handled last (its cleared shell stays as root[0])
+    index = 0
+    nested = NESTED_TAGS
+    try:
+        for _, el in events:
+            if root is None:
+                root = el.getroottree().getroot()
+                _check_doctype(root, source)
+                yield root, -1, root
+            if el.getparent() is not root:
+                continue  # a known tag nested somewhere odd: part of its parent
+            # libxml2 reads ahead, so look back from `el` (not at the root's end) for
+            # unknown or oddly cased elements since the last known one.
+            between = []
+            prev = el.getprevious()
+            while prev is not None and prev is not last:
+                between.append(prev)
+                prev = prev.getprevious()
+            for other in reversed(between):
+                if isinstance(other.tag, str) and other.tag not in nested:
+                    yield root, index, other
+                    index += 1
+            yield root, index, el
+            index += 1
+            el.clear()
+            while el.getprevious() is not None:
+                del root[0]
+            last = el
+        if root is None:
+            root = events.root
+            _check_doctype(root, source)
+            yield root, -1, root
+            rest = list(root)
+        else:
+            rest = list(last.itersiblings()) if last is not None else []
+        for other in rest:
+            if isinstance(other.tag, str) and other.tag not in nested:
+                yield root, index, other
+                index += 1
+    except etree.XMLSyntaxError as exc:
+        raise _syntax_error(exc, source) from None
+    except (ValueError, LookupError) as exc:
+        raise MapFileError(f"cannot decode: {exc}", path=source) from None
 
 
 def _doctype_error(source: str, line: int) -> MapFileError:

@@ -16,6 +16,7 @@ holds (small files for benchmarks).
 from __future__ import annotations
 
 import os
+import re
 import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
@@ -39,7 +40,7 @@ from kctool.maps.model import (
     SiteMap,
     Vec2,
 )
-from kctool.maps.safexml import parse_document
+from kctool.maps.safexml import parse_document, top_level
 from kctool.maps.schema import AttrField
 
 Style = Literal["full", "lean"]
@@ -119,6 +120,13 @@ def save_map(site: SiteMap, path: str | os.PathLike[str], *, style: Style = "ful
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+# libxml2 writes namespace declarations before all attributes; the vendor writes
+# ``… path_template_id="1" xmlns:is_="is_" is_:suboptimal_path=""``. Put them back beside
+# their first use so that unchanged curves stay byte-identical.
+_NS_INSIDE = re.compile(rb'" xmlns:[\w.-]+="[^"]*" ')
+_NS_FIRST = re.compile(rb'<([\w:.-]+) (xmlns:([\w.-]+)="[^"]*") ([^<>]*? )(\3:)')
 
 
 def _umask() -> int:
@@ -248,7 +256,7 @@ class _Writer:
         assert source is not None
         name = self.site.path or "<map source>"
         root = parse_document(source, source=name, max_bytes=max(len(source), 1))
-        children = list(root)
+        children = top_level(root)
         claimed: dict[int, object] = {}
         new: list[object] = []
         for obj in self.objects():
@@ -261,8 +269,6 @@ class _Writer:
             else:
                 new.append(obj)
         for i, el in enumerate(children):
-            if _lower_tag(el) is None:
-                continue
             obj = claimed.get(i)
             if obj is None:
                 self.remove(el)
@@ -280,6 +286,8 @@ class _Writer:
         head = source.lstrip(b"\xef\xbb\xbf \t\r\n")[:5]
         declare = head == b"<?xml" or encoding.upper() not in ("UTF-8", "UTF8")
         out = etree.tostring(root.getroottree(), encoding=encoding, xml_declaration=declare)
+        if _NS_INSIDE.search(source):
+            out = _NS_FIRST.sub(rb"<\1 \4\2 \5", out)
         if b"\r\n" in source and encoding.upper() in ("UTF-8", "UTF8"):
             out = out.replace(b"\n", b"\r\n")
         return out
