@@ -10,6 +10,7 @@ the value and the allowed range.
 from __future__ import annotations
 
 import dataclasses
+import struct
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -25,9 +26,10 @@ from kctool.protocol.registry import Command, Registry
 REGISTRY = Registry(ALL)
 _HEADER_PLAN = compile_layout(Header)
 _HEADER_STRUCT = _HEADER_PLAN.ops[0].struct  # the header is one fixed chunk
+_PLANS: dict[int, Any] = {}  # layout id -> compiled plan, skipping compile_layout's call on the hot path
 
 
-@dataclass
+@dataclass(slots=True)
 class Packet:
     """A decoded datagram."""
 
@@ -123,6 +125,12 @@ def build_datagram(command: int, message_type: int, data: bytes, *, sequence: in
     length = len(data)
     if big_endian_length:
         length = int.from_bytes(length.to_bytes(2, "big"), "little")
+    if not overrides:
+        try:
+            return _HEADER_STRUCT.pack(auth_code, VERSION, message_type, sequence, SERVICE_CODE, command,
+                                       exec_code, b"\0", length, b"\0\0") + data
+        except (struct.error, TypeError, OverflowError):
+            pass  # the general path below names the field
     h = {"auth_code": auth_code, "version": VERSION, "message_type": message_type, "sequence": sequence,
          "service": SERVICE_CODE, "command": command, "exec_code": exec_code, "data_length": length}
     if overrides:
@@ -165,7 +173,8 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
            explain: bool = False) -> Packet:
     """Decode a datagram. `request` (its body or Packet) lets a 0x02 reply split its values;
     `explain` records field spans; `strict` turns warnings into errors."""
-    data = bytes(data)
+    if type(data) is not bytes:
+        data = bytes(data)
     diags: list[Diagnostic] = []
     spans: list[Span] | None = [] if explain else None
     if len(data) < HEADER_SIZE:
@@ -177,10 +186,15 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
             spans.extend(hspans)
         return _finish(Packet(data, header or None, None, {}, diags, spans), strict)
 
-    header, _, hdiags, hspans = decode_area(_HEADER_PLAN, data[:HEADER_SIZE], 0, explain, prefix="header.")
-    diags.extend(d for d in hdiags if d.code != "enum-unknown")  # exec codes are checked below
-    if spans is not None:
-        spans.extend(hspans)
+    hv = _HEADER_STRUCT.unpack_from(data, 0)
+    if spans is None and hv[7] == b"\0" and hv[9] == b"\0\0":  # fast path: nothing to report here
+        header = {"auth_code": hv[0], "version": hv[1], "message_type": hv[2], "sequence": hv[3],
+                  "service": hv[4], "command": hv[5], "exec_code": hv[6], "data_length": hv[8]}
+    else:
+        header, _, hdiags, hspans = decode_area(_HEADER_PLAN, data[:HEADER_SIZE], 0, explain, prefix="header.")
+        diags.extend(d for d in hdiags if d.code != "enum-unknown")  # exec codes are checked below
+        if spans is not None:
+            spans.extend(hspans)
     if header["version"] != VERSION:
         _note(diags, Severity.WARNING, "bad-version",
               f"protocol version is 0x{header['version']:02X}, should be 0x01", 0x10, "header.version")
@@ -240,9 +254,9 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
                       f"but {len(area)} byte(s) follow the header", HEADER_SIZE)
                 body["trailing"] = area
         elif area or not (mtype == REPLY and exec_code != 0):
-            plan = compile_layout(layout)
+            plan = _PLANS.get(id(layout)) or _PLANS.setdefault(id(layout), compile_layout(layout))
             value, consumed, bdiags, bspans = decode_area(plan, area, HEADER_SIZE, explain, prefix="body.")
-            body.update(value)
+            packet.body = body = value  # body is still empty here: no copy
             diags.extend(bdiags)
             if spans is not None:
                 spans.extend(bspans)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 
@@ -60,7 +61,7 @@ class FieldMeta:
                 return c
         return None
 
-    @property
+    @cached_property
     def codes(self) -> frozenset[int]:
         return frozenset(c.code for c in self.choices)
 

@@ -390,12 +390,20 @@ class ChunkOp:
         self.simple_encode = all(type(s) is _NumSlot and s.check_codes is None and s.check_range is None
                                  for s in slots)
         self.name_defaults = tuple((s.name, s.default()) for s in slots)
+        self.fast_decode = _gen_chunk_decoder(self)
+        #: (checked, unchecked) packers taking the struct's mapping, or None (see _gen_chunk_packer)
+        self.fast_get = _gen_chunk_packer(self, exact=False)
+        self.fast_exact = _gen_chunk_packer(self, exact=True)
 
     # decode ----------------------------------------------------------------------------------
     def decode(self, ds: DecodeState, pos: int, obj: dict, scope: tuple, prefix: str) -> int:
         end = pos + self.size
         if end > ds.end:
             return self._decode_partial(ds, pos, obj, scope, prefix)
+        if ds.spans is None:
+            done = self.fast_decode(ds, pos, obj, scope, prefix)
+            if done >= 0:
+                return done
         vals = self.struct.unpack_from(ds.buf, pos)
         obj.update(self.template)
         if self.plain_get is not None:
@@ -423,6 +431,11 @@ class ChunkOp:
 
     # encode ----------------------------------------------------------------------------------
     def encode(self, es: EncodeState, value: Mapping, scope: tuple, out: bytearray, prefix: str) -> None:
+        if self.fast_get is not None and not es.keep_counts:
+            data = self.fast_get[es.unchecked](value)
+            if data is not None:
+                out += data
+                return
         if self.simple_encode:
             get = value.get
             args = [get(n, d) for n, d in self.name_defaults]
@@ -444,6 +457,156 @@ class ChunkOp:
         raise LocalProtocolError(f"{prefix or 'body'}: values do not fit the layout")
 
 
+
+
+# Generated fast paths. Each handles only the common, valid case and returns a "not handled"
+# marker (-1 / None) for anything else, so the general code above still produces every
+# diagnostic and error exactly as before.
+
+
+def _gen_chunk_decoder(chunk: "ChunkOp"):
+    """Source-generated decoder for one chunk (as dataclasses generates __init__): one unpack,
+    every check in one expression, stores in wire order. Also sets ``chunk.fast_value`` for
+    whole-struct use where no slot needs its own take()."""
+    ns: dict[str, Any] = {"unpack_from": chunk.struct.unpack_from}
+    conds, body, takes = [], [], []
+    for k, s in enumerate(chunk.slots):
+        i, t, key = s.index, type(s), repr(s.name)
+        if t is _NumSlot or t is _CountSlot:
+            if s.check_codes is not None:
+                ns[f"C{k}"] = frozenset(s.check_codes)
+                conds.append(f"v[{i}] in C{k}")
+            elif s.check_range is not None:
+                ns[f"L{k}"], ns[f"H{k}"] = s.check_range
+                conds.append(f"L{k} <= v[{i}] <= H{k}")
+            body.append(f"obj[{key}] = v[{i}]")
+        elif t is _RawSlot:
+            body.append(f"obj[{key}] = v[{i}]")
+        elif t is _ReservedSlot:
+            ns[f"Z{k}"] = s.zero
+            conds.append(f"v[{i}] == Z{k}")
+        elif t is _AsciiSlot:
+            conds.append(f"v[{i}].isascii()")
+            body.append(f"obj[{key}] = v[{i}].split(b'\\0', 1)[0].decode('ascii')")
+        else:  # bits, lists: keep their own take(), after the template-ordered keys
+            ns[f"S{k}"] = s
+            body.append(f"obj[{key}] = None")
+            takes.append(f"S{k}.take(ds, v, {i}, obj, scope, pos, prefix)")
+    src = ["def fast(ds, pos, obj, scope, prefix):", "    v = unpack_from(ds.buf, pos)"]
+    if conds:
+        src.append(f"    if not ({' and '.join(conds)}):")
+        src.append("        return -1")
+    src += [f"    {line}" for line in body + takes]
+    src.append(f"    return pos + {chunk.size}")
+    if not takes:  # a whole single-chunk struct can also return its dict directly
+        src += ["def value(buf, pos):", "    v = unpack_from(buf, pos)"]
+        if conds:
+            src.append(f"    if not ({' and '.join(conds)}):")
+            src.append("        return None")
+        src.append("    obj = {}")
+        src += [f"    {line}" for line in body]
+        src.append("    return obj")
+    exec("\n".join(src), ns)
+    chunk.fast_value = ns.get("value")
+    return ns["fast"]
+
+
+_F32_MAX = 3.4028234663852886e38
+
+
+def _pack_check(k: int, s: "_NumSlot", var: str, ns: dict) -> str | None:
+    """An expression true when check_number would accept `var` for slot s (None: no check)."""
+    if s.check_codes is None and s.check_range is None:
+        return None  # put() does not check these; pack() rejects what does not fit
+    if s.code in T.FLOAT_CODES:
+        parts = [f"(type({var}) is float or type({var}) is int)"]
+    else:  # no type test: pack() refuses non-integers, and the general path then names them
+        parts = []
+    lo_hi = _range_of(s.code, s.meta)
+    if lo_hi is not None:
+        lo, hi = lo_hi
+        if s.code == "f":
+            lo, hi = max(lo, -_F32_MAX), min(hi, _F32_MAX)
+        ns[f"L{k}"], ns[f"H{k}"] = lo, hi
+        parts.append(f"L{k} <= {var} <= H{k}")
+    if s.meta.choices and not s.meta.open_choices:
+        ns[f"C{k}"] = frozenset(s.meta.codes)
+        parts.append(f"{var} in C{k}")
+    return " and ".join(parts)
+
+
+def _gen_chunk_packer(chunk: "ChunkOp", exact: bool):
+    """(checked, unchecked) functions value -> bytes | None, or None where not applicable.
+
+    exact=True: `value` must be a dict holding exactly the chunk's value fields (a whole
+    single-chunk struct, e.g. a table element); no counts, no reserved overrides.
+    exact=False: `value.get` per field, as the general path; reserved overrides, keep_counts
+    and '_.' count refs are left to the general path."""
+    fmt, args, names, counts, reserved = "<", [], [], [], []
+    ns: dict[str, Any] = {"error": st.error}
+    for k, s in enumerate(chunk.slots):
+        t = type(s)
+        if t is _NumSlot:
+            fmt += s.fmt
+            names.append((k, s))
+            args.append(f"x{k}")
+        elif t is _ReservedSlot:
+            fmt += f"{s.size}x"
+            reserved.append(s.name)
+        elif t is _CountSlot and not exact and not s.of.startswith("_."):
+            fmt += s.fmt
+            counts.append((k, s))
+            args.append(f"n{k}")
+        else:
+            return None
+    ns["P"] = st.Struct(fmt).pack
+    out = []
+    for checked in (True, False):
+        src = ["def fast(value):"]
+        if exact:
+            if not names:
+                return None
+            ns["G"] = itemgetter(*[s.name for _, s in names])
+            src.append(f"    if type(value) is not dict or len(value) != {len(names)}:")
+            src.append("        return None")
+            src.append("    try:")
+            tgt = ", ".join(f"x{k}" for k, _ in names)  # itemgetter of one name: the value itself
+            src.append(f"        {tgt} = G(value)")
+            src.append("    except KeyError:")
+            src.append("        return None")
+        else:
+            if reserved:
+                ns["RES"] = frozenset(reserved)
+                src.append("    if not RES.isdisjoint(value):")
+                src.append("        return None")
+            src.append("    get = value.get")
+            for k, s in names:
+                ns[f"D{k}"] = s.default()
+                src.append(f"    x{k} = get({s.name!r}, D{k})")
+            for k, s in counts:  # as _CountSlot.put without keep_counts; odd targets: general path
+                src.append(f"    c{k} = get({s.of!r})")
+                src.append(f"    if c{k} is None:")
+                src.append(f"        n{k} = 0")
+                src.append(f"    elif type(c{k}) is list or type(c{k}) is tuple:")
+                src.append(f"        n{k} = len(c{k})")
+                src.append("    else:")
+                src.append("        return None")
+        if checked:
+            conds = [c for c in (_pack_check(k, s, f"x{k}", ns) for k, s in names) if c]
+            if conds:  # a value that cannot even be compared: the general path names it
+                src.append("    try:")
+                src.append(f"        if not ({' and '.join(conds)}):")
+                src.append("            return None")
+                src.append("    except TypeError:")
+                src.append("        return None")
+        src.append("    try:")
+        src.append(f"        return P({', '.join(args)})")
+        src.append("    except (error, OverflowError, TypeError):")
+        src.append("        return None")
+        exec("\n".join(src), ns)
+        out.append(ns.pop("fast"))
+    return out[0], out[1]  # indexed by es.unchecked: [False] checked, [True] unchecked
+
 # --------------------------------------------------------------------------------------------
 # Other operations.
 
@@ -459,8 +622,16 @@ class StructPlan:
         self.known: frozenset[str] = frozenset()
         self.fixed_size: int | None = None
         self.key_defaults: dict[str, Any] = {}
+        #: (checked, unchecked) whole-struct packers for single-chunk structs (see _compile)
+        self.fast_encode = None
+        #: (buf, pos) -> dict | None for single-chunk structs without bits/lists
+        self.fast_value = None
 
     def decode(self, ds: DecodeState, pos: int, scope: tuple, prefix: str) -> tuple[dict, int]:
+        if self.fast_value is not None and ds.spans is None and pos + self.fixed_size <= ds.end:
+            obj = self.fast_value(ds.buf, pos)
+            if obj is not None:
+                return obj, pos + self.fixed_size
         obj: dict = {}
         inner = (obj, scope)
         start = pos
@@ -479,6 +650,11 @@ class StructPlan:
         return obj, pos
 
     def encode(self, es: EncodeState, value: Any, scope: tuple, out: bytearray, prefix: str) -> None:
+        if self.fast_encode is not None:
+            data = self.fast_encode[es.unchecked](value)
+            if data is not None:
+                out += data
+                return
         if not isinstance(value, Mapping):
             raise LocalProtocolError(f"{prefix.rstrip('.') or 'body'}: expected a mapping of fields "
                                      f"({self.title}), got {value!r}", field=prefix.rstrip(".") or None)
@@ -585,8 +761,18 @@ class TableOp:
         if self.capacity is not None and len(v) > self.capacity:
             raise LocalProtocolError(f"{path}: {len(v)} entries do not fit {self.capacity} slots", field=path)
         enc = self.element.encode
-        for k, item in enumerate(v):
-            enc(es, item, scope, out, f"{path}[{k}].")
+        fast = getattr(self.element, "fast_encode", None)
+        if fast is not None:
+            fast = fast[es.unchecked]
+            for k, item in enumerate(v):
+                data = fast(item)
+                if data is None:
+                    enc(es, item, scope, out, f"{path}[{k}].")
+                else:
+                    out += data
+        else:
+            for k, item in enumerate(v):
+                enc(es, item, scope, out, f"{path}[{k}].")
         if self.capacity is not None and len(v) < self.capacity:
             out += bytes(self.elem_size * (self.capacity - len(v)))
 
@@ -931,6 +1117,9 @@ def _compile(layout: cs.Construct):
     plan.fields = fields
     plan.key_defaults = {n: d for n, d in plan.defaults().items() if n in _variant_keys}
     plan.known = frozenset(n for n, _ in fields)
+    if len(ops) == 1 and isinstance(ops[0], ChunkOp) and not plan.key_defaults:
+        plan.fast_encode = ops[0].fast_exact
+        plan.fast_value = ops[0].fast_value
     plan.fixed_size = sum(op.size for op in ops) if all(isinstance(op, ChunkOp) for op in ops) else None
     if plan.fixed_size is None and all(isinstance(op, (ChunkOp, TableOp, StructOp)) for op in ops):
         sizes = [op.size if isinstance(op, ChunkOp) else
@@ -949,6 +1138,10 @@ def _compile(layout: cs.Construct):
 def decode_area(plan: StructPlan, data: bytes, base: int, want_spans: bool = False, prefix: str = ""):
     """Decode one data area. Returns (value, consumed, diagnostics, spans); `base` is the
     area's offset in the datagram, `prefix` starts every span path ("body.")."""
+    if getattr(plan, "fast_value", None) is not None and not want_spans and plan.fixed_size <= len(data):
+        obj = plan.fast_value(data, 0)
+        if obj is not None:
+            return obj, plan.fixed_size, [], None
     ds = DecodeState(data, base, want_spans)
     obj: dict = {}
     consumed = 0

@@ -1,0 +1,261 @@
+"""Codec speed against hand-written ``struct`` code for the same layouts, measured in the same run.
+
+    python3 bench/codec.py           # table
+    python3 bench/codec.py --json    # the same results as JSON
+
+Cases (issue targets: fixed layouts <= 1.5x hand-written struct, variable ones <= 3x):
+
+  0x17 decode   RunStatusReply (188-byte data area), ``p.decode(datagram)``
+  0xAF decode   AgvStatusReply: 3 task points, 2 task paths, 2 abnormal events, 2 action states,
+                1 info, ``p.decode(datagram)``
+  0xF5 encode   LongQrTaskRequest with 30 QrLandmark segments given as dicts,
+                ``p.encode_request(0xF5, body, sequence=1)``
+
+The baselines are what a competent hand-written decoder/encoder does with precompiled
+``struct.Struct`` objects: decoders check the header length and data_length, unpack the header
+once and the body once per fixed run, build the same dicts (same keys, same nesting: counts and
+the info ``size`` included, reserved bytes left out, ASCII text cut at NUL and decoded), and the
+bench checks that both sides produce equal values (equal bytes for the encoder) and warns if not.
+The baselines do NOT do what our side also does: enum/range checks with diagnostics, reserved-byte
+checks, the Packet object. The 0xF5 baseline is a plain pack with NO range checks (our default
+encode checks every ranged/enumerated field); our ``unchecked=True`` encode is reported on an
+extra, informational line.
+
+Timing: ``timeit`` (gc disabled), loop count from ``autorange`` (>= 0.2 s per repeat), 7 repeats;
+µs/op is the MIN of the repeats (the median is shown too).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import statistics
+import struct
+import sys
+import timeit
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from kctool import protocol as p  # noqa: E402
+
+REPEATS = 7
+
+# --------------------------------------------------------------------------------------------
+# Sample data, encoded by our codec (the F5 baseline's bytes are compared with ours).
+
+RUN_STATUS = dict(
+    temperature=36.5, x=1.25, y=-2.5, angle=0.5, battery=0.8, blocked=0, charging=1, mode=1,
+    map_load_state=0, target_id=42, speed=0.3, turn_speed=0.1, voltage=48.2, current=-1.5, task_status=2,
+    localisation_method=3, map_version=7, mileage=12345.6, run_time=1e6, total_run_time=1e8,
+    localisation_state=1, traffic_controlled=0, map_count=3, map_name="warehouse-A", confidence=0.95,
+)
+
+AGV_STATUS = dict(
+    location=dict(x=1.5, y=2.25, theta=0.5, last_point_id=11, last_path_id=12, point_sequence=4, confidence=97),
+    running=dict(speed=0.5, acceleration=0.125, angular_speed=0.25, work_mode=3, agv_state=1,
+                 ability_configured=1),
+    task=dict(order_id=7, task_key=2,
+              points=[dict(sequence=2 * i, id=100 + i) for i in range(3)],
+              paths=[dict(sequence=2 * i + 1, id=200 + i) for i in range(2)]),
+    battery=dict(level=0.75, voltage=48.5, current=-2.0, charge_state=0),
+    abnormal_events=[dict(event_code=0x0101, level=1), dict(event_code=0x0202, level=2)],
+    actions=[dict(action_id=5, state=2), dict(action_id=6, state=0)],
+    infos=[dict(message_type=3, content=b"hello world!")],
+)
+
+LONG_QR_TASK = dict(
+    total_segments=30, angle_limit_enabled=1, angle_limit=30, segment_offset=0,
+    segments=[dict(end_tag_id=1000 + i, segment_id=i + 1, dx=500 * (i % 3 - 1), dy=250, heading=(i * 90) % 3600,
+                   stop=int(i == 29), laser_mask=i % 2, speed=100 + i, rotation_limit=i % 3) for i in range(30)],
+)
+
+# --------------------------------------------------------------------------------------------
+# Hand-written struct baselines.
+
+HEADER = struct.Struct("<16sBBHBBBxH2x")
+HEADER_NAMES = ("auth_code", "version", "message_type", "sequence", "service", "command", "exec_code",
+                "data_length")
+HEADER_SIZE = HEADER.size  # 28
+
+
+def _split_header(data: bytes) -> dict:
+    if len(data) < HEADER_SIZE:
+        raise ValueError("short datagram")
+    h = dict(zip(HEADER_NAMES, HEADER.unpack_from(data, 0)))
+    if h["data_length"] != len(data) - HEADER_SIZE:
+        raise ValueError("data_length mismatch")
+    return h
+
+
+RUN_STATUS_S = struct.Struct("<5d4BI4d2BH4x3d2B2xI64sf")
+RUN_STATUS_NAMES = (
+    "temperature", "x", "y", "angle", "battery", "blocked", "charging", "mode", "map_load_state", "target_id",
+    "speed", "turn_speed", "voltage", "current", "task_status", "localisation_method", "map_version",
+    "mileage", "run_time", "total_run_time", "localisation_state", "traffic_controlled", "map_count",
+    "map_name", "confidence",
+)
+
+
+def struct_decode_0x17(data: bytes):
+    header = _split_header(data)
+    body = dict(zip(RUN_STATUS_NAMES, RUN_STATUS_S.unpack_from(data, HEADER_SIZE)))
+    body["map_name"] = body["map_name"].split(b"\0", 1)[0].decode("ascii")
+    return header, body
+
+
+AGV_FIXED = struct.Struct("<3Bx" "3f3IB7x" "3f3B5x" "2I2B2x")  # counts, location, running, task head
+SEQ_ID = struct.Struct("<2I")
+BATTERY = struct.Struct("<3fB7x")
+ABNORMAL = struct.Struct("<2H8x")
+ACTION = struct.Struct("<IB7x")
+INFO_HEAD = struct.Struct("<2H")
+LOCATION_NAMES = ("x", "y", "theta", "last_point_id", "last_path_id", "point_sequence", "confidence")
+RUNNING_NAMES = ("speed", "acceleration", "angular_speed", "work_mode", "agv_state", "ability_configured")
+TASK_NAMES = ("order_id", "task_key", "point_count", "path_count")
+SEQ_ID_NAMES = ("sequence", "id")
+BATTERY_NAMES = ("level", "voltage", "current", "charge_state")
+ABNORMAL_NAMES = ("event_code", "level")
+ACTION_NAMES = ("action_id", "state")
+
+
+def _records(s: struct.Struct, names: tuple, data: bytes, pos: int, n: int):
+    end = pos + s.size * n
+    if end > len(data):
+        raise ValueError("short table")
+    return [dict(zip(names, t)) for t in s.iter_unpack(data[pos:end])], end
+
+
+def struct_decode_0xAF(data: bytes):
+    header = _split_header(data)
+    v = AGV_FIXED.unpack_from(data, HEADER_SIZE)
+    pos = HEADER_SIZE + AGV_FIXED.size
+    n_abn, n_act, n_info = v[0], v[1], v[2]
+    task = dict(zip(TASK_NAMES, v[16:20]))
+    task["points"], pos = _records(SEQ_ID, SEQ_ID_NAMES, data, pos, v[18])
+    task["paths"], pos = _records(SEQ_ID, SEQ_ID_NAMES, data, pos, v[19])
+    battery = dict(zip(BATTERY_NAMES, BATTERY.unpack_from(data, pos)))
+    pos += BATTERY.size
+    abnormal, pos = _records(ABNORMAL, ABNORMAL_NAMES, data, pos, n_abn)
+    actions, pos = _records(ACTION, ACTION_NAMES, data, pos, n_act)
+    infos = []
+    for _ in range(n_info):
+        size, mtype = INFO_HEAD.unpack_from(data, pos)
+        pos += 4
+        if pos + size > len(data):
+            raise ValueError("short info")
+        infos.append({"size": size, "message_type": mtype, "content": data[pos:pos + size]})
+        pos += -(-size // 4) * 4
+    body = {
+        "abnormal_count": n_abn, "action_count": n_act, "info_count": n_info,
+        "location": dict(zip(LOCATION_NAMES, v[3:10])),
+        "running": dict(zip(RUNNING_NAMES, v[10:16])),
+        "task": task, "battery": battery, "abnormal_events": abnormal, "actions": actions, "infos": infos,
+    }
+    return header, body
+
+
+TASK_INFO = struct.Struct("<H2B8xHH")
+SEGMENT = struct.Struct("<2H2hH2BHBx")
+AUTH = p.SPEC_AUTH_CODE
+
+
+def struct_encode_0xF5(body: dict, sequence: int) -> bytes:
+    """Plain pack, no range checks (a bad value raises struct.error only if it overflows the type)."""
+    segs = body["segments"]
+    pack = SEGMENT.pack
+    parts = [TASK_INFO.pack(body["total_segments"], body["angle_limit_enabled"], body["angle_limit"],
+                            body["segment_offset"], len(segs))]
+    parts += [pack(s["end_tag_id"], s["segment_id"], s["dx"], s["dy"], s["heading"], s["stop"],
+                   s["laser_mask"], s["speed"], s["rotation_limit"]) for s in segs]
+    data = b"".join(parts)
+    return HEADER.pack(AUTH, 1, 0, sequence, 0x10, 0xF5, 0, len(data)) + data
+
+
+# --------------------------------------------------------------------------------------------
+# Measuring.
+
+
+def measure(fn) -> dict:
+    t = timeit.Timer(fn)
+    number, _ = t.autorange()
+    runs = [r / number * 1e6 for r in t.repeat(REPEATS, number)]
+    return {"min": min(runs), "median": statistics.median(runs), "loops": number}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
+    ap.add_argument("--json", action="store_true", help="print the results as JSON")
+    args = ap.parse_args(argv)
+
+    d17 = p.encode_reply(0x17, RUN_STATUS, sequence=1)
+    dAF = p.encode_reply(0xAF, AGV_STATUS, sequence=1)
+    warnings: list[str] = []
+
+    def check_decode(key: str, data: bytes, baseline) -> None:
+        pk = p.decode(data)
+        if pk.diagnostics:
+            warnings.append(f"{key}: our decoder reports {[str(d) for d in pk.diagnostics]}")
+        h, b = baseline(data)
+        if h != pk.header:
+            warnings.append(f"{key}: header dicts differ: ours {pk.header!r} struct {h!r}")
+        if b != pk.body:
+            warnings.append(f"{key}: body dicts differ:\n  ours   {pk.body!r}\n  struct {b!r}")
+
+    check_decode("0x17 decode", d17, struct_decode_0x17)
+    check_decode("0xAF decode", dAF, struct_decode_0xAF)
+    ours_f5 = p.encode_request(0xF5, LONG_QR_TASK, sequence=1)
+    if struct_encode_0xF5(LONG_QR_TASK, 1) != ours_f5:
+        warnings.append("0xF5 encode: the struct baseline's bytes differ from ours")
+    if len(ours_f5) != HEADER_SIZE + 16 + 30 * 16:
+        warnings.append(f"0xF5 encode: {len(ours_f5)} bytes, expected {HEADER_SIZE + 16 + 30 * 16}")
+
+    cases = [
+        ("0x17 decode (RunStatusReply, 188 B)", 1.5,
+         lambda: p.decode(d17), lambda: struct_decode_0x17(d17)),
+        ("0xAF decode (AgvStatusReply, 3+2+2+2+1)", 3.0,
+         lambda: p.decode(dAF), lambda: struct_decode_0xAF(dAF)),
+        ("0xF5 encode (30 segments, ours checked)", 3.0,
+         lambda: p.encode_request(0xF5, LONG_QR_TASK, sequence=1), lambda: struct_encode_0xF5(LONG_QR_TASK, 1)),
+        ("0xF5 encode (ours unchecked=True), info", None,
+         lambda: p.encode_request(0xF5, LONG_QR_TASK, sequence=1, unchecked=True),
+         lambda: struct_encode_0xF5(LONG_QR_TASK, 1)),
+    ]
+    results = []
+    for name, target, ours, base in cases:
+        o, s = measure(ours), measure(base)
+        ratio = o["min"] / s["min"]
+        results.append({
+            "case": name, "ours_us": round(o["min"], 3), "struct_us": round(s["min"], 3),
+            "ours_median_us": round(o["median"], 3), "struct_median_us": round(s["median"], 3),
+            "ratio": round(ratio, 2), "target": target,
+            "met": None if target is None else ratio <= target,
+        })
+
+    if args.json:
+        print(json.dumps({
+            "python": platform.python_version(), "statistic": f"min of {REPEATS} repeats, µs/op",
+            "f5_baseline": "plain struct pack, no range checks",
+            "results": results, "warnings": warnings,
+        }, indent=2, ensure_ascii=False))
+    else:
+        w = max(len(r["case"]) for r in results)
+        print(f"kctool codec vs hand-written struct — Python {platform.python_version()}, "
+              f"µs/op = min of {REPEATS} timeit repeats (median in brackets)")
+        print(f"{'case':<{w}} | {'ours µs':>16} | {'struct µs':>14} | {'ratio':>6} | target | met?")
+        print(f"{'-' * w}-+-{'-' * 16}-+-{'-' * 14}-+-{'-' * 6}-+--------+-----")
+        for r in results:
+            tgt = "-" if r["target"] is None else f"≤{r['target']:g}×"
+            met = "-" if r["met"] is None else ("yes" if r["met"] else "NO")
+            print(f"{r['case']:<{w}} | {r['ours_us']:7.2f} ({r['ours_median_us']:6.2f}) | "
+                  f"{r['struct_us']:5.2f} ({r['struct_median_us']:5.2f}) | {r['ratio']:5.2f}× | {tgt:>6} | {met}")
+        print("0xF5 baseline: plain struct pack, NO range checks; ours checks ranges/codes unless unchecked=True.")
+        print("Decode baselines: header+body dicts equal to ours, no enum/range/reserved checks, no Packet.")
+    for msg in warnings:
+        print(f"WARNING: {msg}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
