@@ -65,12 +65,9 @@ class BlockingClient:
         s = self.session
         while True:
             now = self.clock()
-            for data, addr in s.datagrams_to_send(now):
-                try:
-                    self.sock.sendto(data, addr)
-                except OSError:
-                    pass  # unreachable network: the exchange times out and says so
-            self._dispatch()
+            self._send(now)
+            if self._dispatch():  # a callback may have queued a request whose slot is open now
+                self._send(now)
             if done() or (end is not None and now >= end):
                 return
             timer = s.get_timer()
@@ -92,8 +89,17 @@ class BlockingClient:
             if timer is not None and timer <= now:
                 s.handle_timer(now)
 
-    def _dispatch(self) -> None:
-        for ev in self.session.events():
+    def _send(self, now: float) -> None:
+        for data, addr in self.session.datagrams_to_send(now):
+            try:
+                self.sock.sendto(data, addr)
+            except OSError:
+                pass  # unreachable network: the exchange times out and says so
+
+    def _dispatch(self) -> bool:
+        evs = self.session.events()
+        for ev in evs:
             self.events.append(ev)
             if self.on_event is not None:
                 self.on_event(ev)
+        return bool(evs)

@@ -52,7 +52,7 @@ class Link:
             self._carry(data, "peer", self.now)
         self.events.extend(self.session.events())
 
-    def run(self, until: float, step_events: Callable | None = None) -> None:
+    def run(self, until: float) -> None:
         self.flush()
         while True:
             timer = self.session.get_timer()

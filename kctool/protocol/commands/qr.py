@@ -56,9 +56,9 @@ def _angle_limit_fields():
 def _segment_motion(dx_help: str = ""):
     return (
         T.s16("dx", "任务段起点到终点X方向距离", "dx start→end", unit="mm",
-              help_en="positive forward; 0 for motion on the spot" + dx_help),
+              help_en="positive towards +x (forward); 0 for motion on the spot" + dx_help),
         T.s16("dy", "任务段起点到终点Y方向距离", "dy start→end", unit="mm",
-              help_en="positive forward; 0 for motion on the spot" + dx_help),
+              help_en="positive towards +y; 0 for motion on the spot" + dx_help),
         T.u16("heading", "到任务段终点车头方向角度值", "heading at the end", unit="0.1°", range=(0, 3599)),
     )
 

@@ -1,0 +1,294 @@
+"""Segments to and from CSV, for long QR tasks prepared in a spreadsheet.
+
+Columns come from the segment layout's field view (`protocol.schema`), never typed here:
+
+* one column per field, named by the codec's field name (``end_tag_id``, ``dx`` …);
+* a bit field gives one column per bit, ``adjust.no_adjust_angle``;
+* the action table of 0xF6/0xF7 segments is one column ``actions`` holding JSON
+  (``[{"turntable": 2, "blocking": 1, "action": {"action_type": 18, "params": {"height": 0.5}}}]``).
+
+``header="zh"`` writes the Chinese labels of the spec instead (任务段终点二维码标签ID …). On import
+either style is recognised, column by column, with an optional unit suffix ("dx (mm)",
+"旋转速度（0.02 rad/s）"). Cells: integers (also 0x… hex); a coded field also takes its label in
+either language ("顺时针", "clockwise"); an empty cell takes the field's default.
+
+Import reads UTF-8 (with or without BOM) and falls back to GB18030, which is what Excel on a
+Chinese Windows saves. Every bad cell, unknown column or ragged row is reported with its file
+line and column in one `TaskFileError`; nothing is dropped silently. Export writes UTF-8 with a
+BOM so that Excel shows the Chinese labels.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import construct as cs
+
+from kctool.tasks.errors import FileProblem, TaskFileError
+from kctool.tasks.kinds import TaskKind, default_record, resolve_kind, spec_of
+from kctool.protocol.schema import FieldInfo, schema_of
+from kctool.tasks.records import record_problems
+
+MAX_PROBLEMS = 50
+
+
+@dataclass(frozen=True)
+class Column:
+    name: str  # field name, or "field.bit"
+    zh: str
+    field: FieldInfo
+    bit: Any = None  # the bit's declaration, for bit columns
+
+    @property
+    def meta(self):
+        return self.bit.meta if self.bit is not None else self.field.meta
+
+    def header(self, style: str) -> str:
+        return self.zh if style == "zh" else self.name
+
+
+def columns(layout: cs.Struct) -> list[Column]:
+    out: list[Column] = []
+    for f in schema_of(layout).settable_fields:
+        if f.shape == "bits":
+            out.extend(Column(f"{f.name}.{b.name}", b.meta.zh, f, b) for b in f.bits)
+        elif f.shape in ("number", "table"):
+            out.append(Column(f.name, f.meta.zh, f))
+    return out
+
+
+def _layout(kind: TaskKind | int | str, tags: bool) -> cs.Struct:
+    spec = spec_of(kind)
+    if tags:
+        if spec.tag_layout is None:
+            raise TaskFileError([FileProblem(None, None, f"{spec.kind.hex} has no tag list")])
+        return spec.tag_layout
+    return spec.segment_layout
+
+
+# -- export -----------------------------------------------------------------------------------
+
+
+def format_segments_csv(kind: TaskKind | int | str, segments: Iterable[Mapping[str, Any]], *,
+                        header: str = "names", tags: bool = False) -> str:
+    """CSV text of `segments` (a SegmentList or dicts); `header` "names" or "zh"."""
+    if header not in ("names", "zh"):
+        raise ValueError("header is 'names' or 'zh'")
+    cols = columns(_layout(kind, tags))
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow([c.header(header) for c in cols])
+    defaults = default_record(_layout(kind, tags))
+    for given in segments:
+        seg = {**defaults, **given}
+        row = []
+        for c in cols:
+            if c.bit is not None:
+                row.append(_cell(seg.get(c.field.name, {}).get(c.bit.name, 0)))
+            elif c.field.shape == "table":
+                v = seg.get(c.name) or []
+                row.append(json.dumps(_plain(v), ensure_ascii=False, separators=(",", ":")) if v else "")
+            else:
+                row.append(_cell(seg.get(c.name, "")))
+        w.writerow(row)
+    return buf.getvalue()
+
+
+def write_segments_csv(kind, segments, path: str | Path, *, header: str = "names", tags: bool = False) -> None:
+    Path(path).write_text(format_segments_csv(kind, segments, header=header, tags=tags), encoding="utf-8-sig",
+                          newline="")
+
+
+def _cell(v: Any) -> str:
+    if isinstance(v, float) and v.is_integer():
+        return repr(v)
+    return str(v)
+
+
+def _plain(v: Any) -> Any:
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_plain(x) for x in v]
+    if isinstance(v, (bytes, bytearray)):
+        return bytes(v).hex(" ")
+    return v
+
+
+# -- import -----------------------------------------------------------------------------------
+
+
+def read_segments_csv(kind: TaskKind | int | str, path: str | Path, *, tags: bool = False) -> list[dict[str, Any]]:
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except OSError as e:
+        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e}")], path=str(p)) from None
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        try:
+            text = data.decode("gb18030")
+        except UnicodeDecodeError:
+            raise TaskFileError([FileProblem(None, None, "the file is neither UTF-8 nor GB18030 text")],
+                                path=str(p)) from None
+    return parse_segments_csv(kind, text, tags=tags, path=str(p))
+
+
+_UNIT = re.compile(r"\s*[(（][^()（）]*[)）]\s*$")
+
+
+def _norm(h: str) -> str:
+    return _UNIT.sub("", h.strip().lstrip("\ufeff")).strip().lower()
+
+
+def parse_segments_csv(kind: TaskKind | int | str, text: str, *, tags: bool = False,
+                       path: str | None = None) -> list[dict[str, Any]]:
+    """Segments (plain dicts, each checked with the codec) from CSV text."""
+    kind = resolve_kind(kind)
+    layout = _layout(kind, tags)
+    cols = columns(layout)
+    by_header: dict[str, Column] = {}
+    for c in cols:
+        by_header[_norm(c.name)] = c
+        by_header.setdefault(_norm(c.zh), c)
+    problems: list[FileProblem] = []
+
+    def fail() -> TaskFileError:
+        return TaskFileError(problems[:MAX_PROBLEMS], path=path)
+
+    reader = csv.reader(io.StringIO(text.lstrip("\ufeff")), strict=True)
+    line = 0
+    header: list[str] | None = None
+    rows: list[tuple[int, list[str]]] = []
+    try:
+        for row in reader:
+            start, line = line + 1, reader.line_num
+            if not any(cell.strip() for cell in row):
+                continue
+            if header is None:
+                header = row
+                header_line = start
+            else:
+                rows.append((start, row))
+    except csv.Error as e:
+        problems.append(FileProblem(reader.line_num, None, f"not valid CSV: {e}"))
+        raise fail() from None
+    if header is None:
+        problems.append(FileProblem(None, None, "the file is empty; the first row must name the columns"))
+        raise fail()
+
+    mapping: list[Column | None] = []
+    seen: dict[str, str] = {}
+    for h in header:
+        c = by_header.get(_norm(h))
+        if c is None:
+            if h.strip():
+                problems.append(FileProblem(header_line, h, "unknown column; known: " + ", ".join(x.name for x in cols)))
+            mapping.append(None)
+            continue
+        if c.name in seen:
+            problems.append(FileProblem(header_line, h, f"names the same field as column {seen[c.name]!r}"))
+        seen[c.name] = h
+        mapping.append(c)
+    if problems:
+        raise fail()
+
+    out: list[dict[str, Any]] = []
+    for start, row in rows:
+        if len(row) > len(header):
+            extra = [c for c in row[len(header):] if c.strip()]
+            if extra:
+                problems.append(FileProblem(start, None, f"{len(row)} cells but the header has {len(header)} "
+                                                         f"columns (extra: {', '.join(map(repr, extra[:3]))})"))
+                continue
+        rec = default_record(layout)
+        where: dict[str, str] = {}
+        for h, c, cell in zip(header, mapping, row):
+            if c is None:
+                if cell.strip():  # a cell under an unnamed column
+                    problems.append(FileProblem(start, f"column {header.index(h) + 1}",
+                                                f"value {cell!r} under a column with no name"))
+                continue
+            where[c.name] = h
+            where.setdefault(c.field.name, h)  # a bit field's errors name the field, not the bit
+            try:
+                value = _parse_cell(c, cell)
+            except ValueError as e:
+                problems.append(FileProblem(start, h, str(e)))
+                continue
+            if value is _DEFAULT:
+                continue
+            if c.bit is not None:
+                rec[c.field.name][c.bit.name] = value
+            else:
+                rec[c.name] = value
+        for e in record_problems(layout, rec):
+            col = _column_for(e.field, where)
+            msg = str(e)
+            problems.append(FileProblem(start, col, msg))
+        out.append(rec)
+        if len(problems) >= MAX_PROBLEMS:
+            break
+    if problems:
+        raise fail()
+    return out
+
+
+_DEFAULT = object()
+
+
+def _parse_cell(c: Column, cell: str) -> Any:
+    text = cell.strip()
+    if text == "":
+        return _DEFAULT
+    if c.field.shape == "table":
+        try:
+            v = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise ValueError(f"{text[:40]!r} is not JSON ({e.msg}); write a list such as "
+                             '[{"turntable": 2, "action": {"action_type": 18}}]') from None
+        if not isinstance(v, list):
+            raise ValueError("must be a JSON list of actions")
+        return v
+    meta = c.meta
+    low = text.lower()
+    for ch in meta.choices:
+        if low in (ch.zh.lower(), ch.en.lower()):
+            return ch.code
+    if c.bit is None and c.field.is_float:
+        try:
+            return float(text)
+        except ValueError:
+            raise ValueError(f"{text!r} is not a number") from None
+    try:
+        return int(text, 0) if low.startswith(("0x", "-0x")) else int(text)
+    except ValueError:
+        pass
+    try:
+        f = float(text)
+    except ValueError:
+        f = None
+    if f is not None and f.is_integer():
+        return int(f)
+    if f is not None:
+        raise ValueError(f"{text!r} is not a whole number" + (f" ({meta.unit})" if meta.unit else ""))
+    if meta.choices:
+        raise ValueError(f"{text!r} is not one of: " + ", ".join(f"{ch.code} {ch.zh}/{ch.en}" for ch in meta.choices))
+    raise ValueError(f"{text!r} is not a number")
+
+
+def _column_for(field: str | None, where: dict[str, str]) -> str | None:
+    if not field:
+        return None
+    if field in where:
+        return where[field]
+    top = re.split(r"[.\[]", field, maxsplit=1)[0]
+    return where.get(top, field)

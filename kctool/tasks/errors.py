@@ -1,0 +1,60 @@
+"""Errors of the task tools, as project error types (never a bare Exception).
+
+`TaskError` is a `LocalProtocolError`: the task, as given, cannot be sent (too long, a value the
+protocol refuses). `index` is the 0-based segment index when one segment is to blame; messages
+count segments from 1, as the vendor tool's "路段 1" does. `TaskFileError` is an `InputFileError`
+for JSON/CSV files and lists every problem found, each naming its file line and column.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from kctool.errors import InputFileError, LocalProtocolError
+
+
+class TaskError(LocalProtocolError):
+    def __init__(self, message: str, *, index: int | None = None, field: str | None = None) -> None:
+        super().__init__(message, field=field)
+        self.index = index
+
+
+@dataclass(frozen=True)
+class FileProblem:
+    """One bad place in a task file: `line` is the file line (1-based), `column` a header name."""
+
+    line: int | None
+    column: str | None
+    message: str
+
+    def __str__(self) -> str:
+        return self.describe(with_line=True)
+
+    def describe(self, *, with_line: bool) -> str:
+        where = []
+        if with_line and self.line is not None:
+            where.append(f"line {self.line}")
+        if self.column is not None:
+            where.append(f"column {self.column!r}")
+        return (", ".join(where) + ": " if where else "") + self.message
+
+
+class TaskFileError(InputFileError):
+    """A task file (JSON or CSV) could not be read; `problems` holds every finding (up to a cap)."""
+
+    def __init__(self, problems: list[FileProblem], *, path: str | None = None) -> None:
+        first = problems[0]
+        more = len(problems) - 1
+        # with a path, InputFileError writes "path:line: "; without one the line goes in the text
+        text = first.describe(with_line=path is None)
+        text += f" (and {more} more problem{'s' if more > 1 else ''})" if more else ""
+        super().__init__(text, path=path, line=first.line if path is not None else None)
+        self.first_line = first.line
+        self.problems = problems
+
+    def report(self) -> str:
+        """Every problem, one a line, for a dialog or the terminal."""
+        if not self.path:
+            return "\n".join(str(p) for p in self.problems)
+        return "\n".join(f"{self.path}:{p.line}: {p.describe(with_line=False)}" if p.line is not None
+                         else f"{self.path}: {p}" for p in self.problems)
