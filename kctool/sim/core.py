@@ -1,0 +1,222 @@
+"""The sans-I/O simulator: datagrams and time in, datagrams out.
+
+    sim = Simulator(SimConfig(ready=True))
+    out = sim.receive_datagram(data, ("127.0.0.1", 5000), now=time.monotonic())
+    when = sim.next_timer()            # call handle_timer(now) then (or earlier)
+    out += sim.handle_timer(now)
+
+No sockets, threads or clocks: `now` is monotonic seconds chosen by the caller, so tests drive
+the clock. Every request gets exactly one reply (before faults) unless it is too short to
+carry a header or is itself a reply. Nothing a peer sends can stop the simulator: our own
+errors become exec codes, anything unexpected is logged and answered 0x01.
+"""
+
+from __future__ import annotations
+
+import logging
+from typing import Any
+
+from kctool import protocol as p
+from kctool.errors import KctoolError
+from kctool.maps import Pose
+from kctool.sim.config import SimConfig
+from kctool.sim.faults import FaultConfig, FaultInjector
+from kctool.sim.handlers import HANDLERS, Controller, Request
+from kctool.sim.header_check import BAD_LENGTH, check_header
+from kctool.sim.outgoing import Outgoing
+from kctool.sim.sitemap import SiteView
+from kctool.sim.variables import VariableTable
+from kctool.sim.vehicle import AUTO, Vehicle
+
+log = logging.getLogger("kctool.sim")
+
+FAILED = 0x01
+#: real seconds between motion updates while something moves (for next_timer)
+TICK = 0.05
+#: at most this much simulated time per update (a paused debugger must not run a marathon)
+MAX_SIM_STEP = 3600.0
+
+
+class Simulator:
+    """One simulated vehicle controller (both service groups; every command)."""
+
+    def __init__(self, config: SimConfig | None = None, *, site: SiteView | None = None,
+                 variables: VariableTable | None = None) -> None:
+        self.config = config or SimConfig()
+        self.site = site or SiteView.load(self.config.map_path)
+        table = variables or VariableTable.load(self.config.variables_path)
+        start = self._start_pose(self.config.start_point)
+        self.vehicle = Vehicle(self.site, start, table)
+        self.vehicle.battery.level = self.config.battery
+        if self.config.ready:
+            self.make_ready()
+        self.controller = Controller(self.vehicle)
+        self.faults = FaultInjector(self.config.faults, self.config.seed)
+        self._last: float | None = None
+        self.received = 0
+        self.answered = 0
+        self.ignored = 0
+
+    def _start_pose(self, point_id: int | None) -> Pose:
+        if point_id is not None:
+            pt = self.site.point(point_id)
+            if pt is None:
+                raise KctoolError(f"start point {point_id} is not on the map {self.site.name!r}")
+            return pt.pose
+        if self.site.site.points:
+            return self.site.site.points[0].pose
+        return Pose(0.0, 0.0, 0.0)
+
+    # -- time ---------------------------------------------------------------------------------
+    def _advance(self, now: float) -> None:
+        if self._last is None:
+            self._last = now
+            return
+        dt = now - self._last
+        if dt <= 0:
+            return
+        self._last = now
+        self.vehicle.advance(min(dt * self.config.time_scale, MAX_SIM_STEP))
+
+    def next_timer(self) -> float | None:
+        """When `handle_timer` should next run (monotonic seconds), or None if nothing waits."""
+        times = [t for t in (self.faults.next_due(), self.controller.subscriptions.next_time()) if t is not None]
+        if self._last is not None and self._needs_ticks():
+            times.append(self._last + TICK)
+        return min(times, default=None)
+
+    def _needs_ticks(self) -> bool:
+        v = self.vehicle
+        return v.busy or v.actions.busy or v.localisation == 2 or v.battery.charging
+
+    def handle_timer(self, now: float) -> list[Outgoing]:
+        """Advance the vehicle to `now`, push due subscriptions, release delayed output."""
+        self._advance(now)
+        pushes = []
+        for sub in self.controller.subscriptions.due(now):
+            pushes.append(Outgoing(self._encode(sub.command, 0, 0, self._query(sub.command, sub.addr, sub.via, now)),
+                                   sub.addr, sub.via))
+        return self.faults.process(pushes, now)
+
+    def _query(self, command: int, addr: Any, via: Any, now: float) -> dict | None:
+        req = Request(self.controller, addr, via, now, 0)
+        return HANDLERS[command](req, {})[1]
+
+    # -- datagrams ----------------------------------------------------------------------------
+    def receive_datagram(self, data: bytes, addr: Any, now: float, via: Any = None) -> list[Outgoing]:
+        """Handle one datagram from `addr` (arrived on local endpoint `via`); returns what to
+        send now (delayed fault output comes from later `handle_timer` calls)."""
+        self.received += 1
+        self._advance(now)
+        try:
+            reply = self._answer(bytes(data), addr, via, now)
+        except Exception:  # noqa: BLE001 - the loop must survive anything
+            log.exception("simulator: unexpected error on a %d-byte datagram from %s", len(data), addr)
+            reply = None
+            h = p.decode_header(bytes(data))
+            if h is not None:
+                reply = self._error(h, FAILED)
+        if reply is None:
+            self.ignored += 1
+            return self.faults.due(now)
+        self.answered += 1
+        return self.faults.process([Outgoing(reply, addr, via)], now)
+
+    def _answer(self, data: bytes, addr: Any, via: Any, now: float) -> bytes | None:
+        verdict = check_header(data, self.config.auth_code)
+        h = verdict.header
+        if h is None:
+            log.debug("ignored a %d-byte datagram from %s", len(data), addr)
+            return None
+        if verdict.exec_code is not None:
+            log.info("0x%02X seq=%d from %s: header refused, exec 0x%02X", h["command"], h["sequence"], addr,
+                     verdict.exec_code)
+            return self._error(h, verdict.exec_code)
+        packet = p.decode(data)
+        if not packet.ok:
+            log.info("0x%02X seq=%d from %s: body not decodable: %s", h["command"], h["sequence"], addr,
+                     packet.errors()[0])
+            return self._error(h, BAD_LENGTH)
+        cmd = packet.command
+        assert cmd is not None
+        req = Request(self.controller, addr, via, now, h["sequence"])
+        body = {k: v for k, v in packet.body.items() if k != "trailing"}
+        try:
+            code, reply_body = HANDLERS[cmd.code](req, body)
+        except KctoolError as exc:
+            log.info("0x%02X seq=%d: %s", cmd.code, h["sequence"], exc)
+            code, reply_body = FAILED, None
+        if cmd.reply is None:
+            reply_body = None
+        elif reply_body is None and code == 0:
+            reply_body = {}
+        try:
+            return self._encode(cmd.code, h["sequence"], code, reply_body)
+        except KctoolError as exc:
+            if code != 0:  # an error reply echoing out-of-range request values: send the code alone
+                return self._error(h, code)
+            log.error("0x%02X: reply not encodable (%s); answering 0x01", cmd.code, exc)  # our bug
+            return self._error(h, FAILED)
+
+    def _encode(self, command: int, sequence: int, exec_code: int, body: dict | None) -> bytes:
+        cmd = p.REGISTRY.get(command)
+        if body is None or cmd is None or cmd.reply is None:
+            return p.build_datagram(command, p.REPLY, b"", sequence=sequence, auth_code=self.config.auth_code,
+                                    exec_code=exec_code, big_endian_length=self.faults.config.big_endian_length)
+        return p.encode_reply(cmd, body, sequence=sequence, auth_code=self.config.auth_code, exec_code=exec_code,
+                              big_endian_length=self.faults.config.big_endian_length)
+
+    def _error(self, header: dict, exec_code: int) -> bytes:
+        return self._encode(header["command"], header["sequence"], exec_code, None)
+
+    # -- control (runtime API for tests, the GUI and the `kctool sim` prompt) -------------------
+    def set_faults(self, faults: FaultConfig | None = None, **changes: object) -> FaultConfig:
+        """Replace the fault settings, or change some: ``sim.set_faults(drop=100)``."""
+        cfg = faults or self.faults.config
+        if changes:
+            cfg = cfg.changed(**changes)
+        self.faults.config = cfg
+        return cfg
+
+    def make_ready(self) -> None:
+        """Automatic mode, localised, position confirmed (what a commissioning engineer does)."""
+        v = self.vehicle
+        v.mode = AUTO
+        v.localisation = 1
+        v.confirmed = True
+
+    def set_blocked(self, on: bool) -> None:
+        self.vehicle.blocked = bool(on)
+
+    def set_obstacle(self, on: bool) -> None:
+        self.vehicle.obstacle = bool(on)
+
+    def set_battery(self, level: float) -> None:
+        """Battery level 0..1 (values above 1 are read as percent)."""
+        level = level / 100.0 if level > 1.0 else level
+        self.vehicle.battery.level = max(0.0, min(1.0, level))
+
+    def place(self, point_id: int) -> None:
+        """Put the vehicle on a map point (as if pushed there; localisation stays good)."""
+        if self.vehicle.busy:
+            raise KctoolError("the vehicle is running a task; cancel it first")
+        self.vehicle.relocate_to(self._start_pose(point_id), keep_state=True)
+
+    def raise_event(self, code: int, level: int = 2, hold: float | None = 30.0) -> None:
+        self.vehicle.raise_event(code, level, hold=hold)
+
+    def status(self) -> dict[str, Any]:
+        """A one-glance summary (the prompt's `status`)."""
+        v = self.vehicle
+        t = v.task
+        return {
+            "name": self.config.name, "x": round(v.pose.x, 3), "y": round(v.pose.y, 3),
+            "angle": round(v.pose.angle, 3), "point": v.point_id, "path": v.path_id,
+            "mode": "auto" if v.mode == AUTO else "manual", "confirmed": v.confirmed,
+            "localisation": v.localisation, "battery": round(v.battery.level, 3),
+            "task": f"{t.kind}:{getattr(t, 'state', '-')}" if t is not None else "none",
+            "speed": round(v.speed, 3), "blocked": v.blocked, "obstacle": v.obstacle,
+            "loads": [ld.load_id for ld in v.loads], "faults": self.faults.config.describe(),
+            "subscriptions": len(self.controller.subscriptions),
+            "received": self.received, "answered": self.answered, "ignored": self.ignored,
+        }

@@ -1,0 +1,45 @@
+"""Which exec code a request's header earns before its command is even looked at.
+
+Order: too short (ignored) → not a request (a reply is ignored, other types 0x04) → wrong
+auth code 0xFF → wrong version 0x04 → wrong service 0x02 → unknown command 0x03 → data
+length not matching the data, or over 512 bytes, 0x05.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from kctool import protocol as p
+
+WRONG_SERVICE, WRONG_COMMAND, BAD_HEADER, BAD_LENGTH, WRONG_AUTH = 0x02, 0x03, 0x04, 0x05, 0xFF
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """`header` None: ignore the datagram. `exec_code` None: go on to the command."""
+
+    header: dict[str, Any] | None
+    exec_code: int | None = None
+
+
+def check_header(data: bytes, auth_code: bytes) -> Verdict:
+    h = p.decode_header(data)
+    if h is None:
+        return Verdict(None)
+    if h["message_type"] == p.REPLY:
+        return Verdict(None)  # never answer a reply: two simulators would ping-pong
+    if h["message_type"] != p.REQUEST:
+        return Verdict(h, BAD_HEADER)
+    if h["auth_code"] != auth_code:
+        return Verdict(h, WRONG_AUTH)
+    if h["version"] != 0x01:
+        return Verdict(h, BAD_HEADER)
+    if h["service"] != 0x10:
+        return Verdict(h, WRONG_SERVICE)
+    if h["command"] not in p.REGISTRY:
+        return Verdict(h, WRONG_COMMAND)
+    actual = len(data) - p.HEADER_SIZE
+    if h["data_length"] != actual or actual > p.MAX_DATA:
+        return Verdict(h, BAD_LENGTH)
+    return Verdict(h)

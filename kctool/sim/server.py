@@ -1,0 +1,202 @@
+"""The UDP adapter: sockets and a thread around a `Simulator`. Nothing protocol-specific.
+
+One thread per server waits on all its sockets with a selector, feeds datagrams and timer
+ticks into the core under a lock, and sends what comes back from the socket the request
+arrived on. `locked()` gives other threads (GUI, tests, the `kctool sim` prompt) the core.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import selectors
+import socket
+import threading
+import time
+from collections.abc import Iterator, Sequence
+
+from kctool.errors import KctoolError
+from kctool.sim.config import SimConfig
+from kctool.sim.core import Simulator
+from kctool.sim.outgoing import Outgoing
+from kctool.sim.sitemap import SiteView
+
+log = logging.getLogger("kctool.sim")
+
+DEFAULT_PORTS = (17800, 17804)
+MAX_WAIT = 0.5  # s: the loop wakes at least this often
+RECV_SIZE = 65535
+#: robot i of a fleet listens on each port + i × FLEET_PORT_STEP
+FLEET_PORT_STEP = 10
+
+
+class SimServer:
+    """Serves one simulated vehicle on `host` and each of `ports` (0: any free port)."""
+
+    def __init__(self, config: SimConfig | None = None, *, host: str = "127.0.0.1",
+                 ports: Sequence[int] = DEFAULT_PORTS, simulator: Simulator | None = None,
+                 site: SiteView | None = None) -> None:
+        self.config = config or (simulator.config if simulator else SimConfig())
+        self.sim = simulator or Simulator(self.config, site=site)
+        self.host = host
+        self.requested_ports = list(ports) or [0]
+        self._lock = threading.RLock()
+        self._socks: list[socket.socket] = []
+        self._thread: threading.Thread | None = None
+        self._running = threading.Event()
+        self._wake_r: socket.socket | None = None
+        self._wake_w: socket.socket | None = None
+        self.addresses: list[tuple[str, int]] = []
+
+    # -- life ---------------------------------------------------------------------------------
+    def start(self) -> SimServer:
+        """Bind every port and start serving. Raises KctoolError if a port is taken."""
+        if self._thread is not None:
+            return self
+        try:
+            for port in self.requested_ports:
+                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                self._socks.append(s)
+                s.bind((self.host, port))
+                s.setblocking(False)
+        except OSError as exc:
+            self._close_sockets()
+            raise KctoolError(f"cannot listen on {self.host}:{port}: {exc.strerror or exc}") from None
+        self.addresses = [s.getsockname()[:2] for s in self._socks]
+        self._wake_r, self._wake_w = socket.socketpair()
+        self._wake_r.setblocking(False)
+        self._running.set()
+        self._thread = threading.Thread(target=self._loop, name=f"kctool-sim-{self.config.name}", daemon=True)
+        self._thread.start()
+        return self
+
+    def stop(self, timeout: float = 2.0) -> None:
+        """Stop serving and close the sockets (idempotent)."""
+        if self._thread is None:
+            return
+        self._running.clear()
+        self._wake()
+        self._thread.join(timeout)
+        self._thread = None
+        self._close_sockets()
+
+    def _close_sockets(self) -> None:
+        for s in self._socks + [x for x in (self._wake_r, self._wake_w) if x is not None]:
+            with contextlib.suppress(OSError):
+                s.close()
+        self._socks = []
+        self._wake_r = self._wake_w = None
+
+    def __enter__(self) -> SimServer:
+        return self.start()
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    @property
+    def ports(self) -> list[int]:
+        return [port for _, port in self.addresses]
+
+    @property
+    def running(self) -> bool:
+        return self._thread is not None and self._thread.is_alive()
+
+    # -- control from other threads -----------------------------------------------------------
+    @contextlib.contextmanager
+    def locked(self) -> Iterator[Simulator]:
+        """The core, with the serving thread held off; changes take effect at once."""
+        with self._lock:
+            yield self.sim
+        self._wake()
+
+    def set_faults(self, **changes: object) -> None:
+        with self.locked() as sim:
+            sim.set_faults(**changes)
+
+    def control(self, line: str) -> str:
+        """Run one runtime-control command (see kctool.sim.control); returns its answer."""
+        from kctool.sim.control import execute
+
+        with self.locked() as sim:
+            return execute(sim, line)
+
+    def _wake(self) -> None:
+        if self._wake_w is not None:
+            with contextlib.suppress(OSError):
+                self._wake_w.send(b"x")
+
+    # -- the loop -----------------------------------------------------------------------------
+    def _loop(self) -> None:
+        sel = selectors.DefaultSelector()
+        for i, s in enumerate(self._socks):
+            sel.register(s, selectors.EVENT_READ, i)
+        assert self._wake_r is not None
+        sel.register(self._wake_r, selectors.EVENT_READ, -1)
+        try:
+            while self._running.is_set():
+                with self._lock:
+                    due = self.sim.next_timer()
+                wait = MAX_WAIT if due is None else min(MAX_WAIT, max(0.0, due - time.monotonic()))
+                try:
+                    ready = sel.select(wait)
+                except OSError:
+                    ready = []
+                for key, _ in ready:
+                    if key.data == -1:
+                        with contextlib.suppress(OSError):
+                            self._wake_r.recv(4096)
+                        continue
+                    self._drain(key.fileobj, key.data)  # type: ignore[arg-type]
+                with self._lock:
+                    out = self.sim.handle_timer(time.monotonic())
+                self._send(out)
+        except Exception:  # noqa: BLE001 - log, never die silently
+            log.exception("simulator loop stopped by an unexpected error")
+        finally:
+            sel.close()
+
+    def _drain(self, sock: socket.socket, index: int) -> None:
+        for _ in range(256):
+            try:
+                data, addr = sock.recvfrom(RECV_SIZE)
+            except (BlockingIOError, InterruptedError):
+                return
+            except OSError:  # e.g. ICMP port unreachable reported on Windows
+                continue
+            with self._lock:
+                out = self.sim.receive_datagram(data, addr, time.monotonic(), via=index)
+            self._send(out)
+
+    def _send(self, out: list[Outgoing]) -> None:
+        for o in out:
+            idx = o.via if isinstance(o.via, int) and 0 <= o.via < len(self._socks) else 0
+            try:
+                self._socks[idx].sendto(o.data, o.addr)
+            except OSError as exc:
+                log.debug("send to %s failed: %s", o.addr, exc)
+
+
+def start_fleet(n: int, config: SimConfig | None = None, *, host: str = "127.0.0.1",
+                ports: Sequence[int] = DEFAULT_PORTS, step: int = FLEET_PORT_STEP) -> list[SimServer]:
+    """Start `n` independent vehicles on one map, each on its own start point; vehicle i
+    listens on every port + i × `step` (port 0 stays 0: any free port). On failure the ones
+    started are stopped again."""
+    import dataclasses
+
+    base = config or SimConfig()
+    site = SiteView.load(base.map_path)
+    starts = site.start_points(n) if base.start_point is None else []
+    servers: list[SimServer] = []
+    try:
+        for i in range(n):
+            start = base.start_point if base.start_point is not None and i == 0 else (
+                starts[i].id if i < len(starts) else None)
+            cfg = dataclasses.replace(base, name=f"sim-{i + 1}", start_point=start,
+                                      seed=None if base.seed is None else base.seed + i)
+            robot_ports = [p + i * step if p else 0 for p in ports]
+            servers.append(SimServer(cfg, host=host, ports=robot_ports, site=site).start())
+    except BaseException:
+        for s in servers:
+            s.stop()
+        raise
+    return servers

@@ -1,0 +1,138 @@
+"""QR-code navigation tasks (0xF1/0xF5/0xF6/0xF7, controlled by 0xF0 or the 0xF7 control
+field, reported by 0xF2/0xF8).
+
+Each segment ends on a QR tag. Where the map has a point with that `qr_id` the vehicle
+drives straight to it; otherwise it dead-reckons the segment's dx/dy (mm, map axes). The
+heading at the segment's end is the segment's heading (0.1°).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+from kctool.sim.motion import Leg, line_leg, wrap
+from kctool.sim.tasks.base import CANCELLED, COMPLETED, FAILED, PAUSED, RUNNING, DriveTask
+
+if TYPE_CHECKING:
+    from kctool.sim.vehicle import Vehicle
+
+# 0xF2 / 0xF8 run status
+QR_DONE, QR_RUNNING, QR_PAUSED, QR_TOO_MANY, QR_OFF_TAG, QR_DOWNLOAD_FAILED = 0x00, 0x01, 0x02, 0x03, 0x04, 0x05
+QR_BAD_TASK, QR_IDLE = 0x09, 0x0A
+
+
+class QrTask(DriveTask):
+    kind = "qr"
+
+    def __init__(self, vehicle: Vehicle, segments: list[dict], *, source: int, task_sequence: int = 0,
+                 path_sequence: int = 0) -> None:
+        self.started = False
+        self.source = source
+        self.task_sequence = task_sequence
+        self.traffic_control = False
+        self.passes = 0
+        self.waiting_tag = 0
+        self._blocking: list = []
+        self.start_tag = vehicle.last_tag_id
+        super().__init__(vehicle, [], paused=True)
+        self._end = (vehicle.pose.x, vehicle.pose.y, vehicle.pose.angle, self.start_tag)
+        self.add_segments(segments, path_sequence)
+        for seg in segments:
+            for act in seg.get("actions", []):
+                vehicle.actions.announce(act.get("action", {}))
+
+    # -- building ----------------------------------------------------------------------------
+    def add_segments(self, segments: list[dict], path_sequence: int = 0) -> None:
+        site = self.vehicle.site
+        x0, y0, h0, tag0 = self._end
+        legs: list[Leg] = []
+        for seg in segments:
+            tag = int(seg.get("end_tag_id", 0))
+            p = site.points_by_tag.get(tag)
+            if p is not None:
+                x1, y1 = p.x, p.y
+            else:
+                x1, y1 = x0 + seg.get("dx", 0) / 1000.0, y0 + seg.get("dy", 0) / 1000.0
+            speed = seg.get("speed", 0) / 100.0 or site.default_speed()
+            end_h = wrap(math.radians(seg.get("heading", 0) / 10.0))
+            leg = line_leg(x0, y0, x1, y1, speed, end_heading=end_h, start_id=tag0, end_id=tag,
+                           path_id=int(seg.get("segment_id", 0)),
+                           tag={"segment": seg, "path_sequence": path_sequence})
+            legs.append(leg)
+            x0, y0, h0, tag0 = x1, y1, end_h, tag
+        self._end = (x0, y0, h0, tag0)
+        self.drive.extend(legs)
+        if self.state == COMPLETED and legs:  # spliced onto a finished task: carry on
+            self.state = RUNNING
+
+    # -- control -----------------------------------------------------------------------------
+    @property
+    def active(self) -> bool:
+        return self.started and super().active
+
+    def start(self, traffic_control: bool = False) -> bool:
+        if self.started and self.active:
+            return self.resume() or True
+        if self.state in (CANCELLED, FAILED, COMPLETED) and self.started:
+            return False
+        self.started = True
+        self.state = RUNNING
+        self.traffic_control = traffic_control
+        return True
+
+    def resume(self) -> bool:
+        self.waiting_tag = 0
+        return super().resume()
+
+    def allow_pass(self) -> None:
+        self.passes += 1
+
+    # -- hooks -------------------------------------------------------------------------------
+    def can_enter(self, index: int) -> bool:
+        if not self.traffic_control:
+            return True
+        if self.passes > 0:
+            self.passes -= 1
+            return True
+        self.holding = "traffic"
+        return False
+
+    def _run_actions(self, seg: dict, order: int) -> None:
+        if seg.get("action_order", 0) != order:
+            return
+        for act in seg.get("actions", []):
+            ra = self.vehicle.run_action(act.get("action", {}))
+            if act.get("blocking") or seg.get("action_mode", 1) == 0:
+                self._blocking.append(ra)
+
+    def on_enter(self, index: int) -> None:
+        self._run_actions(self.drive.legs[index].tag["segment"], 0)
+
+    def on_arrive(self, index: int) -> None:
+        leg = self.drive.legs[index]
+        seg = leg.tag["segment"]
+        self.vehicle.last_tag_id = leg.end_id
+        end = leg.pose_at(leg.length)
+        self.vehicle.last_tag_xy = (end.x, end.y)
+        self._run_actions(seg, 1)
+        if seg.get("stop"):
+            self.state = PAUSED
+            self.waiting_tag = leg.end_id
+
+    def waiting(self) -> bool:
+        self._blocking = [ra for ra in self._blocking if ra in self.vehicle.actions.running]
+        return bool(self._blocking)
+
+    # -- reporting ---------------------------------------------------------------------------
+    @property
+    def run_status(self) -> int:
+        if not self.started:
+            return QR_IDLE
+        return {RUNNING: QR_RUNNING, PAUSED: QR_PAUSED, COMPLETED: QR_DONE, CANCELLED: QR_IDLE,
+                FAILED: QR_BAD_TASK}[self.state]
+
+    @property
+    def path_sequence(self) -> int:
+        leg = self.drive.leg or (self.drive.legs[-1] if self.drive.legs else None)
+        return leg.tag.get("path_sequence", 0) if leg else 0

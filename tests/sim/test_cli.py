@@ -1,0 +1,69 @@
+"""`kctool sim` from the command line: banner, serving, Ctrl+C → exit 0."""
+
+from __future__ import annotations
+
+import os
+import re
+import signal
+import socket
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from kctool import protocol as p
+from kctool.cli import build_parser
+from kctool.cli.sim_cmd import parse_auth
+from kctool.errors import LocalProtocolError
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def test_parse_auth():
+    assert parse_auth(None) == p.SPEC_AUTH_CODE
+    assert parse_auth("89 dc 0d b1 05 73 6d 42 9c 32 61 dd f5 4f 06 6f") == p.SPEC_AUTH_CODE
+    with pytest.raises(LocalProtocolError):
+        parse_auth("89dc")
+    with pytest.raises(LocalProtocolError):
+        parse_auth("zz" * 16)
+
+
+def test_parser_defaults():
+    args = build_parser().parse_args(["sim"])
+    assert args.port is None and args.bind == "127.0.0.1" and args.robots == 1 and args.time_scale == 1.0
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGINT delivery to a child differs on Windows")
+def test_sim_serves_and_exits_cleanly_on_ctrl_c():
+    env = dict(os.environ, PYTHONPATH=str(REPO))
+    proc = subprocess.Popen([sys.executable, "-m", "kctool", "sim", "--port", "0", "--port", "0", "--no-prompt",
+                             "--ready", "--drop", "0"], cwd=REPO, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        banner = proc.stdout.readline()
+        ports = [int(x) for x in re.findall(r"127\.0\.0\.1:(\d+)", banner)]
+        assert len(ports) == 2, banner
+        assert "demo-warehouse" in banner
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            s.settimeout(3)
+            for port in ports:
+                s.sendto(p.encode_request(0x17, sequence=3), ("127.0.0.1", port))
+                pk = p.decode(s.recvfrom(65535)[0])
+                assert pk.exec_code == 0 and pk.body["mode"] == 1
+        proc.send_signal(signal.SIGINT)
+        out, err = proc.communicate(timeout=10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0, err
+    assert "Traceback" not in err and "simulator stopped" in out
+
+
+def test_bad_map_is_a_user_error(tmp_path, capsys):
+    from kctool.cli import main
+
+    bad = tmp_path / "bad.xmap"
+    bad.write_text("<MAP>")
+    assert main(["sim", "--map", str(bad), "--port", "0", "--no-prompt"]) == 2
+    assert "error" in capsys.readouterr().err
