@@ -170,8 +170,9 @@ class _CountSlot(_NumSlot):
     def __init__(self, name: str, meta: FieldMeta, code: str, of: str) -> None:
         super().__init__(name, meta, code)
         self.of = of
-        self.check_codes = None  # a count's range limits the table (checked there), not itself
-        self.check_range = None
+        self.check_codes = None
+        # on decode a count outside its range is reported; on encode the range limits the table
+        self.check_range = meta.range
 
     def put(self, es, args, value, scope, prefix):
         v = value.get(self.name)
@@ -380,8 +381,8 @@ class ChunkOp:
             rel += s.size
         self.struct = st.Struct(fmt)
         self.size = self.struct.size
-        plain = [s for s in slots if type(s) is _NumSlot and s.check_codes is None and s.check_range is None] + \
-            [s for s in slots if type(s) is _CountSlot]
+        plain = [s for s in slots if type(s) in (_NumSlot, _CountSlot)
+                 and s.check_codes is None and s.check_range is None]
         self.plain_names = tuple(s.name for s in plain)
         self.plain_get = itemgetter(*[s.index for s in plain]) if plain else None
         self.special = [s for s in slots if s not in plain]
@@ -621,6 +622,8 @@ class StructPlan:
         self.fields: list[tuple[str, FieldMeta]] = []
         self.known: frozenset[str] = frozenset()
         self.fixed_size: int | None = None
+        #: values used where a field is not given and something depends on it: variant keys
+        #: (they choose a layout) and tables that must hold at least one element
         self.key_defaults: dict[str, Any] = {}
         #: (checked, unchecked) whole-struct packers for single-chunk structs (see _compile)
         self.fast_encode = None
@@ -664,7 +667,7 @@ class StructPlan:
             known = ", ".join(n for n, m in self.fields if m.kind is FieldKind.VALUE) or "(none)"
             raise LocalProtocolError(f"{prefix}{name}: no such field in {self.title}; known fields: {known}",
                                      field=prefix + name)
-        if self.key_defaults:  # variant keys must resolve to their default when not given
+        if self.key_defaults:
             value = {**self.key_defaults, **value}
         inner = (value, scope)
         for op in self.ops:
@@ -699,8 +702,16 @@ class TableOp:
         self.count_meta: FieldMeta | None = None
         self.elem_size = getattr(element, "fixed_size", None)
 
+    @property
+    def min_count(self) -> int:
+        r = self.count_meta.range if self.count_meta is not None else None
+        return int(r[0]) if r is not None and r[0] > 0 else 0
+
     def default(self):
-        return []
+        """As many default elements as the count's range requires (0xF5: one segment)."""
+        if not self.min_count or not isinstance(self.element, StructPlan):
+            return []
+        return [self.element.defaults() for _ in range(self.min_count)]
 
     def decode(self, ds, pos, obj, scope, prefix):
         path = prefix + self.name
@@ -758,6 +769,9 @@ class TableOp:
             limit = hi if limit is None else min(limit, hi)
         if limit is not None and len(v) > limit and not es.unchecked:
             raise LocalProtocolError(f"{path}: {len(v)} entries given, at most {limit} allowed", field=path)
+        if len(v) < self.min_count and not es.unchecked:
+            raise LocalProtocolError(f"{path}: {len(v)} entries given, at least {self.min_count} required",
+                                     field=path)
         if self.capacity is not None and len(v) > self.capacity:
             raise LocalProtocolError(f"{path}: {len(v)} entries do not fit {self.capacity} slots", field=path)
         enc = self.element.encode
@@ -1115,7 +1129,8 @@ def _compile(layout: cs.Construct):
             op.count_meta = counts.get(op.name)
     plan.ops = ops
     plan.fields = fields
-    plan.key_defaults = {n: d for n, d in plan.defaults().items() if n in _variant_keys}
+    plan.key_defaults = {n: d for n, d in plan.defaults().items()
+                         if n in _variant_keys or (isinstance(d, list) and d)}
     plan.known = frozenset(n for n, _ in fields)
     if len(ops) == 1 and isinstance(ops[0], ChunkOp) and not plan.key_defaults:
         plan.fast_encode = ops[0].fast_exact

@@ -93,7 +93,7 @@ def _check(kind: TaskKind, params: dict, segs: list, tags: list) -> list[Finding
     # derived fields are checked by the length rules below; give them a legal stand-in here
     header.update({name: 1 if name == "total_segments" else 0 for name in spec.derived})
     try:
-        p.encode_body(kind.command, p.REQUEST, {**header, table: []})
+        p.encode_body(kind.command, p.REQUEST, {**header, table: [{}]})  # the header alone; segments below
     except LocalProtocolError as e:
         out.append(Finding(E, None, e.field, str(e)))
     if header.get("angle_limit_enabled") == 0 and header.get("angle_limit"):

@@ -126,9 +126,9 @@ def _segment_size(layout, seg: dict, index: int, what: str = "segment") -> int:
         raise TaskError(f"{what} {index + 1}: {e}", index=index, field=e.field) from None
 
 
-def _body_size(t: Task, body: dict) -> int:
+def _body_size(t: Task, body: dict, *, unchecked: bool = False) -> int:
     try:
-        return len(p.encode_body(t.kind.command, p.REQUEST, body))
+        return len(p.encode_body(t.kind.command, p.REQUEST, body, unchecked=unchecked))
     except LocalProtocolError as e:
         raise TaskError(f"{t.kind.label()}: {e}", field=e.field) from None
 
@@ -136,4 +136,5 @@ def _body_size(t: Task, body: dict) -> int:
 def _fixed_size(t: Task, header: dict) -> int:
     """The packet's own fields, measured by encoding it with no segments."""
     position = {"path_sequence": 0} if t.kind is TaskKind.SPLICE_QR else {"segment_offset": 0}
-    return _body_size(t, {**header, **position, "segments": []})
+    # unchecked: an empty table is below the count's minimum, which is beside the point here
+    return _body_size(t, {**header, **position, "segments": []}, unchecked=True)

@@ -121,3 +121,13 @@ def test_header_only_decode_is_fast_path_consistent():
     assert p.decode_header(data)["sequence"] == 77
     assert p.decode_header(data)["exec_code"] == 0x80
     assert p.decode_header(data[:27]) is None
+
+
+def test_count_ranges_hold_both_ways():
+    # decode: a count outside its range is reported (0xF1 takes at most 30 segments)
+    raw = p.encode_request(0xF1, {"segments": [{}] * 31}, unchecked=True)
+    assert "out-of-range" in codes(p.decode(raw))
+    # encode: a table below its count's minimum is refused, a missing one takes the minimum
+    with pytest.raises(LocalProtocolError, match="at least 1 required"):
+        p.encode_request(0xF5, {"segments": []})
+    assert p.decode(p.encode_request(0xF5)).body["segment_count"] == 1

@@ -74,12 +74,12 @@ def test_0xF6_with_actions_fills_packets_up_to_512_bytes():
     assert all(len(b["segments"]) <= 20 for b in bodies)
     # greedy: the next segment would not have fitted
     one = len(p.encode_body(0xF6, 0, {"total_segments": 1, "segments": [segs[0]]})) - \
-        len(p.encode_body(0xF6, 0, {"total_segments": 1, "segments": []}))
+        len(p.encode_body(0xF6, 0, {"total_segments": 1, "segments": []}, unchecked=True))
     assert one == 20  # a segment without actions: 20 bytes, measured by the codec
     for b, size in zip(bodies[:-1], sizes):
         nxt = segs[b["segment_offset"] + len(b["segments"])]
         extra = len(p.encode_body(0xF6, 0, {"total_segments": 1, "segments": [nxt]})) - \
-            len(p.encode_body(0xF6, 0, {"total_segments": 1, "segments": []}))
+            len(p.encode_body(0xF6, 0, {"total_segments": 1, "segments": []}, unchecked=True))
         assert size + extra > 512 or len(b["segments"]) == 20
     offsets = [b["segment_offset"] for b in bodies]
     assert offsets == [sum(len(x["segments"]) for x in bodies[:i]) for i in range(len(bodies))]

@@ -1,0 +1,332 @@
+"""MapPanel (toolbar, canvas, legend, status line) and MapDock, the dock widget around it.
+
+Plugging it in::
+
+    dock = MapDock(main_window, qsettings=settings.qsettings)
+    main_window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
+    dock.view.point_picked.connect(...)          # see MapView's Signals
+    dock.view.load_map(simulator.site)           # or the user opens a file / drops one
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from PySide6.QtCore import QModelIndex, QSettings, QSize, Qt, QTimer
+from PySide6.QtGui import QAction, QActionGroup, QKeySequence
+from PySide6.QtWidgets import (
+    QCompleter, QDockWidget, QFileDialog, QHBoxLayout, QLabel, QLineEdit, QMenu, QSizePolicy,
+    QSplitter, QStyle, QToolBar, QToolButton, QTreeView, QVBoxLayout, QWidget,
+)
+
+from kctool.maps import SiteMap
+from kctool.ui.map import style
+from kctool.ui.map.models import (
+    LayerModel, PointSearchModel, flag_icon, path_icon, pose_icon, select_icon, spot_icon,
+)
+from kctool.ui.map.recent import RecentMaps
+from kctool.ui.map.view import MapView, Tool, point_class_key
+
+_TOOL_ICONS = {
+    Tool.SELECT: lambda: select_icon("#e8eaed"),
+    Tool.TARGET: lambda: flag_icon(style.TARGET),
+    Tool.PATH: lambda: path_icon(style.PATH),
+    Tool.POSE: lambda: pose_icon(style.POSE),
+    Tool.POINT_ON_PATH: lambda: spot_icon(style.POINT_ON_PATH),
+}
+
+
+class MapPanel(QWidget):
+    """Toolbar (open, recent, fit, picking tools, clear, search, legend), the `MapView`, the
+    legend / layer tree and a status line with the cursor's coordinates."""
+
+    def __init__(self, parent: QWidget | None = None, *, qsettings: QSettings | None = None,
+                 theme: str = "dark", clock: Callable[[], float] = time.monotonic) -> None:
+        super().__init__(parent)
+        self.view = MapView(self, theme=theme, clock=clock)
+        self.layers = LayerModel(style.THEMES.get(theme, style.DARK), self)
+        self.search_model = PointSearchModel(self)
+        self.recent = RecentMaps(qsettings, self)
+
+        self.toolbar = QToolBar(self)
+        self.toolbar.setIconSize(QSize(16, 16))
+        self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
+        icons = self.style()
+        self.act_open = QAction(icons.standardIcon(QStyle.StandardPixmap.SP_DialogOpenButton), "", self)
+        self.act_open.setShortcut(QKeySequence.StandardKey.Open)
+        self.act_open.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
+        self.act_open.triggered.connect(self.open_dialog)
+        self.recent_menu = QMenu(self)
+        self.open_button = QToolButton(self)
+        self.open_button.setDefaultAction(self.act_open)
+        self.open_button.setMenu(self.recent_menu)
+        self.open_button.setPopupMode(QToolButton.ToolButtonPopupMode.MenuButtonPopup)
+        self.open_button.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
+        self.toolbar.addWidget(self.open_button)
+        self.act_fit = self.toolbar.addAction(
+            icons.standardIcon(QStyle.StandardPixmap.SP_TitleBarMaxButton), "", self.view.fit_to_map)
+        self.toolbar.addSeparator()
+
+        self.tool_group = QActionGroup(self)
+        self.tool_group.setExclusive(True)
+        self.tool_actions: dict[Tool, QAction] = {}
+        for tool in Tool:
+            act = QAction(_TOOL_ICONS[tool](), "", self)
+            act.setCheckable(True)
+            act.setData(tool.value)
+            self.tool_group.addAction(act)
+            self.toolbar.addAction(act)
+            self.tool_actions[tool] = act
+        self.tool_actions[Tool.SELECT].setChecked(True)
+        self.tool_group.triggered.connect(self.on_tool_triggered)
+        self.act_clear = self.toolbar.addAction(
+            icons.standardIcon(QStyle.StandardPixmap.SP_DialogResetButton), "", self.view.clear_picks)
+        self.toolbar.addSeparator()
+
+        self.search = QLineEdit(self)
+        self.search.setClearButtonEnabled(True)
+        self.search.setMinimumWidth(150)
+        self.search.setMaximumWidth(260)
+        self.completer = QCompleter(self.search_model, self)
+        self.completer.setCaseSensitivity(Qt.CaseSensitivity.CaseInsensitive)
+        self.completer.setFilterMode(Qt.MatchFlag.MatchContains)
+        self.completer.setMaxVisibleItems(12)
+        self.search.setCompleter(self.completer)
+        self.search.returnPressed.connect(self.on_search_return_pressed)
+        self.completer.activated[QModelIndex].connect(self.on_completer_activated)
+        self.toolbar.addWidget(self.search)
+        spacer = QWidget(self)
+        spacer.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Preferred)
+        self.toolbar.addWidget(spacer)
+        self.act_legend = self.toolbar.addAction(
+            icons.standardIcon(QStyle.StandardPixmap.SP_FileDialogListView), "")
+        self.act_legend.setCheckable(True)
+        self.act_legend.setChecked(True)
+
+        self.legend = QTreeView(self)
+        self.legend.setModel(self.layers)
+        self.legend.setHeaderHidden(True)
+        self.legend.setRootIsDecorated(True)
+        self.legend.setUniformRowHeights(True)
+        self.legend.setIconSize(QSize(16, 16))
+        self.legend.expandAll()
+        self.legend.collapse(self.layers.index_of("areas"))
+        self.legend.setMinimumWidth(180)
+        self.act_legend.toggled.connect(self.legend.setVisible)
+
+        self.splitter = QSplitter(Qt.Orientation.Horizontal, self)
+        self.splitter.addWidget(self.view)
+        self.splitter.addWidget(self.legend)
+        self.splitter.setStretchFactor(0, 1)
+        self.splitter.setStretchFactor(1, 0)
+        self.splitter.setCollapsible(0, False)
+        self.splitter.setSizes([900, 230])
+
+        self.coords = QLabel(self)
+        self.coords.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        font = self.coords.font()
+        font.setFamily("monospace")
+        font.setStyleHint(font.StyleHint.Monospace)
+        self.coords.setFont(font)
+        self.coords.setMinimumWidth(self.coords.fontMetrics().horizontalAdvance("x -0000.000  y -0000.000 m  "))
+        self.info = QLabel(self)
+        self.info.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
+        status = QHBoxLayout()
+        status.setContentsMargins(6, 2, 6, 2)
+        status.addWidget(self.coords)
+        status.addWidget(self.info, 1)
+
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(0)
+        layout.addWidget(self.toolbar)
+        layout.addWidget(self.splitter, 1)
+        layout.addLayout(status)
+
+        self.view.map_loaded.connect(self.on_map_loaded)
+        self.view.load_failed.connect(self.on_load_failed)
+        self.view.cursor_moved.connect(self.on_cursor_moved)
+        self.view.message.connect(self.on_message)
+        self.view.tool_changed.connect(self.on_tool_changed)
+        self.layers.layer_toggled.connect(self.on_layer_toggled)
+        self.recent.changed.connect(self.on_recent_changed)
+
+        self._trail_timer = QTimer(self)
+        self._trail_timer.setInterval(1000)
+        self._trail_timer.timeout.connect(self.on_trail_timer)
+        self._trail_timer.start()
+
+        from kctool.ui.i18n import language
+
+        language().changed.connect(self.retranslate)
+        self.retranslate()
+        self.on_recent_changed(self.recent.paths())
+
+    # -- text -----------------------------------------------------------------------------------
+    def retranslate(self, *args: object) -> None:
+        self.act_open.setText(self.tr("Open map…"))
+        self.act_open.setToolTip(self.tr("Open a site map (.xmap); the arrow lists recent maps. "
+                                         "A map file can also be dropped onto the canvas."))
+        self.act_fit.setText(self.tr("Fit"))
+        self.act_fit.setToolTip(self.tr("Show the whole map"))
+        texts = {
+            Tool.SELECT: (self.tr("Select"), self.tr(
+                "Drag to pan, wheel or right-drag to zoom; click a point to see what it is")),
+            Tool.TARGET: (self.tr("Target"), self.tr(
+                "Click a point: navigation target (0x16 to a point; several clicks make a 0xAE "
+                "order in click order). Shift-click adds to a path.")),
+            Tool.PATH: (self.tr("Path"), self.tr(
+                "Click points in order: a specified path (0x16), routed over the map between "
+                "the clicks")),
+            Tool.POSE: (self.tr("Pose"), self.tr(
+                "Press at the vehicle's position and drag towards its heading: relocation "
+                "(0x14). The middle button still pans.")),
+            Tool.POINT_ON_PATH: (self.tr("Point on path"), self.tr(
+                "Click a path: the nearest spot on it, heading along the path (0x16 mode 1)")),
+        }
+        for tool, (text, tip) in texts.items():
+            self.tool_actions[tool].setText(text)
+            self.tool_actions[tool].setToolTip(f"<b>{text}</b><br>{tip}")
+        self.act_clear.setText(self.tr("Clear"))
+        self.act_clear.setToolTip(self.tr("Clear targets, path, pose and spot (Esc)"))
+        self.search.setPlaceholderText(self.tr("Find point: id or name"))
+        self.act_legend.setText(self.tr("Legend"))
+        self.act_legend.setToolTip(self.tr("Show or hide the legend and layer switches"))
+        self.layers.retranslate()
+        self.recent_menu.setTitle(self.tr("Recent maps"))
+        self.on_recent_changed(self.recent.paths())
+        if not self.coords.text():
+            self.coords.setText(self.tr("no map"))
+
+    # -- opening --------------------------------------------------------------------------------
+    def open_dialog(self) -> None:
+        recent = self.recent.paths()
+        start = os.path.dirname(recent[0]) if recent else ""
+        path, _ = QFileDialog.getOpenFileName(self, self.tr("Open site map"), start,
+                                              self.tr("Site maps (*.xmap);;All files (*)"))
+        if path:
+            self.open_file(path)
+
+    def open_file(self, path: str | os.PathLike[str]) -> bool:
+        """Open a map file; on failure the reason shows in the status line. True on success."""
+        return self.view.open_file(path)
+
+    def load_map(self, source: SiteMap | str | os.PathLike[str]) -> SiteMap:
+        """`MapView.load_map` (raises MapFileError)."""
+        return self.view.load_map(source)
+
+    # -- slots ----------------------------------------------------------------------------------
+    def on_map_loaded(self, site: SiteMap) -> None:
+        if site.path:
+            self.recent.add(site.path)
+        self.search_model.set_site(site)
+        counts: dict[str, int] = {}
+        for p in site.points:
+            key = f"point:{point_class_key(p.class_name)}"
+            counts[key] = counts.get(key, 0) + 1
+        counts["points"] = len(site.points)
+        drawn = self.view.counts()
+        counts["curves"] = len(site.curves)
+        counts["curves:normal"] = drawn["curves"]
+        counts["curves:forbidden"] = drawn["forbidden"]
+        for kind, n in drawn["areas"].items():
+            counts[f"area:{kind}"] = n
+        counts["areas"] = sum(drawn["areas"].values())
+        self.layers.set_counts(counts)
+        self.coords.setText("x —  y —")
+        name = site.header.name or (Path(site.path).name if site.path else "")
+        self.on_message(self.tr("{0}: {1} points, {2} paths, {3} areas").format(
+            name, len(site.points), len(site.curves), len(site.areas)))
+        self.setWindowTitle(name)
+
+    def on_load_failed(self, reason: str) -> None:
+        self.info.setStyleSheet("color: #e5484d;")
+        self.info.setText(reason)
+        self.info.setToolTip(reason)
+
+    def on_message(self, text: str) -> None:
+        self.info.setStyleSheet("")
+        self.info.setText(text)
+        self.info.setToolTip(text)
+
+    def on_cursor_moved(self, x: float, y: float) -> None:
+        self.coords.setText(f"x {x:9.3f}  y {y:9.3f} m")
+        what = self.view.describe(x, y)
+        if what:
+            self.on_message(what)
+
+    def on_tool_triggered(self, action: QAction) -> None:
+        self.view.set_tool(Tool(action.data()))
+
+    def on_tool_changed(self, value: str) -> None:
+        act = self.tool_actions[Tool(value)]
+        if not act.isChecked():
+            act.setChecked(True)
+
+    def on_layer_toggled(self, key: str, visible: bool) -> None:
+        self.view.set_layer_visible(key, visible)
+
+    def on_recent_changed(self, paths: list[str]) -> None:
+        self.recent_menu.clear()
+        for path in paths:
+            act = self.recent_menu.addAction(Path(path).name)
+            act.setToolTip(path)
+            act.setStatusTip(path)
+            act.triggered.connect(lambda _=False, p=path: self.open_file(p))
+        if paths:
+            self.recent_menu.addSeparator()
+            self.recent_menu.addAction(self.tr("Clear list"), self.recent.clear)
+        else:
+            act = self.recent_menu.addAction(self.tr("(no recent maps)"))
+            act.setEnabled(False)
+
+    def on_search_return_pressed(self) -> None:
+        point = self.view.find_point(self.search.text())
+        if point is None:
+            self.on_message(self.tr("No point matches “{0}”").format(self.search.text()))
+            return
+        self.view.centre_on_point(point.id)
+        self.on_message(self.view.describe(point.x, point.y))
+
+    def on_completer_activated(self, index: QModelIndex) -> None:
+        pid = index.data(Qt.ItemDataRole.UserRole)
+        if pid is not None and self.view.centre_on_point(int(pid)):
+            p = self.view.site.points_by_id[int(pid)]
+            self.on_message(self.view.describe(p.x, p.y))
+
+    def on_trail_timer(self) -> None:
+        if self.view.vehicle_ids():
+            self.view.refresh_trails()
+
+
+class MapDock(QDockWidget):
+    """The map as a dock widget (object name ``map_dock`` for saveState/restoreState).
+    `view` is the `MapView` (signals, vehicles, picking); `panel` the `MapPanel`."""
+
+    def __init__(self, parent: QWidget | None = None, *, qsettings: QSettings | None = None,
+                 theme: str = "dark", clock: Callable[[], float] = time.monotonic) -> None:
+        super().__init__(parent)
+        self.setObjectName("map_dock")
+        self.panel = MapPanel(self, qsettings=qsettings, theme=theme, clock=clock)
+        self.view = self.panel.view
+        self.setWidget(self.panel)
+        self.setAllowedAreas(Qt.DockWidgetArea.AllDockWidgetAreas)
+        from kctool.ui.i18n import language
+
+        language().changed.connect(self.retranslate)
+        self.retranslate()
+
+    def retranslate(self, *args: object) -> None:
+        self.setWindowTitle(self.tr("Site map"))
+
+    def load_map(self, source: SiteMap | str | os.PathLike[str]) -> SiteMap:
+        return self.view.load_map(source)
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt override
+        return QSize(900, 640)
+
+
+__all__ = ["MapDock", "MapPanel"]
