@@ -8,10 +8,8 @@ Case (issue 7 target: wall time ≤ 1.1 × packets × pacing):
   0xF5, 2048 segments → 69 packets, pacing 50 ms, sent with `kctool.tasks.upload_blocking`
   through `BlockingClient` to a controller on 127.0.0.1 in a thread of this process.
 
-The controller checks offsets and totals like a real one (0x83/0x84). It uses the simulator's
-own reassembly rules (`kctool.sim.tasks.qr_upload.LongTaskAssembler`) when they import, and
-the fake controller of tests/tasks otherwise; the header says which. (The simulator has no UDP
-server yet; when it has, point this at it.)
+The controller is the built-in simulator (`kctool.sim.SimServer`) on a free loopback port; it
+checks offsets and totals like a real one (0x83/0x84) and must report the whole task loaded.
 
 The first packet leaves at t = 0 and each next one a pacing slot later, so the floor is
 68 × 50 ms + one round trip; the table compares the wall time with the issue's 69 × 50 ms.
@@ -22,18 +20,16 @@ from __future__ import annotations
 
 import argparse
 import json
-import socket
 import statistics
 import sys
-import threading
 import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from kctool import protocol as p  # noqa: E402
 from kctool.session.profile import ConnectionProfile  # noqa: E402
+from kctool.sim import SimConfig, SimServer  # noqa: E402
 from kctool.tasks import Task, UploadState, split_task, upload_blocking  # noqa: E402
 from kctool.transport.blocking import BlockingClient  # noqa: E402
 
@@ -42,63 +38,18 @@ PACING_MS = 50
 REPEATS = 3
 
 
-def controller():
-    """(name, handle(cmd, body) -> (exec code, reply body))."""
-    try:
-        from kctool.sim.tasks.qr_upload import MAX_F5_PACKET, LongTaskAssembler
-
-        asm = LongTaskAssembler(MAX_F5_PACKET)
-
-        def handle(body):
-            return asm.add(body), {k: body[k] for k in ("total_segments", "angle_limit_enabled", "angle_limit")}
-
-        return "simulator rules (kctool.sim.tasks.qr_upload)", handle, lambda: asm.complete
-    except ImportError:
-        sys.path.insert(0, str(ROOT / "tests" / "tasks"))
-        from peer import FakeQrController
-
-        ctrl = FakeQrController()
-        return "tests/tasks fake controller", lambda body: ctrl.handle(0xF5, body), lambda: ctrl.complete
-
-
-class Peer(threading.Thread):
-    def __init__(self, handle) -> None:
-        super().__init__(daemon=True)
-        self.handle = handle
-        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.sock.bind(("127.0.0.1", 0))
-        self.sock.settimeout(0.05)
-        self.port = self.sock.getsockname()[1]
-        self.stop = False
-
-    def run(self) -> None:
-        while not self.stop:
-            try:
-                data, addr = self.sock.recvfrom(65535)
-            except TimeoutError:
-                continue
-            pk = p.decode(data)
-            code, body = self.handle(pk.body)
-            self.sock.sendto(p.encode_reply(pk.command, body, sequence=pk.header["sequence"], exec_code=code,
-                                            auth_code=pk.header["auth_code"]), addr)
-
-
 def one_run(task: Task) -> dict:
-    name, handle, complete = controller()
-    peer = Peer(handle)
-    peer.start()
-    try:
-        with BlockingClient(ConnectionProfile.single("127.0.0.1", peer.port, pacing_ms=PACING_MS)) as client:
+    with SimServer(SimConfig(ready=True), ports=[0]) as server:
+        host, port = server.addresses[0]
+        with BlockingClient(ConnectionProfile.single(host, port, pacing_ms=PACING_MS)) as client:
             t0 = time.perf_counter()
             result = upload_blocking(client, 0xF5, task)
             wall = time.perf_counter() - t0
-    finally:
-        peer.stop = True
-        peer.join()
-        peer.sock.close()
-    if result.state is not UploadState.DONE or not complete():
+            status = client.request(0xF2).reply
+    if result.state is not UploadState.DONE:
         raise SystemExit(f"upload failed: {result.message}")
-    return {"controller": name, "wall_s": wall, "packets": result.progress.packets_total}
+    return {"controller": "kctool.sim.SimServer", "wall_s": wall, "packets": result.progress.packets_total,
+            "answered": status is not None}
 
 
 def main() -> None:

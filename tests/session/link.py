@@ -53,11 +53,15 @@ class Link:
         self.events.extend(self.session.events())
 
     def run(self, until: float) -> None:
+        """Advance the fake clock to `until`, delivering datagrams and firing both sides' timers.
+        A peer with `next_timer()`/`handle_timer(now)` (the simulator core) has its timers run too."""
         self.flush()
+        peer_timer = getattr(self.peer, "next_timer", None)
         while True:
             timer = self.session.get_timer()
             nxt = self._q[0][0] if self._q else None
-            cands = [t for t in (timer, nxt) if t is not None]
+            ptimer = peer_timer() if peer_timer else None
+            cands = [t for t in (timer, nxt, ptimer) if t is not None]
             if not cands or min(cands) > until:
                 self.now = until
                 self.flush()
@@ -70,9 +74,28 @@ class Link:
                         self._carry(reply, "client", self.now + delay)
                 else:
                     self.session.receive_datagram(data, self.peer_addr, self.now)
+            if ptimer is not None and ptimer <= self.now:
+                for reply, delay in self.peer.handle_timer(self.now):
+                    self._carry(reply, "client", self.now + delay)
             if timer is not None and timer <= self.now:
                 self.session.handle_timer(self.now)
             self.flush()
+
+
+class SimPeer:
+    """The simulator core as a Link peer (its replies leave at once; the link adds the faults)."""
+
+    def __init__(self, sim) -> None:
+        self.sim = sim
+
+    def __call__(self, data, addr, now):
+        return [(o.data, 0.0) for o in self.sim.receive_datagram(data, addr, now)]
+
+    def next_timer(self):
+        return self.sim.next_timer()
+
+    def handle_timer(self, now):
+        return [(o.data, 0.0) for o in self.sim.handle_timer(now)]
 
 
 def echo_peer(delay: float = 0.005, bodies: dict | None = None):

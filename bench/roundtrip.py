@@ -1,0 +1,167 @@
+"""Round trips through session + simulator over loopback UDP, against a raw UDP echo.
+
+    python3 bench/roundtrip.py                 # full run (about 75 s)
+    python3 bench/roundtrip.py --duration 10   # shorter polling phase
+    python3 bench/roundtrip.py --json
+
+Cases (issue 4):
+
+1. Median RTT of a 0x17 exchange through `BlockingClient` (session core) to `SimServer`
+   (simulator core: decode, handle, encode), minus the median RTT of a raw `socket` client
+   against a raw echo thread, measured in the same run. Goal: ≤ 0.2 ms added.
+2. Polling 0x17 + 0x15 + 0xAF for --duration seconds (default 60) on a 20 Hz clock. The
+   controller handles one request every 50 ms at most (spec §2; the session enforces it), so
+   the three commands take turns in the 50 ms slots; a deadline is missed when a slot's reply
+   has not arrived before the next slot starts. Goal: 0 missed.
+3. A 2048-segment 0xF5 task uploaded at 50 ms pacing: see bench/upload.py (run here too).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import socket
+import statistics
+import sys
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from kctool import protocol as p  # noqa: E402
+from kctool.session.profile import ConnectionProfile  # noqa: E402
+from kctool.sim import SimConfig, SimServer  # noqa: E402
+from kctool.transport.blocking import BlockingClient  # noqa: E402
+
+sys.path.insert(0, str(ROOT / "bench"))
+import upload  # noqa: E402
+
+N_RTT = 400
+
+
+class Echo(threading.Thread):
+    def __init__(self) -> None:
+        super().__init__(daemon=True)
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.settimeout(0.2)
+        self.addr = self.sock.getsockname()
+        self.running = True
+
+    def run(self) -> None:
+        while self.running:
+            try:
+                data, addr = self.sock.recvfrom(2048)
+            except TimeoutError:
+                continue
+            self.sock.sendto(data, addr)
+
+
+def raw_rtts(n: int) -> list[float]:
+    echo = Echo()
+    echo.start()
+    c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    c.settimeout(1.0)
+    msg = p.encode_request(0x17, sequence=1)
+    out = []
+    try:
+        for _ in range(n):
+            t0 = time.perf_counter()
+            c.sendto(msg, echo.addr)
+            c.recvfrom(2048)
+            out.append(time.perf_counter() - t0)
+    finally:
+        echo.running = False
+        echo.join()
+        c.close()
+        echo.sock.close()
+    return out
+
+
+def session_rtts(n: int) -> list[float]:
+    out = []
+    with SimServer(SimConfig(ready=True), ports=[0]) as server:
+        host, port = server.addresses[0]
+        # pacing at the spec's minimum; the measurement is the exchange, not the pacing wait
+        with BlockingClient(ConnectionProfile.single(host, port, pacing_ms=50)) as client:
+            for _ in range(n):
+                t_next = time.perf_counter() + 0.051
+                t0 = time.perf_counter()
+                ex = client.request(0x17)
+                out.append(time.perf_counter() - t0)
+                if ex.reply is None:
+                    raise SystemExit("the simulator did not answer")
+                while time.perf_counter() < t_next:
+                    time.sleep(0.0005)
+    return out
+
+
+def polling(duration: float) -> dict:
+    cmds = [0x17, 0x15, 0xAF]
+    slot = 0.05
+    missed = answered = sent = 0
+    worst = 0.0
+    with SimServer(SimConfig(ready=True), ports=[0]) as server:
+        host, port = server.addresses[0]
+        with BlockingClient(ConnectionProfile.single(host, port, pacing_ms=50, read_retries=0)) as client:
+            t0 = time.monotonic()
+            k = 0
+            while time.monotonic() - t0 < duration:
+                due = t0 + k * slot
+                client.run_until(lambda: False, limit=max(0.0, due - time.monotonic()))
+                start = time.monotonic()
+                ex = client.session.request(cmds[k % 3], now=start, timeout_ms=1000)
+                sent += 1
+                client.run_until(lambda: ex.done, limit=max(0.0, due + slot - time.monotonic()))
+                if ex.reply is not None and ex.state.value == "answered":
+                    answered += 1
+                    worst = max(worst, ex.rtt)
+                else:
+                    missed += 1
+                    client.run_until(lambda: ex.done)  # let it finish before the next slot
+                k += 1
+    return {"duration_s": duration, "requests": sent, "answered_in_slot": answered, "missed": missed,
+            "worst_rtt_ms": worst * 1000, "rate_hz": 1 / slot}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--duration", type=float, default=60.0, help="polling phase, seconds (default 60)")
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+
+    raw = raw_rtts(N_RTT)
+    ours = session_rtts(N_RTT)
+    med_raw, med_ours = statistics.median(raw), statistics.median(ours)
+    added_ms = (med_ours - med_raw) * 1000
+    poll = polling(args.duration)
+    task = upload.Task.new(0xF5, [dict(end_tag_id=(i % 2000) + 1, dx=1200, heading=0, speed=80)
+                                  for i in range(upload.SEGMENTS)])
+    up = upload.one_run(task)
+    target = up["packets"] * upload.PACING_MS / 1000
+    result = {
+        "rtt": {"raw_median_ms": med_raw * 1000, "session_sim_median_ms": med_ours * 1000,
+                "added_ms": added_ms, "ratio": med_ours / med_raw, "goal_added_ms": 0.2},
+        "polling": poll,
+        "upload": {"wall_s": up["wall_s"], "target_s": target, "ratio": up["wall_s"] / target, "goal": 1.1},
+    }
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return
+    r = result["rtt"]
+    print(f"{'case':<44} {'value':>12} {'baseline':>12} {'ratio':>7}  goal")
+    print(f"{'0x17 RTT median, session + simulator':<44} {r['session_sim_median_ms']:10.3f}ms "
+          f"{r['raw_median_ms']:10.3f}ms {r['ratio']:7.2f}  added {added_ms:.3f} ms "
+          f"{'≤ 0.2 ms ok' if added_ms <= 0.2 else '> 0.2 ms MISSED'}")
+    print(f"{'20 Hz polling 0x17/0x15/0xAF, missed slots':<44} {poll['missed']:>12} {poll['requests']:>10} req "
+          f"{'':>7}  {'0 ok' if poll['missed'] == 0 else 'MISSED'} (worst rtt {poll['worst_rtt_ms']:.2f} ms, "
+          f"{poll['duration_s']:.0f} s)")
+    u = result["upload"]
+    print(f"{'2048-segment 0xF5 upload at 50 ms pacing':<44} {u['wall_s']:11.3f}s {u['target_s']:11.3f}s "
+          f"{u['ratio']:7.3f}  {'≤ 1.1 ok' if u['ratio'] <= 1.1 else 'MISSED'}")
+
+
+if __name__ == "__main__":
+    main()

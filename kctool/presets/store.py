@@ -1,0 +1,321 @@
+"""The preset store: folders (one per site) of JSON files, one preset per file.
+
+Layout on disk::
+
+    <root>/                     platformdirs.user_data_dir("kctool")/presets by default
+        Unsorted presets.json   presets outside any folder
+        Site A/
+            go to 12.json
+            long task.json
+
+A file (sorted keys, indent 2, UTF-8, bytes as hex — it diffs cleanly)::
+
+    {"body": {...}, "command": {"code": 22, "hex": "0x16", "key": "navigate"},
+     "created": "2024-05-01T08:00:00+00:00", "format": "kctool-preset", "format_version": 1,
+     "modified": "...", "name": "go to 12", "note": "..."}
+
+Writes are atomic (temporary file in the same folder, fsync, `os.replace`): a crash mid-save
+leaves the old file or the new one, never half a file. The preset's name lives inside the
+file; the file name is a safe spelling of it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import tempfile
+from dataclasses import dataclass, field, replace
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+from kctool.errors import InputFileError
+from kctool.protocol.registry import Command
+
+FORMAT = "kctool-preset"
+FORMAT_VERSION = 1
+SUFFIX = ".json"
+_UNSAFE = re.compile(r'[\\/:*?"<>|\x00-\x1f]')
+_RESERVED = {"con", "prn", "aux", "nul", *(f"com{i}" for i in range(1, 10)), *(f"lpt{i}" for i in range(1, 10))}
+
+
+def default_root() -> Path:
+    import platformdirs
+
+    return Path(platformdirs.user_data_dir("kctool", appauthor=False)) / "presets"
+
+
+def now_iso() -> str:
+    return datetime.now(timezone.utc).isoformat(timespec="seconds")
+
+
+def safe_name(name: str) -> str:
+    """A file or folder name for `name` that every platform accepts."""
+    s = _UNSAFE.sub("_", name).strip().strip(".")
+    if not s:
+        s = "_"
+    if s.lower().split(".")[0] in _RESERVED:
+        s = "_" + s
+    return s[:120]
+
+
+@dataclass
+class Preset:
+    name: str
+    folder: str  # "" for presets outside any folder
+    command_key: str
+    command_code: int
+    body: dict[str, Any]  # JSON form: bytes as hex text
+    note: str = ""
+    created: str = ""
+    modified: str = ""
+    path: Path | None = field(default=None, compare=False)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "format": FORMAT, "format_version": FORMAT_VERSION, "name": self.name,
+            "command": {"key": self.command_key, "code": self.command_code, "hex": f"0x{self.command_code:02X}"},
+            "body": self.body, "note": self.note, "created": self.created, "modified": self.modified,
+        }
+
+    @classmethod
+    def from_json(cls, data: Any, *, folder: str = "", path: Path | None = None) -> "Preset":
+        where = str(path) if path else None
+        if not isinstance(data, dict) or data.get("format") != FORMAT:
+            raise InputFileError("not a kctool preset (no \"format\": \"kctool-preset\")", path=where)
+        version = data.get("format_version")
+        if not isinstance(version, int) or version > FORMAT_VERSION:
+            raise InputFileError(f"preset format version {version!r}; this kctool reads up to {FORMAT_VERSION}",
+                                 path=where)
+        data = migrate(data)
+        cmd = data.get("command") or {}
+        name = data.get("name")
+        if not isinstance(name, str) or not name.strip():
+            name = path.stem if path else "unnamed"
+        body = data.get("body") or {}
+        if not isinstance(body, dict):
+            raise InputFileError("\"body\" must be an object of fields", path=where)
+        code = cmd.get("code")
+        return cls(name=name, folder=folder, command_key=str(cmd.get("key") or ""),
+                   command_code=code if isinstance(code, int) else -1, body=body,
+                   note=str(data.get("note") or ""), created=str(data.get("created") or ""),
+                   modified=str(data.get("modified") or ""), path=path)
+
+
+def migrate(data: dict) -> dict:
+    """Bring an older format version up to `FORMAT_VERSION` (version 1 is the first)."""
+    return data
+
+
+def dumps(data: Any) -> str:
+    return json.dumps(data, sort_keys=True, indent=2, ensure_ascii=False) + "\n"
+
+
+def atomic_write(path: Path, text: str) -> None:
+    """Write `text` to `path` so that readers see the old or the new content, never a mix."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+    if hasattr(os, "O_DIRECTORY"):  # make the rename itself durable (POSIX)
+        try:
+            dfd = os.open(path.parent, os.O_DIRECTORY)
+        except OSError:
+            return
+        try:
+            os.fsync(dfd)
+        except OSError:
+            pass
+        finally:
+            os.close(dfd)
+
+
+def read_preset(path: Path, folder: str = "") -> Preset:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputFileError(f"cannot read: {exc.strerror}", path=str(path)) from None
+    except UnicodeDecodeError:
+        raise InputFileError("not UTF-8 text", path=str(path)) from None
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputFileError(f"not JSON: {exc.msg} (column {exc.colno})", path=str(path), line=exc.lineno) from None
+    return Preset.from_json(data, folder=folder, path=path)
+
+
+class PresetExists(InputFileError):
+    """A preset or folder of that name is already there."""
+
+
+class PresetStore:
+    """Presets under `root` (created on first write). Every method raises `InputFileError` (or
+    its `PresetExists`) with a sentence for the user; none leaves a half-written file."""
+
+    def __init__(self, root: Path | str | None = None) -> None:
+        self.root = Path(root) if root is not None else default_root()
+
+    # folders --------------------------------------------------------------------------------
+
+    def folder_path(self, folder: str) -> Path:
+        return self.root / safe_name(folder) if folder else self.root
+
+    def folders(self) -> list[str]:
+        if not self.root.is_dir():
+            return []
+        return sorted((p.name for p in self.root.iterdir() if p.is_dir() and not p.name.startswith(".")),
+                      key=str.casefold)
+
+    def create_folder(self, name: str) -> str:
+        name = safe_name(name)
+        p = self.root / name
+        if p.exists():
+            raise PresetExists(f"a folder named {name!r} exists already", path=str(p))
+        p.mkdir(parents=True)
+        return name
+
+    def rename_folder(self, old: str, new: str) -> str:
+        new = safe_name(new)
+        src, dst = self.folder_path(old), self.root / new
+        if dst.exists():
+            raise PresetExists(f"a folder named {new!r} exists already", path=str(dst))
+        os.replace(src, dst)
+        return new
+
+    def delete_folder(self, name: str, *, recursive: bool = False) -> None:
+        if not name:
+            raise InputFileError("the top level is not a folder to delete")
+        p = self.folder_path(name)
+        if recursive:
+            shutil.rmtree(p)
+        else:
+            try:
+                p.rmdir()
+            except OSError:
+                raise InputFileError(f"folder {name!r} is not empty", path=str(p)) from None
+
+    # presets --------------------------------------------------------------------------------
+
+    def scan(self) -> tuple[list[Preset], list[InputFileError]]:
+        """Every readable preset, and an error for each file that is not one."""
+        presets: list[Preset] = []
+        problems: list[InputFileError] = []
+        for folder in ["", *self.folders()]:
+            d = self.folder_path(folder)
+            if not d.is_dir():
+                continue
+            for path in sorted(d.glob("*" + SUFFIX)):
+                if path.name.startswith("."):
+                    continue
+                try:
+                    presets.append(read_preset(path, folder))
+                except InputFileError as exc:
+                    problems.append(exc)
+        presets.sort(key=lambda p: (p.folder.casefold(), p.name.casefold()))
+        return presets, problems
+
+    def list(self, folder: str | None = None) -> list[Preset]:
+        presets, _ = self.scan()
+        return [p for p in presets if folder is None or p.folder == folder]
+
+    def path_for(self, folder: str, name: str) -> Path:
+        return self.folder_path(folder) / (safe_name(name) + SUFFIX)
+
+    def get(self, folder: str, name: str) -> Preset:
+        return read_preset(self.path_for(folder, name), folder)
+
+    def exists(self, folder: str, name: str) -> bool:
+        return self.path_for(folder, name).exists()
+
+    def save(self, preset: Preset, *, overwrite: bool = False) -> Preset:
+        """Write `preset` to its folder under its name; returns it with `path` and `modified` set."""
+        path = self.path_for(preset.folder, preset.name)
+        if path.exists() and not overwrite and path != preset.path:
+            raise PresetExists(f"a preset named {preset.name!r} exists already", path=str(path))
+        stamp = now_iso()
+        saved = replace(preset, created=preset.created or stamp, modified=stamp, path=path)
+        atomic_write(path, dumps(saved.to_json()))
+        return saved
+
+    def create(self, folder: str, name: str, command: Command, body: dict, note: str = "", *,
+               overwrite: bool = False) -> Preset:
+        from kctool.presets.validate import body_to_json
+
+        name = name.strip()
+        if not name:
+            raise InputFileError("a preset needs a name")
+        created = ""
+        if overwrite and self.exists(folder, name):
+            try:
+                created = self.get(folder, name).created
+            except InputFileError:
+                pass
+        preset = Preset(name, folder, command.key, command.code, body_to_json(None, body), note, created)
+        return self.save(preset, overwrite=overwrite)
+
+    def rename(self, preset: Preset, new_name: str) -> Preset:
+        new_name = new_name.strip()
+        if not new_name:
+            raise InputFileError("a preset needs a name")
+        old_path = preset.path or self.path_for(preset.folder, preset.name)
+        new_path = self.path_for(preset.folder, new_name)
+        if new_path.exists() and new_path != old_path:
+            raise PresetExists(f"a preset named {new_name!r} exists already", path=str(new_path))
+        renamed = self.save(replace(preset, name=new_name, path=new_path), overwrite=True)
+        if old_path != new_path and old_path.exists():
+            old_path.unlink()
+        return renamed
+
+    def move(self, preset: Preset, folder: str) -> Preset:
+        if folder == preset.folder:
+            return preset
+        old_path = preset.path or self.path_for(preset.folder, preset.name)
+        moved = self.save(replace(preset, folder=folder, path=None))
+        old_path.unlink(missing_ok=True)
+        return moved
+
+    def unique_name(self, folder: str, name: str) -> str:
+        if not self.exists(folder, name):
+            return name
+        n = 2
+        while self.exists(folder, f"{name} ({n})"):
+            n += 1
+        return f"{name} ({n})"
+
+    def duplicate(self, preset: Preset, new_name: str | None = None) -> Preset:
+        name = new_name or self.unique_name(preset.folder, preset.name)
+        return self.save(replace(preset, name=name, created="", path=None))
+
+    def delete(self, preset: Preset) -> None:
+        path = preset.path or self.path_for(preset.folder, preset.name)
+        try:
+            path.unlink()
+        except FileNotFoundError:
+            pass
+        except OSError as exc:
+            raise InputFileError(f"cannot delete: {exc.strerror}", path=str(path)) from None
+
+    # exchange -------------------------------------------------------------------------------
+
+    def export(self, preset: Preset, dest: Path | str) -> Path:
+        dest = Path(dest)
+        atomic_write(dest, dumps(preset.to_json()))
+        return dest
+
+    def import_file(self, src: Path | str, folder: str = "") -> Preset:
+        """Copy a preset file into `folder`; a name in use gets a " (2)" suffix."""
+        preset = read_preset(Path(src), folder)
+        preset = replace(preset, folder=folder, name=self.unique_name(folder, preset.name), path=None)
+        return self.save(preset)

@@ -1,0 +1,1 @@
+"""kctool desktop workbench (PySide6). Only this package imports Qt."""

@@ -1,0 +1,1 @@
+"""The command list: registry model, filter proxy and view."""

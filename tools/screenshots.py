@@ -1,0 +1,81 @@
+"""Grab the main window in a realistic state, in English and Chinese, into docs/screenshots/.
+
+    xvfb-run -a python3 tools/screenshots.py          # or QT_QPA_PLATFORM=offscreen
+
+Uses a throw-away settings file and preset folder, so the user's own stay untouched.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(REPO))
+
+from PySide6.QtCore import QTimer  # noqa: E402
+from PySide6.QtWidgets import QApplication  # noqa: E402
+
+from kctool import protocol as p  # noqa: E402
+from kctool.presets import PresetStore  # noqa: E402
+from kctool.ui import i18n  # noqa: E402
+from kctool.ui.app import make_app  # noqa: E402
+from kctool.ui.main_window import MainWindow  # noqa: E402
+from kctool.ui.settings import Settings  # noqa: E402
+
+SEGMENTS = [
+    {"end_tag_id": 101, "segment_id": 1, "dx": 1500, "dy": 0, "heading": 0, "stop": 0, "laser_mask": 0,
+     "speed": 80, "rotation_limit": 0},
+    {"end_tag_id": 102, "segment_id": 2, "dx": 0, "dy": 1200, "heading": 900, "stop": 0, "laser_mask": 1,
+     "speed": 60, "rotation_limit": 1},
+    {"end_tag_id": 103, "segment_id": 3, "dx": -800, "dy": 0, "heading": 1800, "stop": 1, "laser_mask": 0,
+     "speed": 40, "rotation_limit": 2},
+]
+BODY = {"total_segments": 3, "angle_limit_enabled": 1, "angle_limit": 30, "segment_offset": 0, "segments": SEGMENTS}
+
+
+def stage(window: MainWindow, store: PresetStore) -> None:
+    window.select_command(0xF5, BODY)
+    table = window.workbench.form.table("segments")
+    table.select_row(1)
+    window.workbench.form.select_path("segments[1].speed")
+    window.set_preview_header(sequence=42)
+    reply = p.encode_reply(0xF5, {"total_segments": 3, "angle_limit_enabled": 1, "angle_limit": 30}, sequence=42)
+    window.show_reply(p.decode(reply, explain=True), 3.8)
+
+
+def main() -> int:
+    os.environ.setdefault("QT_SCALE_FACTOR", "1")
+    app = make_app(sys.argv[:1])
+    out = REPO / "docs" / "screenshots"
+    out.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        store = PresetStore(Path(tmp) / "presets")
+        site = store.create_folder("Warehouse A")
+        store.create(site, "dock 3 → charger", p.REGISTRY.get(0xF5), BODY, "tested 2024-05, MRC-3000")
+        store.create(site, "go to point 12", p.REGISTRY.get(0x16), {"point_id": "12"})
+        store.create("", "run status", p.REGISTRY.get(0x17), {})
+        settings = Settings(path=Path(tmp) / "kctool.ini")
+        for lang, name in (("en", "main-en.png"), ("zh", "main-zh.png")):
+            i18n.set_language(lang)
+            window = MainWindow(settings, store)
+            window.resize(1600, 980)
+            window.show()
+            stage(window, store)
+            for _ in range(5):
+                app.processEvents()
+            QTimer.singleShot(0, lambda: None)
+            app.processEvents()
+            path = out / name
+            window.grab().save(str(path))
+            print(path)
+            window.close()
+            window.deleteLater()
+            app.processEvents()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

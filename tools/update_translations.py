@@ -1,0 +1,40 @@
+"""Regenerate resources/i18n/kctool_zh_CN.ts from the GUI sources and compile the .qm.
+
+    python3 tools/update_translations.py
+
+`pyside6-lupdate` keeps existing translations and marks new strings "unfinished"; translate those
+in Qt Linguist (``pyside6-linguist resources/i18n/kctool_zh_CN.ts``) or by hand, then run this again
+so `pyside6-lrelease` writes the .qm the application loads. Commit both files.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+TS = REPO / "resources" / "i18n" / "kctool_zh_CN.ts"
+QM = TS.with_suffix(".qm")
+
+
+def tool(name: str) -> str:
+    found = shutil.which(name)
+    if found is None:
+        sys.exit(f"{name} not found; it comes with PySide6 (pip install PySide6-Essentials)")
+    return found
+
+
+def main() -> int:
+    sources = sorted(str(p.relative_to(REPO)) for p in (REPO / "kctool" / "ui").rglob("*.py"))
+    TS.parent.mkdir(parents=True, exist_ok=True)
+    subprocess.run([tool("pyside6-lupdate"), "-no-obsolete", "-locations", "none", *sources,
+                    "-ts", str(TS.relative_to(REPO))], cwd=REPO, check=True)
+    subprocess.run([tool("pyside6-lrelease"), str(TS.relative_to(REPO)), "-qm", str(QM.relative_to(REPO))],
+                   cwd=REPO, check=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
