@@ -6,9 +6,11 @@
 
 Cases (issue 4):
 
-1. Median RTT of a 0x17 exchange through `BlockingClient` (session core) to `SimServer`
+1. Median RTT of a 0x17 exchange through `BlockingClient` (session core) to `kctool sim`
    (simulator core: decode, handle, encode), minus the median RTT of a raw `socket` client
-   against a raw echo thread, measured in the same run. Goal: ≤ 0.2 ms added.
+   against a raw echo, measured in the same run. Both peers run in their own processes, as a
+   controller does: in one process the client and the simulator would take turns on the GIL.
+   Goal: ≤ 0.2 ms added.
 2. Polling 0x17 + 0x15 + 0xAF for --duration seconds (default 60) on a 20 Hz clock. The
    controller handles one request every 50 ms at most (spec §2; the session enforces it), so
    the three commands take turns in the 50 ms slots; a deadline is missed when a slot's reply
@@ -20,10 +22,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import contextlib
 import socket
 import statistics
+import subprocess
 import sys
-import threading
 import time
 from pathlib import Path
 
@@ -32,58 +35,73 @@ sys.path.insert(0, str(ROOT))
 
 from kctool import protocol as p  # noqa: E402
 from kctool.session.profile import ConnectionProfile  # noqa: E402
-from kctool.sim import SimConfig, SimServer  # noqa: E402
 from kctool.transport.blocking import BlockingClient  # noqa: E402
 
 sys.path.insert(0, str(ROOT / "bench"))
 import upload  # noqa: E402
 
-N_RTT = 400
+N_RTT = 200
 
 
-class Echo(threading.Thread):
-    def __init__(self) -> None:
-        super().__init__(daemon=True)
-        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.sock.bind(("127.0.0.1", 0))
-        self.sock.settimeout(0.2)
-        self.addr = self.sock.getsockname()
-        self.running = True
+ECHO = """
+import socket, sys
+s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+s.bind(("127.0.0.1", int(sys.argv[1])))
+print("ready", flush=True)
+while True:
+    d, a = s.recvfrom(2048)
+    s.sendto(d, a)
+"""
 
-    def run(self) -> None:
-        while self.running:
-            try:
-                data, addr = self.sock.recvfrom(2048)
-            except TimeoutError:
-                continue
-            self.sock.sendto(data, addr)
+
+def free_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@contextlib.contextmanager
+def peer(kind: str):
+    """A raw echo or `kctool sim --ready` in its own process; yields its (host, port)."""
+    port = free_port()
+    if kind == "echo":
+        cmd = [sys.executable, "-c", ECHO, str(port)]
+    else:
+        cmd = [sys.executable, "-m", "kctool", "sim", "--port", str(port), "--ready", "--no-prompt"]
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        line = proc.stdout.readline()  # the peer says it is listening
+        if not line:
+            raise SystemExit(f"{kind} did not start")
+        yield ("127.0.0.1", port)
+    finally:
+        proc.terminate()
+        proc.wait(5)
 
 
 def raw_rtts(n: int) -> list[float]:
-    echo = Echo()
-    echo.start()
-    c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    c.settimeout(1.0)
     msg = p.encode_request(0x17, sequence=1)
     out = []
-    try:
-        for _ in range(n):
+    with peer("echo") as addr, socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as c:
+        c.settimeout(1.0)
+        for _ in range(n):  # the same 51 ms rhythm as the session: idle peers wake up slower
+            t_next = time.perf_counter() + 0.051
             t0 = time.perf_counter()
-            c.sendto(msg, echo.addr)
+            c.sendto(msg, addr)
             c.recvfrom(2048)
             out.append(time.perf_counter() - t0)
-    finally:
-        echo.running = False
-        echo.join()
-        c.close()
-        echo.sock.close()
+            _wait_until(t_next)
     return out
+
+
+def _wait_until(t: float) -> None:
+    while time.perf_counter() < t:
+        time.sleep(0.0005)
 
 
 def session_rtts(n: int) -> list[float]:
     out = []
-    with SimServer(SimConfig(ready=True), ports=[0]) as server:
-        host, port = server.addresses[0]
+    with peer("sim") as (host, port):
         # pacing at the spec's minimum; the measurement is the exchange, not the pacing wait
         with BlockingClient(ConnectionProfile.single(host, port, pacing_ms=50)) as client:
             for _ in range(n):
@@ -93,8 +111,7 @@ def session_rtts(n: int) -> list[float]:
                 out.append(time.perf_counter() - t0)
                 if ex.reply is None:
                     raise SystemExit("the simulator did not answer")
-                while time.perf_counter() < t_next:
-                    time.sleep(0.0005)
+                _wait_until(t_next)
     return out
 
 
@@ -103,8 +120,7 @@ def polling(duration: float) -> dict:
     slot = 0.05
     missed = answered = sent = 0
     worst = 0.0
-    with SimServer(SimConfig(ready=True), ports=[0]) as server:
-        host, port = server.addresses[0]
+    with peer("sim") as (host, port):
         with BlockingClient(ConnectionProfile.single(host, port, pacing_ms=50, read_retries=0)) as client:
             t0 = time.monotonic()
             k = 0

@@ -543,7 +543,7 @@ def _gen_chunk_packer(chunk: "ChunkOp", exact: bool):
     single-chunk struct, e.g. a table element); no counts, no reserved overrides.
     exact=False: `value.get` per field, as the general path; reserved overrides, keep_counts
     and '_.' count refs are left to the general path."""
-    fmt, args, names, counts, reserved = "<", [], [], [], []
+    fmt, args, names, counts, reserved, texts = "<", [], [], [], [], []
     ns: dict[str, Any] = {"error": st.error}
     for k, s in enumerate(chunk.slots):
         t = type(s)
@@ -551,6 +551,10 @@ def _gen_chunk_packer(chunk: "ChunkOp", exact: bool):
             fmt += s.fmt
             names.append((k, s))
             args.append(f"x{k}")
+        elif t is _AsciiSlot and not exact:
+            fmt += s.fmt
+            texts.append((k, s))
+            args.append(f"t{k}")
         elif t is _ReservedSlot:
             fmt += f"{s.size}x"
             reserved.append(s.name)
@@ -584,6 +588,11 @@ def _gen_chunk_packer(chunk: "ChunkOp", exact: bool):
             for k, s in names:
                 ns[f"D{k}"] = s.default()
                 src.append(f"    x{k} = get({s.name!r}, D{k})")
+            for k, s in texts:  # ASCII that fits; anything else goes to the general path to be named
+                src.append(f"    t{k} = get({s.name!r}, '')")
+                src.append(f"    if type(t{k}) is not str or not t{k}.isascii() or len(t{k}) > {s.size}:")
+                src.append("        return None")
+                src.append(f"    t{k} = t{k}.encode('ascii')")
             for k, s in counts:  # as _CountSlot.put without keep_counts; odd targets: general path
                 src.append(f"    c{k} = get({s.of!r})")
                 src.append(f"    if c{k} is None:")

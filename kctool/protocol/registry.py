@@ -14,6 +14,8 @@ from typing import Any
 
 import construct as cs
 
+from kctool.errors import LocalProtocolError
+
 
 class ServiceGroup(enum.Enum):
     """Which unit of a vehicle serves a command; a connection profile has an endpoint per group."""
@@ -97,9 +99,7 @@ class Registry:
         return self._by_code.get(code)
 
     def lookup(self, text: str | int) -> Command:
-        """Find a command by code (17, "0x17", "17h") or key ("run_status")."""
-        from kctool.errors import LocalProtocolError
-
+        """Find a command by code (0x17, "0x17", "17", "17h": hex, as the spec writes codes) or key."""
         if isinstance(text, int):
             cmd = self._by_code.get(text)
         else:
@@ -107,7 +107,7 @@ class Registry:
             cmd = self._by_key.get(t)
             if cmd is None:
                 try:
-                    code = int(t[:-1], 16) if t.endswith("h") else int(t, 16 if t.startswith("0x") else 16)
+                    code = int(t[:-1] if t.endswith("h") else t, 16)
                 except ValueError:
                     code = None
                 cmd = self._by_code.get(code) if code is not None else None
