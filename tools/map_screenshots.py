@@ -1,10 +1,13 @@
 """Render the map canvas to PNGs for the docs (offscreen).
 
-    python3 tools/map_screenshots.py     # → docs/screenshots/map-demo.png, map-field.png
+    python3 tools/map_screenshots.py     # → docs/screenshots/map-demo.png, map-field.png,
+                                         #   map-dock.png
 
 map-demo: the demo warehouse with two vehicles, one en route (route highlighted, trail), and
 a picked target, path and pose; map-field: the real field sample from ../shared/ (skipped
-with a note where it is absent).
+with a note where it is absent); map-dock: the main window's map dock (`attach_map`) on a
+real simulator over UDP, the vehicle halfway through a 0x16 navigation picked with the
+Target tool and sent, its position from the 0xAF subscription.
 """
 
 from __future__ import annotations
@@ -13,13 +16,14 @@ import math
 import os
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 
-from PySide6.QtCore import QSettings  # noqa: E402
+from PySide6.QtCore import QSettings, Qt  # noqa: E402
 from PySide6.QtWidgets import QApplication, QDockWidget, QMainWindow  # noqa: E402
 
 from kctool.resources import resource_path  # noqa: E402
@@ -103,13 +107,75 @@ def field(clock: Clock, qsettings: QSettings) -> Path | None:
     return out
 
 
+def wait_until(app: QApplication, condition, timeout: float, what: str) -> None:  # noqa: ANN001
+    deadline = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > deadline:
+            raise SystemExit(f"map-dock: timed out waiting for {what}")
+        app.processEvents()
+        time.sleep(0.005)
+
+
+def dock_in_window(tmp: Path) -> Path:
+    """The main window's map dock while the simulated vehicle drives a 0x16 navigation."""
+    from kctool.presets import PresetStore
+    from kctool.session.profile import ConnectionProfile
+    from kctool.sim import SimConfig, SimServer
+    from kctool.ui.main_window import MainWindow
+    from kctool.ui.map.integration import attach_map
+    from kctool.ui.map.view import Tool
+    from kctool.ui.session_bridge import SessionBridge
+    from kctool.ui.settings import Settings
+
+    app = QApplication.instance()
+    demo_map = resource_path("maps", "demo-warehouse.xmap")
+    with SimServer(SimConfig(map_path=demo_map, ready=True, time_scale=4.0), ports=[0]) as server:
+        host, port = server.addresses[0]
+        bridge = SessionBridge(ConnectionProfile.single(host, port, name="sim-1"))
+        window = MainWindow(Settings(path=tmp / "dock.ini"), PresetStore(tmp / "presets"))
+        window.resize(1920, 1000)
+        window.show()
+        m = attach_map(window, bridge, site=server, vehicle_id="sim-1")
+        # room for the map: the default layout stacks it small under the presets
+        window.resizeDocks([window.docks["map"]], [1180], Qt.Orientation.Horizontal)
+        window.resizeDocks([window.docks["presets"], window.docks["map"]], [100, 860],
+                           Qt.Orientation.Vertical)
+        app.processEvents()
+        m.view.fit_to_map()
+        wait_until(app, lambda: m.view.vehicle_item("sim-1") is not None, 5, "the first pose")
+        # what the user does: Target tool, click the goal, Send
+        goal = m.view.site.point(68)
+        m.view.set_tool(Tool.TARGET)
+        m.view.pick_at(goal.x, goal.y)
+        bridge.reply_received.connect(
+            lambda ex, packet, rtt: window.show_reply(packet, rtt * 1000) if ex.tag == "user" else None)
+        bridge.request(0x16, window.current_body(), tag="user")
+        window.show_sending(window.current_command())
+        route = m.view.vehicle_route("sim-1")
+        # on the last leg, northwards up x = 20: its label (to the right) hides none of the route
+        wait_until(app, lambda: 64 in route.passed_ids and len(route.remaining_ids) >= 3, 30,
+                   "the vehicle to be under way")
+        item = m.view.vehicle_item("sim-1")
+        dock = m.window_dock
+        m.dock.panel.on_cursor_moved(goal.x, goal.y)
+        app.processEvents()
+        out = OUT / "map-dock.png"
+        dock.grab().save(str(out))
+        print(f"map-dock: dock {dock.width()}×{dock.height()}, vehicle at {item.x:.2f}, {item.y:.2f}; passed {route.passed_ids}, "
+              f"remaining {route.remaining_ids}; live source {m.feed().live_mode}")
+        m.detach()
+        bridge.close()
+        window.close()
+    return out
+
+
 def main() -> int:
     app = QApplication.instance() or QApplication([])
     app.setStyle("Fusion")
     OUT.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         qs = QSettings(str(Path(tmp) / "shots.ini"), QSettings.Format.IniFormat)
-        for path in (demo(Clock(), qs), field(Clock(), qs)):
+        for path in (demo(Clock(), qs), field(Clock(), qs), dock_in_window(Path(tmp))):
             if path:
                 print(path)
     return 0

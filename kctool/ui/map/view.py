@@ -402,6 +402,15 @@ class MapView(pg.PlotWidget):
         self._waypoints.clear()
         self.picks.clear()
 
+    def set_targets(self, point_ids: Sequence[int]) -> None:
+        """Replace the target flags (e.g. by what a request form now holds) without emitting
+        anything; ids not on the map are skipped. Path, pose and spot picks stay."""
+        site = self.site
+        ids = [int(i) for i in point_ids if site is not None and int(i) in site.points_by_id]
+        self._targets = ids
+        self.picks.targets = [(i, site.point(i).x, site.point(i).y) for i in ids] if site else []
+        self.picks.changed()
+
     def pick_at(self, x: float, y: float,
                 modifiers: Qt.KeyboardModifier = Qt.KeyboardModifier.NoModifier) -> None:
         """What a left click at map position (x, y) does with the current tool; real clicks
