@@ -857,16 +857,13 @@ class RawPlan:
         out += _as_bytes(prefix.rstrip(".") or "value", value, None)
 
 
-class VariantOp:
-    """A named field holding a `VariantPlan` value."""
+class _NestedOp:
+    """A named field whose value is decoded by a nested plan (a struct or a variant)."""
 
     kind = "value"
 
-    def __init__(self, name: str, meta: FieldMeta, plan: VariantPlan) -> None:
+    def __init__(self, name: str, meta: FieldMeta, plan) -> None:
         self.name, self.meta, self.plan = name, meta, plan
-
-    def default(self):
-        return {}
 
     def decode(self, ds, pos, obj, scope, prefix):
         val, pos = _decode_named(self.plan, ds, pos, obj, self.name, scope, prefix)
@@ -875,6 +872,20 @@ class VariantOp:
     def encode(self, es, value, scope, out, prefix):
         v = value.get(self.name)
         self.plan.encode(es, {} if v is None else v, scope, out, prefix + self.name + ".")
+
+
+class VariantOp(_NestedOp):
+    """A named field holding a `VariantPlan` value (its layout depends on an earlier field)."""
+
+    def default(self):
+        return {}
+
+
+class StructOp(_NestedOp):
+    """A named nested struct."""
+
+    def default(self):
+        return self.plan.defaults()
 
 
 def _decode_named(plan, ds, pos, obj, name, scope, prefix):
@@ -887,26 +898,6 @@ def _decode_named(plan, ds, pos, obj, name, scope, prefix):
         raise
     obj[name] = val
     return val, pos
-
-
-class StructOp:
-    """A named nested struct."""
-
-    kind = "value"
-
-    def __init__(self, name: str, meta: FieldMeta, plan: StructPlan) -> None:
-        self.name, self.meta, self.plan = name, meta, plan
-
-    def default(self):
-        return self.plan.defaults()
-
-    def decode(self, ds, pos, obj, scope, prefix):
-        val, pos = _decode_named(self.plan, ds, pos, obj, self.name, scope, prefix)
-        return pos
-
-    def encode(self, es, value, scope, out, prefix):
-        v = value.get(self.name)
-        self.plan.encode(es, {} if v is None else v, scope, out, prefix + self.name + ".")
 
 
 class PaddedBytesOp:

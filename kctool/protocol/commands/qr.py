@@ -73,8 +73,8 @@ QrControlRequest = T.struct(
 )
 
 # §6.2 / §6.4 Landmark (16 bytes) --------------------------------------------------------------
-QrLandmark = T.struct(
-    "QrLandmark",
+#: the fields 0x00-0x0E that the 0xF1/0xF5 and the 0xF6 landmarks share
+_QR_SEGMENT_HEAD = (
     T.u16("end_tag_id", "任务段终点二维码标签ID", "end tag id"),
     T.u16("segment_id", "任务路段ID", "segment id"),
     *_segment_motion(),
@@ -82,6 +82,11 @@ QrLandmark = T.struct(
     T.u8("laser_mask", "激光屏蔽使能", "laser masking", choices=LASER_MASK),
     T.u16("speed", "该任务路段运行线速度", "speed", unit="cm/s"),
     T.u8("rotation_limit", "角度旋转限制", "rotation direction", choices=ROTATION_LIMIT),
+)
+
+QrLandmark = T.struct(
+    "QrLandmark",
+    *_QR_SEGMENT_HEAD,
     T.reserved(1),
 )
 
@@ -143,13 +148,7 @@ ADJUST_BITS = (
 
 QrActionLandmark = T.struct(
     "QrActionLandmark",
-    T.u16("end_tag_id", "任务段终点二维码标签ID", "end tag id"),
-    T.u16("segment_id", "任务路段ID", "segment id"),
-    *_segment_motion(),
-    T.u8("stop", "到该段终点后中止标志", "stop at the end", choices=STOP_FLAG),
-    T.u8("laser_mask", "激光屏蔽使能", "laser masking", choices=LASER_MASK),
-    T.u16("speed", "该任务路段运行线速度", "speed", unit="cm/s"),
-    T.u8("rotation_limit", "角度旋转限制", "rotation direction", choices=ROTATION_LIMIT),
+    *_QR_SEGMENT_HEAD,
     T.u8("rotation_speed", "旋转速度", "rotation speed", unit="0.02 rad/s"),
     T.bits("adjust", T.U8, ADJUST_BITS, "调整限制", "adjustment limits",
            help_en="only for points that need adjusting"),
