@@ -1,6 +1,7 @@
 """Grab the main window in a realistic state, in English and Chinese, into docs/screenshots/.
 
     xvfb-run -a python3 tools/screenshots.py          # or QT_QPA_PLATFORM=offscreen
+    python3 tools/screenshots.py --demo               # `kctool --demo` after sending 0x17 → demo-*.png
 
 Uses a throw-away settings file and preset folder, so the user's own stay untouched.
 """
@@ -46,9 +47,44 @@ def stage(window: MainWindow, store: PresetStore) -> None:
     window.show_reply(p.decode(reply, explain=True), 3.8)
 
 
+def demo(app: QApplication, out: Path) -> None:
+    """The window as `kctool --demo` opens it, after Send on 0x17 got its reply from the simulator."""
+    from PySide6.QtCore import QEventLoop
+
+    from kctool.ui.app import create_main
+
+    with tempfile.TemporaryDirectory() as tmp:
+        for lang, name in (("en", "demo-en.png"), ("zh", "demo-zh.png")):
+            i18n.set_language(lang)
+            window, controller = create_main(Settings(path=Path(tmp) / "kctool.ini"), demo=True,
+                                             store=PresetStore(Path(tmp) / "presets"))
+            window.resize(1600, 980)
+            window.show()
+            window.select_command(0x17)
+            loop = QEventLoop()
+            controller.bridge.reply_received.connect(lambda *_a: loop.quit())
+            QTimer.singleShot(3000, loop.quit)
+            window.workbench.send()
+            loop.exec()
+            for _ in range(5):
+                app.processEvents()
+            path = out / name
+            window.grab().save(str(path))
+            print(path)
+            controller.shutdown()
+            window.close()
+            window.deleteLater()
+            app.processEvents()
+
+
 def main() -> int:
     os.environ.setdefault("QT_SCALE_FACTOR", "1")
     app = make_app(sys.argv[:1])
+    if "--demo" in sys.argv[1:]:
+        out = REPO / "docs" / "screenshots"
+        out.mkdir(parents=True, exist_ok=True)
+        demo(app, out)
+        return 0
     out = REPO / "docs" / "screenshots"
     out.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:

@@ -3,7 +3,8 @@
 Each sub-command family lives in its own module exposing ``register(subparsers)``; a module
 sets ``func`` on its parser with ``set_defaults(func=...)``, and that function returns the exit
 code. Errors of the project's own types are printed as one sentence, never as a traceback.
-The CLI imports no Qt: the bare ``kctool`` (no sub-command) hands over to the GUI lazily.
+The CLI imports no Qt: the bare ``kctool`` (no sub-command) and ``kctool --demo`` hand over to
+the GUI, imported only then.
 """
 
 from __future__ import annotations
@@ -31,6 +32,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0).",
     )
     parser.add_argument("--version", action="version", version=f"kctool {__version__}")
+    parser.add_argument("--demo", action="store_true",
+                        help="open the GUI with the built-in simulator running on the demo site")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
         try:
@@ -48,8 +51,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     func = getattr(args, "func", None)
     if func is None:
-        parser.print_help()
-        return 0
+        return _gui(parser, demo=args.demo)
     try:
         return int(func(args) or 0)
     except KctoolError as exc:
@@ -59,3 +61,14 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+
+
+def _gui(parser: argparse.ArgumentParser, *, demo: bool) -> int:
+    """The bare ``kctool``: the workbench window (Qt imported here, never at CLI start)."""
+    try:
+        from kctool.ui.app import run
+    except ImportError as exc:  # a CLI-only install without PySide6
+        print(f"kctool: the GUI is not available ({exc}); sub-commands still work:", file=sys.stderr)
+        parser.print_help()
+        return 2
+    return run(["kctool", "--demo"] if demo else ["kctool"])

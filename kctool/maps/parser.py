@@ -6,15 +6,18 @@ on curves, and full point copies inside ``start_pos``/``end_pos``. The parser re
 the model types and keeps every attribute as text beside it; the original bytes ride along
 in `SiteMap.source` for the writer.
 
-Speed matters (50k points / 60k curves in well under 1.5 s): the work per element is one
-lookup of its attribute layout (cached per distinct attribute-name tuple) and one conversion
-per typed field.
+Speed matters (50k points / 60k curves in under 1.5 s): the work per element is one
+lookup of its attribute layout (cached per distinct attribute-name tuple), one conversion
+per typed field (coordinate and curve-end id texts remembered per parse), and one object
+built by `_builder`, bypassing the frozen dataclasses' slow generated ``__init__``.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import gc
 import os
+from collections.abc import Callable
 from typing import Any
 
 from lxml import etree
@@ -66,6 +69,111 @@ def parse_map(
 
 
 _new_tuple = tuple.__new__  # Vec2(x, y) without NamedTuple's Python-level __new__
+_new = object.__new__
+_UNSET: Any = object()  # "no child has set this slot yet" (None is a real value for control points)
+
+
+def _builder(cls: type) -> Callable[[list[Any]], Any]:
+    """A constructor for a frozen, slotted model class taking every field's value in
+    `dataclasses.fields` order — ~8x faster than calling the class.
+
+    Why: the generated ``__init__`` of a frozen dataclass stores each field through
+    ``object.__setattr__`` (~90 ns a field: ~2 µs for a 24-field Curve, 10^5 times per big
+    map). Here the fields are stored into an instance of a mutable twin class with the same
+    slots (plain slot stores, a few ns each), and the instance then becomes a `cls` by
+    ``__class__`` assignment, which Python allows between classes with identical layouts
+    (it raises TypeError otherwise, checked once below). Nothing else differs: the model
+    classes have no ``__post_init__`` and the caller passes a value for every field."""
+    names = tuple(f.name for f in dataclasses.fields(cls))
+    if getattr(cls, "__slots__", None) != names or cls.__bases__ != (object,) or hasattr(
+        cls, "__post_init__"
+    ):
+        raise TypeError(f"{cls.__name__} is not a plain slotted dataclass")
+    twin = type(f"_{cls.__name__}Builder", (), {"__slots__": names})
+    # One unpacking assignment to all slots, generated the way dataclasses generates
+    # __init__: `obj.id, obj.start, … = values`.
+    targets = ", ".join(f"obj.{name}" for name in names)
+    code = (
+        "def build(values):\n"
+        "    obj = new(twin)\n"
+        f"    {targets}, = values\n"
+        "    set_attr(obj, '__class__', cls)\n"
+        "    return obj\n"
+    )
+    scope = {"new": _new, "twin": twin, "cls": cls, "set_attr": object.__setattr__}
+    exec(code, scope)  # noqa: S102 - code built above from the dataclass's own field names
+    build = scope["build"]
+    build.__doc__ = f"{cls.__name__} from the values of its {len(names)} fields, in order"
+    build.__qualname__ = f"_builder.<{cls.__name__}>"
+    default = [None] * len(names)
+    if type(build(default)) is not cls:  # a layout mismatch raises TypeError here
+        raise TypeError(f"cannot build {cls.__name__}")
+    return build
+
+
+def _area_builder(cls: type) -> Callable[[list[Any]], Any]:
+    """Areas inherit their slots, so they have no twin; they are few, the class call will do."""
+    names = tuple(f.name for f in dataclasses.fields(cls))
+    return lambda values: cls(**dict(zip(names, values)))
+
+
+class _Form:
+    """How one kind of element becomes one model class.
+
+    `base` holds the class's field defaults in field order, the schema's defaults winning;
+    `layouts` caches, per distinct attribute-name tuple seen, which attribute feeds which
+    field and how it is parsed (real maps have a handful of layouts for 10^5 elements)."""
+
+    __slots__ = ("cls", "spec", "at", "attrs_at", "base", "build", "layouts")
+
+    def __init__(self, cls: type, spec: tuple[AttrField, ...]) -> None:
+        fields = dataclasses.fields(cls)
+        self.cls = cls
+        self.spec = spec
+        self.at = {f.name: i for i, f in enumerate(fields)}
+        self.attrs_at = self.at["attrs"]
+        base = [None if f.default is dataclasses.MISSING else f.default for f in fields]
+        for f in spec:
+            base[self.at[f.name]] = f.default
+        self.base = base
+        self.build = _area_builder(cls) if issubclass(cls, Area) else _builder(cls)
+        self.layouts: dict[tuple[str, ...], tuple] = {}
+
+    def layout(self, names: tuple[str, ...]) -> tuple:
+        """``(names, present, missing)``: `present` lists ``(field position, attribute
+        position, parse, AttrField)`` in schema order; `missing` the required fields absent."""
+        low: dict[str, int] = {}
+        for i, name in enumerate(names):
+            low.setdefault(name.lower(), i)
+        present = []
+        for f in self.spec:
+            index = low.get(f.xml.lower())
+            if index is not None:
+                present.append((self.at[f.name], index, _fast_parse(f.codec), f))
+        missing = tuple(f for f in self.spec if f.required and low.get(f.xml.lower()) is None)
+        plan = (names, tuple(present), missing)
+        self.layouts[names] = plan
+        return plan
+
+
+def _fast_parse(codec: schema.Codec) -> Callable[[str], Any] | None:
+    """The parse to try first: None = keep the text; the `int` builtin for integers (what
+    the codec tries first too; anything it refuses goes to the codec). Others: the codec."""
+    if codec.parse is schema.STR.parse:
+        return None
+    if codec.parse is schema.INT.parse:
+        return int
+    return codec.parse
+
+
+_FORMS_OF: dict[type, tuple[AttrField, ...]] = {
+    Header: schema.HEADER,
+    PathTemplate: schema.TEMPLATE,
+    Property: schema.PROPERTY,
+    Point: schema.POINT,
+    Curve: schema.CURVE,
+    **{cls: schema.AREA_FIELDS[tag] for tag, cls in AREA_CLASSES.items()},
+}
 
 
 def _describe(el: etree._Element) -> str:
@@ -85,67 +193,79 @@ def _get_ci(el: etree._Element, name: str) -> str | None:
 
 
 class _Reader:
-    """One parse: holds the file name for messages and the attribute-layout cache."""
+    """One parse: holds the file name for messages and the per-class attribute layouts."""
 
     def __init__(self, source: str) -> None:
         self.source = source
-        self._plans: dict[tuple[int, tuple[str, ...]], tuple[tuple[str, ...], tuple]] = {}
+        self.forms = {cls: _Form(cls, spec) for cls, spec in _FORMS_OF.items()}
+        self.floats: dict[str, float] = {}  # coordinate text → value, see xy()
+        self.point_ids: dict[str, int] = {}  # curve-end id text → point id, see curve_end()
 
     # -- errors ---------------------------------------------------------------------------
     def error(self, el: etree._Element, message: str) -> MapFileError:
         return MapFileError(message, path=self.source, line=el.sourceline, element=_describe(el))
 
     # -- attributes -----------------------------------------------------------------------
-    def fields(
-        self, el: etree._Element, spec: tuple[AttrField, ...], kw: dict[str, Any]
-    ) -> Attrs:
-        """Fill `kw` with the typed fields of `spec` from `el`; return all attributes."""
+    def fields(self, el: etree._Element, form: _Form) -> list[Any]:
+        """The values of `form`'s class in field order: defaults, then the typed attributes
+        of `el`, and `attrs` (all attributes as read). The caller fills in the rest."""
         names = tuple(el.keys())
-        cache_key = (id(spec), names)
-        plan = self._plans.get(cache_key)
+        plan = form.layouts.get(names)
         if plan is None:
-            plan = self._plan(spec, names)
-        shared_names, present, defaults, missing = plan
+            plan = form.layout(names)
+        shared_names, present, missing = plan
         values = tuple(el.values())
-        kw.update(defaults)
-        for name, index, parse, f in present:
+        out = form.base.copy()
+        for at, index, parse, f in present:
             text = values[index]
             if text:
-                try:
-                    kw[name] = parse(text)
-                except ValueError as exc:
-                    raise self.error(el, f"attribute {f.xml}={text!r} is {exc}") from None
+                if parse is None:
+                    out[at] = text
+                else:
+                    try:
+                        out[at] = parse(text)
+                    except ValueError:
+                        out[at] = self.parse_slow(el, f, text)
             elif f.required:
                 raise self.error(el, f"attribute {f.xml} is missing or empty")
         if missing:
             raise self.error(el, f"attribute {missing[0].xml} is missing or empty")
-        return Attrs(shared_names, values)
+        # Sharing the layout's names tuple keeps one copy per layout, not one per element;
+        # Attrs is filled directly, its __init__ would be a Python call per element.
+        attrs = _new(Attrs)
+        attrs.names = shared_names
+        attrs.values = values
+        out[form.attrs_at] = attrs
+        return out
 
-    def _plan(self, spec: tuple[AttrField, ...], names: tuple[str, ...]) -> tuple:
-        low: dict[str, int] = {}
-        for i, name in enumerate(names):
-            low.setdefault(name.lower(), i)
-        present = []
-        defaults = {}
-        for f in spec:
-            index = low.get(f.xml.lower())
-            defaults[f.name] = f.default
-            if index is not None:
-                present.append((f.name, index, f.codec.parse, f))
-        missing = tuple(f for f in spec if f.required and low.get(f.xml.lower()) is None)
-        plan = (names, tuple(present), defaults, missing)
-        self._plans[(id(spec), names)] = plan
-        return plan
+    def parse_slow(self, el: etree._Element, f: AttrField, text: str) -> Any:
+        """The codec's own parse (``"3.0"`` as an integer), or its reason in a MapFileError."""
+        try:
+            return f.codec.parse(text)
+        except ValueError as exc:
+            raise self.error(el, f"attribute {f.xml}={text!r} is {exc}") from None
 
     def xy(self, el: etree._Element) -> Vec2:
+        """The element's ``x``/``y``. Coordinate texts repeat (each curve end embeds a copy of
+        its point; grids share rows and columns), so parsed ones are remembered for this
+        parse: a dict hit costs a fifth of float() on 17 digits, and equal texts share one
+        float object. Only finite numbers are remembered; anything else takes the slow path."""
         get = el.get
-        try:
-            x = float(get("x"))  # type: ignore[arg-type]
-            y = float(get("y"))  # type: ignore[arg-type]
-        except (TypeError, ValueError):
-            return self._xy_slow(el)
-        if x - x != 0.0 or y - y != 0.0:  # NaN or infinity
-            return self._xy_slow(el)
+        floats = self.floats
+        tx = get("x")
+        ty = get("y")
+        x = floats.get(tx)  # type: ignore[arg-type]
+        y = floats.get(ty)  # type: ignore[arg-type]
+        if x is None or y is None:
+            try:
+                x = float(tx)  # type: ignore[arg-type]
+                y = float(ty)  # type: ignore[arg-type]
+            except (TypeError, ValueError):
+                return self._xy_slow(el)
+            if x - x != 0.0 or y - y != 0.0:  # NaN or infinity
+                return self._xy_slow(el)
+            floats[tx] = x  # type: ignore[index]
+            floats[ty] = y  # type: ignore[index]
         return _new_tuple(Vec2, (x, y))
 
     def _xy_slow(self, el: etree._Element) -> Vec2:
@@ -160,9 +280,8 @@ class _Reader:
         return Vec2(out[0], out[1])
 
     def prop(self, el: etree._Element) -> Property:
-        kw: dict[str, Any] = {}
-        attrs = self.fields(el, schema.PROPERTY, kw)
-        return Property(attrs=attrs, **kw)
+        form = self.forms[Property]
+        return form.build(self.fields(el, form))
 
     # -- document -------------------------------------------------------------------------
     def read(self, stream, data: bytes) -> SiteMap:  # noqa: ANN001 - iter_top_level()
@@ -184,6 +303,13 @@ class _Reader:
                         root, "the root element must be <MAP>; this is not a .xmap map")
                 continue
             tag = el.tag
+            # Exact names first: real files write them in lower case.
+            if tag == "advanced_point":
+                points.append(point(el, index))
+                continue
+            if tag == "advanced_curve":
+                curves.append(curve(el, index))
+                continue
             low = tag.lower()
             if low == "advanced_point":
                 points.append(point(el, index))
@@ -219,31 +345,36 @@ class _Reader:
         )
 
     def header(self, el: etree._Element, index: int) -> Header:
-        kw: dict[str, Any] = {}
-        attrs = self.fields(el, schema.HEADER, kw)
+        form = self.forms[Header]
+        at = form.at
+        out = self.fields(el, form)
         for child in el:
             tag = child.tag
             if isinstance(tag, str):
                 low = tag.lower()
                 if low == "min_pos":
-                    kw["min_pos"] = self.xy(child)
+                    out[at["min_pos"]] = self.xy(child)
                 elif low == "max_pos":
-                    kw["max_pos"] = self.xy(child)
-        return Header(attrs=attrs, line=el.sourceline, source_index=index, **kw)
+                    out[at["max_pos"]] = self.xy(child)
+        out[at["line"]] = el.sourceline
+        out[at["source_index"]] = index
+        return form.build(out)
 
     def template(self, el: etree._Element, index: int) -> PathTemplate:
-        kw: dict[str, Any] = {}
-        attrs = self.fields(el, schema.TEMPLATE, kw)
-        props = tuple(
+        form = self.forms[PathTemplate]
+        at = form.at
+        out = self.fields(el, form)
+        out[at["properties"]] = tuple(
             self.prop(c) for c in el if isinstance(c.tag, str) and c.tag.lower() == "property"
         )
-        return PathTemplate(
-            attrs=attrs, properties=props, line=el.sourceline, source_index=index, **kw
-        )
+        out[at["line"]] = el.sourceline
+        out[at["source_index"]] = index
+        return form.build(out)
 
     def point(self, el: etree._Element, index: int) -> Point:
-        kw: dict[str, Any] = {}
-        attrs = self.fields(el, schema.POINT, kw)
+        form = self.forms[Point]
+        at = form.at
+        out = self.fields(el, form)
         pos = None
         props: list[Property] = []
         for child in el:
@@ -260,13 +391,26 @@ class _Reader:
                     props.append(self.prop(child))
         if pos is None:
             raise self.error(el, "has no <pos> child, so the point has no position")
-        return Point(
-            x=pos[0], y=pos[1], properties=tuple(props), attrs=attrs,
-            line=el.sourceline, source_index=index, **kw,
-        )
+        out[at["x"]], out[at["y"]] = pos
+        if props:
+            out[at["properties"]] = tuple(props)
+        out[at["line"]] = el.sourceline
+        out[at["source_index"]] = index
+        return form.build(out)
 
     def curve_end(self, el: etree._Element) -> CurveEnd:
         text = el.get("id")
+        # Every point id is written in several curve ends; remember the parsed ones.
+        point_id = self.point_ids.get(text)  # type: ignore[arg-type]
+        if point_id is None:
+            point_id = self.curve_end_id(el, text)
+        for child in el:
+            tag = child.tag
+            if tag == "pos" or (isinstance(tag, str) and tag.lower() == "pos"):
+                return _new_tuple(CurveEnd, (point_id, *self.xy(child)))
+        return CurveEnd(point_id)
+
+    def curve_end_id(self, el: etree._Element, text: str | None) -> int:
         if text is None:
             text = _get_ci(el, "id")
         try:
@@ -278,50 +422,64 @@ class _Reader:
                 point_id = None
         if point_id is None:
             raise self.error(el, f"attribute id={text!r} does not name a point")
-        for child in el:
-            tag = child.tag
-            if tag == "pos" or (isinstance(tag, str) and tag.lower() == "pos"):
-                x, y = self.xy(child)
-                return _new_tuple(CurveEnd, (point_id, x, y))
-        return CurveEnd(point_id)
+        if el.get("id") is not None:
+            self.point_ids[text] = point_id  # type: ignore[index]
+        return point_id
 
+    #: Curve child (lower case) → its field.
     _CURVE_CHILD = {
         "start_pos": "start", "end_pos": "end", "control1_pos": "control1",
         "control2_pos": "control2",
     }
 
     def curve(self, el: etree._Element, index: int) -> Curve:
-        kw: dict[str, Any] = {}
-        attrs = self.fields(el, schema.CURVE, kw)
+        form = self.forms[Curve]
+        out = self.fields(el, form)
+        start = end = control1 = control2 = _UNSET
         props: list[Property] = []
-        slot_of = self._CURVE_CHILD
+        # Children as real files write them take the first branches; a child's name is
+        # matched as written (the last of a kind wins), else in lower case (an oddly cased
+        # duplicate never overrides one read before).
         for child in el:
             tag = child.tag
-            slot = slot_of.get(tag)  # type: ignore[call-overload]
-            if slot is None:
-                if not isinstance(tag, str):
-                    continue
+            if tag == "start_pos":
+                start = self.curve_end(child)
+            elif tag == "end_pos":
+                end = self.curve_end(child)
+            elif tag == "control1_pos":
+                control1 = self.xy(child)
+            elif tag == "control2_pos":
+                control2 = self.xy(child)
+            elif isinstance(tag, str):
                 low = tag.lower()
                 if low == "property":
                     props.append(self.prop(child))
-                    continue
-                slot = slot_of.get(low)
-                if slot is None or slot in kw:
-                    continue
-            if slot == "start" or slot == "end":
-                kw[slot] = self.curve_end(child)
-            else:
-                kw[slot] = self.xy(child)
-        if "start" not in kw or "end" not in kw:
-            which = "start" if "start" not in kw else "end"
+                elif low == "start_pos" and start is _UNSET:
+                    start = self.curve_end(child)
+                elif low == "end_pos" and end is _UNSET:
+                    end = self.curve_end(child)
+                elif low == "control1_pos" and control1 is _UNSET:
+                    control1 = self.xy(child)
+                elif low == "control2_pos" and control2 is _UNSET:
+                    control2 = self.xy(child)
+        if start is _UNSET or end is _UNSET:
+            which = "start" if start is _UNSET else "end"
             raise self.error(el, f"has no <{which}_pos> child, so the curve has no {which}")
-        return Curve(
-            properties=tuple(props), attrs=attrs, line=el.sourceline, source_index=index, **kw
-        )
+        at = form.at
+        out[at["start"]] = start
+        out[at["end"]] = end
+        out[at["control1"]] = None if control1 is _UNSET else control1
+        out[at["control2"]] = None if control2 is _UNSET else control2
+        if props:
+            out[at["properties"]] = tuple(props)
+        out[at["line"]] = el.sourceline
+        out[at["source_index"]] = index
+        return form.build(out)
 
     def area(self, el: etree._Element, index: int, tag: str) -> Area:
-        kw: dict[str, Any] = {}
-        attrs = self.fields(el, schema.AREA_FIELDS[tag], kw)
+        form = self.forms[AREA_CLASSES[tag]]
+        at = form.at
+        out = self.fields(el, form)
         vertices: list[Vec2] = []
         devices: list[RequestDevice] = []
         for child in el:
@@ -331,14 +489,14 @@ class _Reader:
             low = ctag.lower()
             if low == "posgroup":
                 vertices.append(self.xy(child))
-            elif low == "request_devices":
+            elif low == "request_devices" and "devices" in at:  # elsewhere: kept as unknown content
                 devices.append(self.device(child))
         if devices:
-            kw["devices"] = tuple(devices)
-        cls = AREA_CLASSES[tag]
-        return cls(
-            vertices=tuple(vertices), attrs=attrs, line=el.sourceline, source_index=index, **kw
-        )
+            out[at["devices"]] = tuple(devices)
+        out[at["vertices"]] = tuple(vertices)
+        out[at["line"]] = el.sourceline
+        out[at["source_index"]] = index
+        return form.build(out)
 
     def device(self, el: etree._Element) -> RequestDevice:
         params = []

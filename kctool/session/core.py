@@ -67,6 +67,10 @@ class Session:
         self._seq = (self._seq + 1) & 0xFFFF
         return self._seq
 
+    def peek_sequence(self) -> int:
+        """The sequence number the next request will carry (for previews), without taking it."""
+        return (self._seq + 1) & 0xFFFF
+
     def request(self, command: Command | int | str, body: Any = None, *, now: float, retries: int | None = None,
                 timeout_ms: int | None = None, tag: Any = None, urgent: bool = False, keep_counts: bool = False,
                 unchecked: bool = False, overrides: dict | None = None) -> Exchange:

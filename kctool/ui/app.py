@@ -1,7 +1,13 @@
-"""The GUI entry point: ``python -m kctool.ui.app`` or `run(sys.argv)`."""
+"""The GUI entry point: ``kctool`` / ``kctool --demo``, ``python -m kctool.ui.app [--demo]`` or `run(argv)`.
+
+``--demo`` starts the built-in simulator in-process on free loopback ports with the demo
+warehouse and selects its profile, so a newcomer sees a connected vehicle at once. Without it the
+last profile is selected; on a first start (no profile yet) that is the simulator too.
+"""
 
 from __future__ import annotations
 
+import argparse
 import sys
 
 from PySide6.QtWidgets import QApplication
@@ -27,16 +33,62 @@ def start_language(settings: Settings) -> str:
     return code
 
 
-def run(argv: list[str] | None = None) -> int:
-    """Start the GUI; returns the process exit code."""
+def parse_args(argv: list[str]) -> argparse.Namespace:
+    """The GUI's own options (Qt's, such as ``-platform``, were taken out by QApplication)."""
+    parser = argparse.ArgumentParser(prog="kctool", add_help=False)
+    parser.add_argument("--demo", action="store_true")
+    args, _unknown = parser.parse_known_args(argv)
+    return args
+
+
+def create_main(settings: Settings | None = None, *, demo: bool = False, store=None, docks: bool = True):
+    """The main window with its controller, started (`demo`: on the built-in simulator).
+    `docks=False` leaves out the traffic log and the map (whose live status adds its own
+    traffic), for tests of the controller alone. Returns ``(window, controller)``; call
+    ``controller.shutdown()`` when done."""
+    from kctool.ui.controller import AppController
     from kctool.ui.main_window import MainWindow
 
+    settings = settings or Settings()
+    window = MainWindow(settings, store)
+    controller = AppController(window, settings)
+    controller.start(demo=demo)
+    if docks:
+        attach_docks(window, controller, settings)
+    return window, controller
+
+
+def attach_docks(window, controller, settings: Settings) -> None:
+    """The traffic log and the site map, both fed by the controller's session bridge."""
+    from kctool.resources import resource_path
+    from kctool.ui.map.integration import attach_map
+    from kctool.ui.traffic import TrafficLogDock
+
+    log = TrafficLogDock(window)
+    log.attach(controller.bridge)
+    window.set_dock_widget("traffic_log", log)
+    site = controller.server or resource_path("maps", "demo-warehouse.xmap")
+    controller.map = attach_map(window, controller.bridge, site=site, vehicle_id=controller.profile.name,
+                                connected=controller.connected()[0], qsettings=settings.qsettings)
+    controller.profile_changed.connect(controller.map.on_profile_changed)
+    controller.simulator_changed.connect(controller.map.on_simulator_changed)
+    controller.connected_changed.connect(controller.map.set_connected)
+    controller.traffic_log = log
+
+
+def run(argv: list[str] | None = None) -> int:
+    """Start the GUI; returns the process exit code."""
+    argv = list(argv if argv is not None else sys.argv)
     app = make_app(argv)
+    args = parse_args(app.arguments()[1:])
     settings = Settings()
     start_language(settings)
-    window = MainWindow(settings)
+    window, controller = create_main(settings, demo=args.demo)
     window.show()
-    return app.exec()
+    try:
+        return app.exec()
+    finally:
+        controller.shutdown()
 
 
 def main() -> None:  # console-script entry point

@@ -17,7 +17,7 @@ Public API for the session wiring (the lead's `session_bridge`)::
         set_dock_widget(key, widget)            fills the "traffic_log" or "map" dock (and shows it)
         add_dock(key, title, widget, area)      any further dock, with its state remembered
         set_connected(connected, reason="")     gates Send for every command
-        set_armed(armed, reason="")             gates Send for Effect.MOTION commands
+        set_armed(armed, reason="", effects=None)  gates Send for Effect.MOTION (or `effects`) commands
         set_preview_header(sequence=, auth_code=)
         current_command(), current_body(), current_request() -> (Command, body) | None
         select_command(command_or_code, body=None), load_preset(preset) -> list[Dropped]
@@ -286,8 +286,10 @@ class MainWindow(QMainWindow):
     def set_connected(self, connected: bool, reason: str = "") -> None:
         self.workbench.set_connected(connected, reason)
 
-    def set_armed(self, armed: bool, reason: str = "") -> None:
-        self.workbench.set_armed(armed, reason)
+    def set_armed(self, armed: bool, reason: str = "", effects=None) -> None:
+        """`effects`: the command effects arming gates (default: Effect.MOTION; the controller
+        passes MOTION and WRITE)."""
+        self.workbench.set_armed(armed, reason, effects)
 
     def set_preview_header(self, *, sequence: int | None = None, auth_code: bytes | None = None) -> None:
         self.workbench.set_preview_header(sequence=sequence, auth_code=auth_code)

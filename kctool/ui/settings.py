@@ -45,6 +45,14 @@ _DECLARED = [
     Setting("workbench/last_command", str, "run_status", "key of the command selected at exit"),
     Setting("send/repeat_interval_ms", int, 1000, "interval of the Repeat toggle, ms (50..600000)"),
     Setting("presets/root", str, "", "preset folder; empty: the user data directory"),
+    Setting("connection/profiles", str, "",
+            "connection profiles as JSON (kctool.ui.connection.profiles, its own format_version)"),
+    Setting("connection/current", str, "", "key of the selected profile; empty: the built-in simulator"),
+    Setting("simulator/map_path", str, "", "map the built-in simulator serves; empty: the demo warehouse"),
+    Setting("simulator/ready", bool, True, "start the simulator in automatic mode, position confirmed"),
+    Setting("simulator/time_scale", float, 1.0, "simulated seconds per real second (0.1..100)"),
+    Setting("simulator/standard_ports", bool, False,
+            "listen on 17800/17804 instead of free ports (to reach it from other tools)"),
 ]
 SETTINGS: dict[str, Setting] = {s.key: s for s in _DECLARED}
 

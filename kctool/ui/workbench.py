@@ -65,6 +65,7 @@ class Workbench(QWidget):
         self._preview: Preview | None = None
         self._connected: tuple[bool, str] = (True, "")
         self._armed: tuple[bool, str] = (True, "")
+        self._armed_effects: frozenset[Effect] = frozenset({Effect.MOTION})
         self._sequence = 0
         self._auth = SPEC_AUTH_CODE
         self._block_reason = ""
@@ -230,8 +231,11 @@ class Workbench(QWidget):
         self._connected = (connected, reason)
         self._update_send_state()
 
-    def set_armed(self, armed: bool, reason: str = "") -> None:
+    def set_armed(self, armed: bool, reason: str = "", effects=None) -> None:
+        """`effects`: which command effects arming gates (default: Effect.MOTION only)."""
         self._armed = (armed, reason)
+        if effects is not None:
+            self._armed_effects = frozenset(effects)
         self._update_send_state()
 
     def send_block_reason(self) -> str:
@@ -282,7 +286,7 @@ class Workbench(QWidget):
             reason = pv.error
         elif not self._connected[0]:
             reason = self._connected[1] or self.tr("Not connected")
-        elif self._command.effect is Effect.MOTION and not self._armed[0]:
+        elif self._command.effect in self._armed_effects and not self._armed[0]:
             reason = self._armed[1] or self.tr("Motion commands are disarmed")
         changed = reason != self._block_reason
         self._block_reason = reason

@@ -211,3 +211,15 @@ def test_streaming_keeps_unknown_and_oddly_cased_top_level_elements() -> None:
     again = parse_map(to_bytes(dataclasses.replace(site, points=site.points[:2] + (moved,))))
     assert [p.x for p in again.points] == [0.0, 1.0, 9.0]
     assert [o.tag for o in again.others] == ["intro", "mid", "outro"]
+
+
+def test_request_devices_on_an_area_kind_without_devices_are_kept_not_fatal() -> None:
+    data = (b'<MAP><header name="t"><min_pos x="0" y="0"/><max_pos x="1" y="1"/></header>'
+            b'<advanced_area id="1" instance_name="a"><posgroup x="0" y="0"/><posgroup x="1" y="0"/>'
+            b'<posgroup x="1" y="1"/><request_devices type="MODBUS_TCP"><param name="ip" value="1.2.3.4"/>'
+            b'</request_devices></advanced_area></MAP>')
+    from kctool.maps import parse_map, to_bytes
+
+    site = parse_map(data)
+    assert len(site.areas) == 1 and len(site.areas[0].vertices) == 3
+    assert b"request_devices" in to_bytes(site)

@@ -1,0 +1,575 @@
+"""AppController: the session bridge wired to the main window, the connection bar and the simulator.
+
+    window = MainWindow(settings)
+    controller = AppController(window, settings)
+    controller.start(demo=True)          # built-in simulator on free loopback ports, connected
+
+What it does:
+
+- **Send**: ``send_requested`` → ``bridge.request`` (tagged as the window's), ``show_sending`` with
+  the sequence, then ``show_reply`` / ``show_timeout`` for the window's latest exchange only; a
+  `LocalProtocolError` (or a gate) → ``show_failure``. Exchanges others send through the bridge
+  (traffic log, map, task upload) feed the status light and the STOP tracker but never the
+  reply panel.
+- **Repeat**: re-sends ``window.current_request()`` every interval while enabled, right away on
+  enabling; a tick is skipped while the previous one is still pending.
+- **Preview header**: the next sequence number and the profile's auth code.
+- **STOP** (never gated): see `MotionTracker` for which cancels go out; each is sent
+  ``urgent=True``; queued window requests are cancelled first; answers show in the reply panel
+  and one line in the status bar.
+- **Arming**: Effect.MOTION and Effect.WRITE commands need the bar's Armed toggle unless the
+  profile is the built-in simulator; another profile, or a changed target (endpoints or local
+  adapter) of the current one, disarms.
+- **Status light**: green = last exchange answered exec 0 at the first attempt; amber = answered
+  with an exec-code failure or after retries (or retrying now); red = timed out or socket error;
+  grey = nothing since the profile was applied.
+
+Public API (for the traffic log and map docks)::
+
+    controller.bridge                 SessionBridge (signals datagram_sent, datagram_received, pushed …)
+    controller.profiles               ProfileStore (current(), current_key, is_simulator())
+    controller.simulator              SimulatorControl (server, start(), stop(), set_faults())
+    controller.server                 the running SimServer or None
+    controller.bar                    ConnectionBar
+    controller.motion                 MotionTracker
+
+Signals:
+    profile_changed(ConnectionProfile)   the bridge now talks to this profile
+    simulator_changed(object)            the built-in SimServer after a start, None after a stop
+    armed_changed(bool)
+    stop_finished(list)                  the STOP exchanges, once all of them ended
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from PySide6.QtCore import QObject, QTimer, Signal
+from PySide6.QtWidgets import QApplication
+
+from kctool.errors import LocalProtocolError
+from kctool.protocol import REGISTRY
+from kctool.protocol import actions as A
+from kctool.protocol.codec import Packet
+from kctool.protocol.registry import Command, Effect
+from kctool.session.events import Exchange, ExchangeState
+from kctool.session.profile import ConnectionProfile
+from kctool.ui import i18n
+from kctool.ui.connection import AMBER, GOOD, IDLE, RED, SIMULATOR_KEY, ConnectionBar, ProfileStore
+from kctool.ui.connection.doctor import FAIL, Check, ConnectionDoctor, DoctorDialog
+from kctool.ui.connection.network import local_ipv4
+from kctool.ui.session_bridge import SessionBridge
+from kctool.ui.settings import Settings
+from kctool.ui.simcontrol import SimulatorControl, SimulatorMenu
+
+#: what arming gates
+GATED_EFFECTS = frozenset({Effect.MOTION, Effect.WRITE})
+
+LASER, QR, MAGNETIC, ORDER = "laser", "qr", "magnetic", "order"
+QR_TASKS = (0xF1, 0xF5, 0xF6, 0xF7)
+#: 0x16 operations: start, resume, create paused, from off-path onto the path / cancel, cancel at once
+NAV_STARTS, NAV_ENDS = {0, 3, 4, 6}, {1, 7}
+#: 0xF0 controls: continue, start, pass traffic section, start without adjustment, flexible arrival /
+#: cancel, cancel at the next point; any code not in the spec's table also cancels (spec §6.1)
+QR_STARTS, QR_ENDS, QR_KNOWN = {1, 3, 4, 9, 10}, {2, 7}, {0, 1, 2, 3, 4, 6, 7, 8, 9, 10}
+#: 0xE1 controls: continue, start / cancel, cancel after the turn
+MAG_STARTS, MAG_ENDS = {1, 3}, {2, 7}
+#: action ids of the STOP's 0xB2 cancels (far from the small ids orders use)
+STOP_ACTION_BASE = 0xFFFF0000
+
+
+def motion_effect(code: int, body: dict) -> tuple[str, str] | None:
+    """What a command does to the vehicle's navigation: (kind, "start" | "end"), or None."""
+    if code == 0x16:
+        op = body.get("operation", 0)
+        return (LASER, "start") if op in NAV_STARTS else (LASER, "end") if op in NAV_ENDS else None
+    if code == 0xF0:
+        c = body.get("control", 0)
+        if c in QR_STARTS:
+            return QR, "start"
+        return (QR, "end") if c in QR_ENDS or c not in QR_KNOWN else None
+    if code in QR_TASKS:
+        return QR, "start"
+    if code == 0xE0:
+        return MAGNETIC, "start"
+    if code == 0xE1:
+        c = body.get("control", 0)
+        return (MAGNETIC, "start") if c in MAG_STARTS else (MAGNETIC, "end") if c in MAG_ENDS else None
+    if code == 0xAE:
+        return ORDER, "start"
+    if code == 0xB2 and body.get("action_type") == A.CANCEL:
+        return ORDER, "end"
+    return None
+
+
+class MotionTracker:
+    """Which navigation the vehicle may be running, from what the session sent and how it ended.
+
+    Rules:
+    - a start (0x16 start/resume, 0xF0 start/continue, 0xF1/F5/F6/F7, 0xE0, 0xE1 start/continue,
+      0xAE) answered exec 0 makes its kind the active one (a controller runs one navigation);
+    - a start that timed out may have arrived: its kind is added, the known one stays;
+    - a cancel answered exec 0 ends its kind; exec-code failures change nothing;
+    - STOP sends the cancel of every active kind: 0x16 operation 1; 0xF0 control 0x02;
+      0xE1 control 0x02; 0xB2 action 0x03 (cancel) for the order id, stop_now 1.
+    - nothing known (fresh session, or after a successful cancel): STOP sends the three cancels
+      that need no id (0x16, 0xF0, 0xE1), plus 0xB2 for the last order id this session sent,
+      if any; the controller also asks 0xAF and cancels the order the vehicle reports running.
+    """
+
+    def __init__(self) -> None:
+        self.active: dict[str, dict] = {}
+        self.last_order_id: int | None = None
+        self._action_ids = itertools.count(1)
+
+    def observe(self, command: Command, body: dict, outcome: str) -> None:
+        """`outcome`: "ok" (exec 0), "failed" (another exec code) or "timeout"."""
+        if command.code == 0xAE:
+            self.last_order_id = body.get("order_id", 0)
+        eff = motion_effect(command.code, body)
+        if eff is None or outcome == "failed":
+            return
+        kind, verb = eff
+        info = {"order_id": body.get("order_id", 0)} if kind == ORDER else {}
+        if verb == "start":
+            if outcome == "ok":
+                self.active = {kind: info}
+            else:
+                self.active.pop(kind, None)
+                self.active[kind] = info
+        elif outcome == "ok":
+            if kind == ORDER:
+                oid = (body.get("params") or {}).get("order_id", 0)
+                cur = self.active.get(ORDER, {}).get("order_id")
+                if oid not in (0, cur):
+                    return
+            self.active.pop(kind, None)
+
+    @property
+    def known(self) -> bool:
+        return bool(self.active)
+
+    def cancel_for(self, kind: str, order_id: int | None = None) -> tuple[int, dict]:
+        if kind == LASER:
+            return 0x16, {"operation": 1}
+        if kind == QR:
+            return 0xF0, {"control": 0x02}
+        if kind == MAGNETIC:
+            return 0xE1, {"control": 0x02}
+        return 0xB2, {"action_type": A.CANCEL, "exec_mode": 0,
+                      "action_id": STOP_ACTION_BASE + next(self._action_ids),
+                      "params": {"order_id": order_id or 0, "stop_now": 1}}
+
+    def cancels(self) -> list[tuple[int, dict]]:
+        """The STOP requests, most recent navigation first."""
+        if self.active:
+            return [self.cancel_for(k, info.get("order_id")) for k, info in reversed(self.active.items())]
+        out = [self.cancel_for(LASER), self.cancel_for(QR), self.cancel_for(MAGNETIC)]
+        if self.last_order_id:
+            out.append(self.cancel_for(ORDER, self.last_order_id))
+        return out
+
+
+class _Tag:
+    def __init__(self, kind: str) -> None:
+        self.kind = kind
+
+    def __repr__(self) -> str:
+        return f"<{self.kind}>"
+
+
+@dataclass
+class StopRound:
+    exchanges: list[Exchange] = field(default_factory=list)
+    query: Exchange | None = None  # the 0xAF asked when nothing was known
+
+    @property
+    def done(self) -> bool:
+        return all(ex.done for ex in self.exchanges) and (self.query is None or self.query.done)
+
+
+class AppController(QObject):
+    profile_changed = Signal(object)
+    simulator_changed = Signal(object)
+    armed_changed = Signal(bool)
+    stop_finished = Signal(list)
+    connected_changed = Signal(bool)  # a vehicle (or the simulator) can be talked to
+
+    def __init__(self, window, settings: Settings | None = None, *, parent: QObject | None = None) -> None:
+        super().__init__(parent if parent is not None else window)
+        self.window = window
+        self.settings = settings or window.settings
+        self.profiles = ProfileStore(self.settings, self)
+        self.simulator = SimulatorControl(self.settings, self)
+        self.motion = MotionTracker()
+        self._profile: ConnectionProfile = self.profiles.current()
+        self.bridge = SessionBridge(self._profile, self)
+        self._window_tag, self._stop_tag, self._query_tag = _Tag("window"), _Tag("stop"), _Tag("stop-query")
+        self._armed = False
+        self._shown: Exchange | None = None  # the exchange the reply panel is about
+        self._last_window: Exchange | None = None
+        self._window_pending: list[Exchange] = []
+        self._stop: StopRound | None = None
+        self._socket_problem = ""
+        self._repeating = False
+        self.repeat_skipped = 0
+        self.doctor: ConnectionDoctor | None = None
+        self.doctor_dialog: DoctorDialog | None = None
+
+        self._repeat_timer = QTimer(self)
+        self._repeat_timer.timeout.connect(self.on_repeat_timer_timeout)
+
+        self.bar = ConnectionBar(self.profiles)
+        window.set_connection_widget(self.bar)
+        self.sim_menu = SimulatorMenu(self.simulator, window)
+        window.menuBar().insertMenu(window.help_menu.menuAction(), self.sim_menu)
+        i18n.language().changed.connect(self.sim_menu.retranslate)
+
+        window.send_requested.connect(self.on_window_send_requested)
+        window.repeat_changed.connect(self.on_window_repeat_changed)
+        window.stop_requested.connect(self.on_window_stop_requested)
+        b = self.bridge
+        b.reply_received.connect(self.on_bridge_reply_received)
+        b.timed_out.connect(self.on_bridge_timed_out)
+        b.retrying.connect(self.on_bridge_retrying)
+        b.cancelled.connect(self.on_bridge_cancelled)
+        b.socket_error.connect(self.on_bridge_socket_error)
+        b.datagram_sent.connect(self.on_bridge_datagram_sent)
+        self.profiles.current_changed.connect(self.on_profiles_current_changed)
+        self.profiles.profile_updated.connect(self.on_profiles_profile_updated)
+        self.simulator.changed.connect(self.on_simulator_changed)
+        self.simulator.message.connect(self.on_simulator_message)
+        self.bar.arm_toggled.connect(self.on_bar_arm_toggled)
+        self.bar.doctor_requested.connect(self.on_bar_doctor_requested)
+        self.bar.message.connect(self.on_bar_message)
+        app = QApplication.instance()
+        if app is not None:
+            app.aboutToQuit.connect(self.shutdown)
+        if self.profiles.load_problem:
+            window.statusBar().showMessage(self.profiles.load_problem, 10000)
+        self._after_profile_change(disarm=True, first=True)
+
+    # life -------------------------------------------------------------------------------------
+    def start(self, demo: bool = False) -> None:
+        """Select the built-in simulator for `demo` (without storing that choice); start the
+        simulator when it is the selected profile."""
+        if demo:
+            self.profiles.select(SIMULATOR_KEY, remember=False)
+        if self.profiles.is_simulator() and not self.simulator.running:
+            self.simulator.start()
+
+    def shutdown(self) -> None:
+        """Stop repeating, close the socket, stop the simulator thread (idempotent)."""
+        self._repeat_timer.stop()
+        self.bridge.close()
+        self.simulator.stop(quiet=True)
+
+    @property
+    def server(self):
+        return self.simulator.server
+
+    @property
+    def profile(self) -> ConnectionProfile:
+        return self._profile
+
+    # sending ----------------------------------------------------------------------------------
+    def gate_reason(self, command: Command) -> str:
+        """Why `command` may not be sent now ("" if it may)."""
+        if not self.connected()[0]:
+            return self.connected()[1]
+        if command.effect in GATED_EFFECTS and not self.profiles.is_simulator() and not self._armed:
+            return self._disarmed_reason()
+        return ""
+
+    def send(self, command: Command | int, body: dict | None = None) -> Exchange | None:
+        """Send as the window does: shown in the reply panel. None if refused (shown why)."""
+        cmd = REGISTRY.get(command) if isinstance(command, int) else command
+        body = dict(body or {})
+        reason = self.gate_reason(cmd)
+        if reason:
+            self.window.show_failure(cmd, reason)
+            return None
+        try:
+            ex = self.bridge.request(cmd, body, tag=self._window_tag)
+        except LocalProtocolError as exc:
+            self.window.show_failure(cmd, str(exc))
+            return None
+        self._shown = self._last_window = ex
+        self._window_pending = [e for e in self._window_pending if not e.done] + [ex]
+        if not ex.done:
+            self.window.show_sending(cmd, ex.sequence)
+        self._update_preview()
+        return ex
+
+    def stop(self) -> StopRound:
+        """Send the cancels for the vehicle's navigation (see `MotionTracker`); never gated."""
+        self._repeat_timer.stop()
+        self._repeating = False
+        for ex in self._window_pending:
+            if ex.state is ExchangeState.QUEUED:
+                self.bridge.cancel(ex)
+        rnd = StopRound()
+        self._stop = rnd
+        unknown = not self.motion.known
+        for code, body in self.motion.cancels():
+            ex = self._stop_request(code, body)
+            if ex is not None:
+                rnd.exchanges.append(ex)
+        if unknown:
+            try:
+                rnd.query = self.bridge.request(0xAF, tag=self._query_tag, urgent=True)
+            except LocalProtocolError:
+                rnd.query = None
+        if rnd.exchanges:
+            first = rnd.exchanges[0]
+            self._shown = first
+            if not first.done:
+                self.window.show_sending(first.command, first.sequence)
+        names = ", ".join(f"{ex.command.hex}" for ex in rnd.exchanges)
+        self.window.statusBar().showMessage(
+            self.tr("STOP: sent {names}{more}").format(
+                names=names or "—", more=self.tr(" (navigation unknown: every cancel)") if unknown else ""), 10000)
+        self._update_preview()
+        return rnd
+
+    def _stop_request(self, code: int, body: dict) -> Exchange | None:
+        try:
+            return self.bridge.request(code, body, tag=self._stop_tag, urgent=True)
+        except LocalProtocolError as exc:  # cannot happen for our own bodies; say so rather than crash
+            self.window.show_failure(REGISTRY.get(code), str(exc))
+            return None
+
+    # arming and connection ----------------------------------------------------------------------
+    @property
+    def armed(self) -> bool:
+        return self._armed
+
+    def set_armed(self, armed: bool) -> None:
+        armed = bool(armed) and not self.profiles.is_simulator()
+        changed = armed != self._armed
+        self._armed = armed
+        self._update_arming()
+        if changed:
+            self.armed_changed.emit(armed)
+
+    def connected(self) -> tuple[bool, str]:
+        if self.profiles.is_simulator() and not self.simulator.running:
+            return False, self.tr("The built-in simulator is stopped: Simulator ▸ Start simulator")
+        if self._socket_problem:
+            return False, self._socket_problem
+        return True, ""
+
+    def _disarmed_reason(self) -> str:
+        return self.tr("Disarmed: commands that move “{name}” or write its state need the Armed "
+                       "button in the connection bar").format(name=self._profile.name)
+
+    def _update_arming(self) -> None:
+        sim = self.profiles.is_simulator()
+        self.bar.set_armed(self._armed, allowed=not sim)
+        if sim or self._armed:
+            self.window.set_armed(True, "", GATED_EFFECTS)
+        else:
+            self.window.set_armed(False, self._disarmed_reason(), GATED_EFFECTS)
+
+    def _update_connected(self) -> None:
+        ok, why = self.connected()
+        self.window.set_connected(ok, why)
+        self.connected_changed.emit(ok)
+        if not ok:
+            self.bar.set_status(RED if self._socket_problem else IDLE, why,
+                                self.tr("no socket") if self._socket_problem else self.tr("stopped"))
+
+    def _update_preview(self) -> None:
+        self.window.set_preview_header(sequence=self.bridge.session.peek_sequence(),
+                                       auth_code=self._profile.auth_code)
+
+    def _after_profile_change(self, *, disarm: bool, first: bool = False) -> None:
+        p = self.profiles.current()
+        changed = first or p != self._profile
+        if changed:
+            if p != self._profile:
+                self._profile = p
+                self.bridge.set_profile(p)  # cancels what is pending (shown as such), then forget it
+                self._shown = None
+                self._window_pending = []
+                if disarm:
+                    self.motion = MotionTracker()
+            self._socket_problem = ""
+            if self.bridge.local_port == 0:
+                self._socket_problem = self.tr("Cannot send from adapter {ip}: it is not an address of this "
+                                               "machine").format(ip=p.bind_address or "any")
+        if disarm and self._armed:
+            self._armed = False
+            self.armed_changed.emit(False)
+        if changed:
+            self.bar.set_status(IDLE, self.tr("Idle: nothing sent to {name} yet").format(name=p.name))
+        self._update_arming()
+        self._update_connected()
+        self._update_preview()
+        if changed:
+            self.profile_changed.emit(p)
+
+    # status light -------------------------------------------------------------------------------
+    def _light_for_reply(self, ex: Exchange, packet: Packet, rtt: float) -> None:
+        when = time.strftime("%H:%M:%S")
+        name = f"{ex.command.hex} {ex.command.name(i18n.lang())}"
+        code = packet.exec_code
+        if code not in (0, None):
+            self.bar.set_status(AMBER, self.tr("{cmd}: answered exec 0x{code:02X} ({meaning}) at {when}").format(
+                cmd=name, code=code, meaning=packet.exec_meaning(i18n.lang()), when=when), f"exec 0x{code:02X}")
+        elif ex.attempts > 1:
+            self.bar.set_status(AMBER, self.tr("{cmd}: answered after {n} attempts ({ms} ms) at {when}").format(
+                cmd=name, n=ex.attempts, ms=f"{rtt * 1000:.1f}", when=when),
+                self.tr("{n} tries").format(n=ex.attempts))
+        else:
+            self.bar.set_status(GOOD, self.tr("{cmd}: answered in {ms} ms at {when}").format(
+                cmd=name, ms=f"{rtt * 1000:.1f}", when=when), f"{rtt * 1000:.1f} ms")
+
+    # slots ------------------------------------------------------------------------------------
+    def on_window_send_requested(self, command: Command, body: dict) -> None:
+        self.send(command, body)
+
+    def on_window_repeat_changed(self, enabled: bool, interval_ms: int) -> None:
+        if not enabled:
+            self._repeat_timer.stop()
+            self._repeating = False
+            return
+        self._repeat_timer.start(max(50, interval_ms))
+        if not self._repeating:
+            self._repeating = True
+            self.on_repeat_timer_timeout()
+
+    def on_repeat_timer_timeout(self) -> None:
+        if self._last_window is not None and not self._last_window.done:
+            self.repeat_skipped += 1
+            return
+        req = self.window.current_request()
+        if req is None or not self.window.workbench.can_send():
+            return
+        self.send(*req)
+
+    def on_window_stop_requested(self) -> None:
+        self.stop()
+
+    def on_bridge_reply_received(self, ex: Exchange, packet: Packet, rtt: float) -> None:
+        self.motion.observe(ex.command, ex.body, "ok" if packet.exec_code in (0, None) else "failed")
+        self._light_for_reply(ex, packet, rtt)
+        if ex.tag is self._query_tag:
+            self._cancel_reported_order(packet)
+        if ex is self._shown or (ex.tag is self._stop_tag and self._stop is not None and ex in self._stop.exchanges):
+            self.window.show_reply(packet, rtt * 1000.0)
+        self._check_stop_done()
+
+    def on_bridge_timed_out(self, ex: Exchange) -> None:
+        self.motion.observe(ex.command, ex.body, "timeout")
+        self.bar.set_status(RED, self.tr("{cmd}: no reply from {ep} within {ms} ms ({n} attempt(s)) at {when}").format(
+            cmd=f"{ex.command.hex} {ex.command.name(i18n.lang())}", ep=ex.endpoint, ms=int(ex.timeout * 1000),
+            n=ex.attempts, when=time.strftime("%H:%M:%S")), self.tr("no reply"))
+        if ex is self._shown or (ex.tag is self._stop_tag and self._stop is not None and ex in self._stop.exchanges):
+            self.window.show_timeout(ex.command, ex.timeout * 1000.0, ex.attempts)
+        self._check_stop_done()
+
+    def on_bridge_retrying(self, ex: Exchange, attempt: int) -> None:
+        self.bar.set_status(AMBER, self.tr("{cmd}: no reply yet, attempt {n}").format(cmd=ex.command.hex, n=attempt),
+                            self.tr("retrying"))
+
+    def on_bridge_cancelled(self, ex: Exchange) -> None:
+        if ex is self._shown:
+            why = (self.tr("cancelled before it was sent (STOP)") if ex.attempts == 0
+                   else self.tr("no longer awaited: the profile changed"))
+            self.window.show_failure(ex.command, why)
+        self._check_stop_done()
+
+    def on_bridge_socket_error(self, message: str) -> None:
+        self.bar.set_status(RED, self.tr("Socket error: {why}").format(why=message), self.tr("socket error"))
+        self.window.statusBar().showMessage(self.tr("Socket error: {why}").format(why=message), 10000)
+
+    def on_bridge_datagram_sent(self, _event) -> None:
+        self._update_preview()
+
+    def on_profiles_current_changed(self, key: str) -> None:
+        if key == SIMULATOR_KEY and not self.simulator.running:
+            self.simulator.start()  # applies the profile through on_simulator_changed
+        self._after_profile_change(disarm=True)
+
+    def on_profiles_profile_updated(self, key: str) -> None:
+        if key != self.profiles.current_key:
+            return
+        new = self.profiles.current()
+        old = self._profile
+        target_moved = new.endpoints != old.endpoints or new.bind_address != old.bind_address
+        self._after_profile_change(disarm=target_moved and key != SIMULATOR_KEY)
+
+    def on_simulator_changed(self, server) -> None:
+        self.profiles.set_simulator_addresses(server.addresses if server is not None else None)
+        self._update_connected()
+        self.simulator_changed.emit(server)
+
+    def on_simulator_message(self, text: str) -> None:
+        self.window.statusBar().showMessage(text, 8000)
+
+    def on_bar_arm_toggled(self, on: bool) -> None:
+        self.set_armed(on)
+
+    def on_bar_doctor_requested(self) -> None:
+        self.run_doctor()
+
+    def on_bar_message(self, text: str) -> None:
+        self.window.statusBar().showMessage(text, 8000)
+
+    # the doctor ---------------------------------------------------------------------------------
+    def run_doctor(self, show: bool = True) -> ConnectionDoctor:
+        """Check the current profile; the result goes to a `DoctorDialog` (`self.doctor_dialog`)."""
+        pre = []
+        if self.profiles.is_simulator() and not self.simulator.running:
+            pre.append(Check(FAIL, self.tr("The built-in simulator is not running"),
+                             self.tr("Start it: Simulator ▸ Start simulator.")))
+        doctor = ConnectionDoctor(self.bridge, local_ipv4(), simulator=self.profiles.is_simulator(),
+                                  pre_checks=pre, parent=self)
+        self.doctor = doctor
+        if show:
+            if self.doctor_dialog is not None:
+                self.doctor_dialog.close()
+                self.doctor_dialog.deleteLater()
+            self.doctor_dialog = DoctorDialog(self._profile.name, self.window)
+            doctor.finished.connect(self.doctor_dialog.set_checks)
+            self.doctor_dialog.show()
+        doctor.run()
+        return doctor
+
+    # STOP bookkeeping ---------------------------------------------------------------------------
+    def _cancel_reported_order(self, packet: Packet) -> None:
+        """After an unknown-navigation STOP: cancel the order the vehicle says it runs (0xAF)."""
+        rnd = self._stop
+        body: Any = packet.body or {}
+        task, running = body.get("task") or {}, body.get("running") or {}
+        oid = task.get("order_id", 0)
+        if rnd is None or not oid or running.get("agv_state") not in (1, 2):
+            return
+        if any(ex.command.code == 0xB2 and ex.body.get("params", {}).get("order_id") == oid for ex in rnd.exchanges):
+            return
+        code, body = self.motion.cancel_for(ORDER, oid)
+        ex = self._stop_request(code, body)
+        if ex is not None:
+            rnd.exchanges.append(ex)
+
+    def _check_stop_done(self) -> None:
+        rnd = self._stop
+        if rnd is None or not rnd.done:
+            return
+        self._stop = None
+        parts = []
+        for ex in rnd.exchanges:
+            if ex.reply is not None:
+                code = ex.reply.exec_code or 0
+                parts.append(f"{ex.command.hex} " + ("✓" if code == 0 else f"✗ exec 0x{code:02X} "
+                                                     + ex.reply.exec_meaning(i18n.lang())))
+            elif ex.state is ExchangeState.TIMED_OUT:
+                parts.append(f"{ex.command.hex} " + self.tr("✗ no reply"))
+            else:
+                parts.append(f"{ex.command.hex} " + self.tr("cancelled"))
+        self.window.statusBar().showMessage(self.tr("STOP: {results}").format(results=" · ".join(parts)), 15000)
+        self.stop_finished.emit(rnd.exchanges)
