@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from conftest import map_xml, point_xml
+from maptexts import map_xml, point_xml
 from kctool.cli import main
 from kctool.resources import resource_path
 

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import curve_xml, map_xml, point_xml
+from maptexts import curve_xml, map_xml, point_xml
 from kctool.maps import body_heading, geometry_of, load_map, parse_map
 from kctool.resources import resource_path
 

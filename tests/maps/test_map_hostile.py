@@ -12,7 +12,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from conftest import map_xml, point_xml
+from maptexts import map_xml, point_xml
 from kctool.cli import main
 from kctool.maps import MapFileError, load_map, parse_map
 
@@ -227,7 +227,7 @@ def test_random_bytes_parse_or_raise_map_error(data: bytes) -> None:
 @settings(max_examples=150, deadline=None)
 @given(st.integers(min_value=0), st.integers(min_value=0, max_value=255))
 def test_corrupted_real_map_parses_or_raises_map_error(pos: int, byte: int) -> None:
-    from conftest import curve_xml
+    from maptexts import curve_xml
     base = map_xml(point_xml(1, 0, 0), point_xml(2, 1, 0),
                    curve_xml(1, (1, 0, 0), (2, 1, 0), ctype="bezier_curve", c1=(0.3, 0.2),
                              c2=(0.6, 0.2)))

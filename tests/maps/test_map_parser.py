@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import curve_xml, map_xml, point_xml
+from maptexts import curve_xml, map_xml, point_xml
 from kctool.maps import (
     AdvancedArea,
     CurveKey,

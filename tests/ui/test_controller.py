@@ -100,10 +100,9 @@ def test_every_command_with_its_form_defaults_gets_a_parsed_reply(qtbot, shared_
     window.select_command(cmd)
     panel = window.workbench.reply_panel
     assert window.workbench.can_send(), window.workbench.send_block_reason()
-    with qtbot.waitSignal(controller.bridge.reply_received, timeout=3000,
-                          check_params_cb=lambda ex, _pk, _rtt: ex.command is cmd):
-        qtbot.mouseClick(window.workbench.send_button, Qt.MouseButton.LeftButton)
-    assert panel.state() == "reply"
+    qtbot.mouseClick(window.workbench.send_button, Qt.MouseButton.LeftButton)
+    # the map's live status shares the bridge (0x1D, 0xAF …): wait for the panel, not the signal
+    qtbot.waitUntil(lambda: panel.state() == "reply" and panel.packet().command is cmd, timeout=3000)
     shown = panel.packet()
     assert shown.command is cmd and shown.exec_code is not None  # exec ≠ 0 for some defaults is fine
     assert panel.tree.topLevelItemCount() >= 1
