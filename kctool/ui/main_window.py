@@ -218,6 +218,8 @@ class MainWindow(QMainWindow):
             old.deleteLater()
         self._placeholders.pop(key, None)
         dock.show()
+        if not getattr(self, "_layout_restored", True):  # a first start: size the new dock sensibly
+            self._default_proportions()
         return dock
 
     def set_connection_widget(self, widget: QWidget) -> None:
@@ -312,11 +314,15 @@ class MainWindow(QMainWindow):
             s = self.settings.get(key)
             if s is not None:
                 splitter.restoreState(s)
+        self._layout_restored = state is not None
         if state is None:
             self._default_proportions()
 
     def _default_proportions(self) -> None:
-        self.resizeDocks([self.docks["commands"], self.docks["presets"]], [240, 210], Qt.Orientation.Horizontal)
+        right = 560 if self.docks["map"].widget() is not None and "map" not in self._placeholders else 210
+        self.resizeDocks([self.docks["commands"], self.docks["presets"]], [240, right], Qt.Orientation.Horizontal)
+        if right > 210:  # the site map wants most of the right column; presets keep a strip
+            self.resizeDocks([self.docks["presets"], self.docks["map"]], [170, 700], Qt.Orientation.Vertical)
         w = max(self.workbench.width(), 800)
         self.workbench.main_splitter.setSizes([int(w * 0.42), int(w * 0.58)])
         h = max(self.workbench.height(), 600)

@@ -2,6 +2,110 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>AppController</name>
+    <message>
+        <source>STOP: sent {names}{more}</source>
+        <extracomment>what arming gates 0x16 operations: start, resume, create paused, from off-path onto the path / cancel, cancel at once 0xF0 controls: continue, start, pass traffic section, start without adjustment, flexible arrival / cancel, cancel at the next point; any code not in the spec&apos;s table also cancels (spec §6.1) 0xE1 controls: continue, start / cancel, cancel after the turn action ids of the STOP&apos;s 0xB2 cancels (far from the small ids orders use)</extracomment>
+        <translation>停车：已发送 {names}{more}</translation>
+    </message>
+    <message>
+        <source> (navigation unknown: every cancel)</source>
+        <translation>（导航方式未知：已发送全部取消命令）</translation>
+    </message>
+    <message>
+        <source>The built-in simulator is stopped: Simulator ▸ Start simulator</source>
+        <translation>内置仿真器已停止：仿真器 ▸ 启动仿真器</translation>
+    </message>
+    <message>
+        <source>Disarmed: commands that move “{name}” or write its state need the Armed button in the connection bar</source>
+        <translation>已锁定：使“{name}”移动或写入其状态的命令需先在连接栏中解锁</translation>
+    </message>
+    <message>
+        <source>no socket</source>
+        <translation>无套接字</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>Cannot send from adapter {ip}: it is not an address of this machine</source>
+        <translation>无法从网卡 {ip} 发送：它不是本机的地址</translation>
+    </message>
+    <message>
+        <source>Idle: nothing sent to {name} yet</source>
+        <translation>空闲：尚未向 {name} 发送任何请求</translation>
+    </message>
+    <message>
+        <source>{cmd}: answered exec 0x{code:02X} ({meaning}) at {when}</source>
+        <translation>{cmd}：{when} 应答执行码 0x{code:02X}（{meaning}）</translation>
+    </message>
+    <message>
+        <source>{cmd}: answered after {n} attempts ({ms} ms) at {when}</source>
+        <translation>{cmd}：{when} 经 {n} 次尝试后应答（{ms} ms）</translation>
+    </message>
+    <message>
+        <source>{n} tries</source>
+        <translation>{n} 次尝试</translation>
+    </message>
+    <message>
+        <source>{cmd}: answered in {ms} ms at {when}</source>
+        <translation>{cmd}：{when} 应答，用时 {ms} ms</translation>
+    </message>
+    <message>
+        <source>{cmd}: no reply from {ep} within {ms} ms ({n} attempt(s)) at {when}</source>
+        <translation>{cmd}：{when} {ep} 在 {ms} ms 内没有应答（共 {n} 次尝试）</translation>
+    </message>
+    <message>
+        <source>no reply</source>
+        <translation>无应答</translation>
+    </message>
+    <message>
+        <source>{cmd}: no reply yet, attempt {n}</source>
+        <translation>{cmd}：尚无应答，第 {n} 次尝试</translation>
+    </message>
+    <message>
+        <source>retrying</source>
+        <translation>重试中</translation>
+    </message>
+    <message>
+        <source>cancelled before it was sent (STOP)</source>
+        <translation>发送前已取消（停车）</translation>
+    </message>
+    <message>
+        <source>no longer awaited: the profile changed</source>
+        <translation>不再等待：连接配置已更改</translation>
+    </message>
+    <message>
+        <source>Socket error: {why}</source>
+        <translation>套接字错误：{why}</translation>
+    </message>
+    <message>
+        <source>socket error</source>
+        <translation>套接字错误</translation>
+    </message>
+    <message>
+        <source>The built-in simulator is not running</source>
+        <translation>内置仿真器未运行</translation>
+    </message>
+    <message>
+        <source>Start it: Simulator ▸ Start simulator.</source>
+        <translation>请启动它：仿真器 ▸ 启动仿真器。</translation>
+    </message>
+    <message>
+        <source>✗ no reply</source>
+        <translation>✗ 无应答</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>STOP: {results}</source>
+        <translation>停车：{results}</translation>
+    </message>
+</context>
+<context>
     <name>BytesEditor</name>
     <message>
         <source>hex bytes, e.g. 01 02 ff (up to {n})</source>
@@ -55,6 +159,225 @@
     <message>
         <source>motion: can move the vehicle</source>
         <translation>运动：可能使车辆移动</translation>
+    </message>
+</context>
+<context>
+    <name>ConnectionBar</name>
+    <message>
+        <source>&amp;New profile…</source>
+        <extracomment>the bar&apos;s own looks (to be merged into kctool/ui/style.py by its owner)</extracomment>
+        <translation>新建配置(&amp;N)…</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate…</source>
+        <translation>复制(&amp;U)…</translation>
+    </message>
+    <message>
+        <source>&amp;Rename…</source>
+        <translation>重命名(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>&amp;Delete</source>
+        <translation>删除(&amp;D)</translation>
+    </message>
+    <message>
+        <source>New, duplicate, rename or delete profiles</source>
+        <translation>新建、复制、重命名或删除连接配置</translation>
+    </message>
+    <message>
+        <source>Connection profile: site / vehicle</source>
+        <translation>连接配置：现场 / 车辆</translation>
+    </message>
+    <message>
+        <source>Host and port per command group, split units, timeout, retries</source>
+        <translation>各命令组的主机和端口、分体单元、超时、重试</translation>
+    </message>
+    <message>
+        <source>Auth</source>
+        <translation>授权码</translation>
+    </message>
+    <message>
+        <source>Show or hide the auth code</source>
+        <translation>显示或隐藏授权码</translation>
+    </message>
+    <message>
+        <source>Pacing</source>
+        <translation>发送间隔</translation>
+    </message>
+    <message>
+        <source>Minimum time between two requests to one unit (the controller handles one every 50-500 ms)</source>
+        <translation>向同一单元发送两个请求的最小间隔（控制器每 50-500 ms 处理一个）</translation>
+    </message>
+    <message>
+        <source>Local network adapter to send from</source>
+        <translation>用于发送的本机网卡</translation>
+    </message>
+    <message>
+        <source>Doctor</source>
+        <translation>诊断</translation>
+    </message>
+    <message>
+        <source>Check the connection and say what to do</source>
+        <translation>检查连接并给出处理建议</translation>
+    </message>
+    <message>
+        <source>Profiles</source>
+        <translation>连接配置</translation>
+    </message>
+    <message>
+        <source>Built-in simulator</source>
+        <translation>内置仿真器</translation>
+    </message>
+    <message>
+        <source>simulator stopped</source>
+        <translation>仿真器已停止</translation>
+    </message>
+    <message>
+        <source>Target: the built-in simulator&apos;s ports</source>
+        <translation>目标：内置仿真器的端口</translation>
+    </message>
+    <message>
+        <source>Target host:port for every command group</source>
+        <translation>所有命令组的目标 主机:端口</translation>
+    </message>
+    <message>
+        <source>Split units: edit the endpoints per command group with ⚙</source>
+        <translation>分体单元：用 ⚙ 按命令组编辑地址</translation>
+    </message>
+    <message>
+        <source>Protocol authorisation code: 32 hex digits</source>
+        <translation>协议授权码：32 位十六进制数</translation>
+    </message>
+    <message>
+        <source>any adapter</source>
+        <translation>任意网卡</translation>
+    </message>
+    <message>
+        <source>{ip} (not on this machine)</source>
+        <translation>{ip}（不在本机）</translation>
+    </message>
+    <message>
+        <source>No arming needed</source>
+        <translation>无需解锁</translation>
+    </message>
+    <message>
+        <source>Commands to the built-in simulator need no arming</source>
+        <translation>发往内置仿真器的命令无需解锁</translation>
+    </message>
+    <message>
+        <source>⚠ ARMED</source>
+        <translation>⚠ 已解锁</translation>
+    </message>
+    <message>
+        <source>Motion and write commands are enabled for this vehicle. Press to disarm.</source>
+        <translation>已允许对此车辆发送运动和写入命令。点击以锁定。</translation>
+    </message>
+    <message>
+        <source>Disarmed</source>
+        <translation>已锁定</translation>
+    </message>
+    <message>
+        <source>Press to arm: allow commands that move the vehicle or write its state. Disarms when the profile or target changes.</source>
+        <translation>点击以解锁：允许发送使车辆移动或写入其状态的命令。切换连接配置或目标时自动锁定。</translation>
+    </message>
+    <message>
+        <source>Idle: nothing sent yet</source>
+        <translation>空闲：尚未发送任何请求</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>空闲</translation>
+    </message>
+    <message>
+        <source>Auth code not applied: {why}</source>
+        <translation>授权码未生效：{why}</translation>
+    </message>
+    <message>
+        <source>New profile</source>
+        <translation>新建连接配置</translation>
+    </message>
+    <message>
+        <source>Site / vehicle (e.g. Warehouse A / AGV 3):</source>
+        <translation>现场 / 车辆（如 A 仓库 / AGV 3）：</translation>
+    </message>
+    <message>
+        <source>Duplicate profile</source>
+        <translation>复制连接配置</translation>
+    </message>
+    <message>
+        <source>Site / vehicle:</source>
+        <translation>现场 / 车辆：</translation>
+    </message>
+    <message>
+        <source>Rename profile</source>
+        <translation>重命名连接配置</translation>
+    </message>
+    <message>
+        <source>Delete profile</source>
+        <translation>删除连接配置</translation>
+    </message>
+    <message>
+        <source>Delete the profile “{name}”?</source>
+        <translation>删除连接配置“{name}”？</translation>
+    </message>
+</context>
+<context>
+    <name>DoctorDialog</name>
+    <message>
+        <source>Connection doctor — {name}</source>
+        <extracomment>probe commands, in order of preference (all read-only, no request body)</extracomment>
+        <translation>连接诊断 — {name}</translation>
+    </message>
+    <message>
+        <source>Checking…</source>
+        <translation>正在检查…</translation>
+    </message>
+</context>
+<context>
+    <name>EndpointsDialog</name>
+    <message>
+        <source>Endpoints — {name}</source>
+        <translation>通信地址 — {name}</translation>
+    </message>
+    <message>
+        <source>Host</source>
+        <translation>主机</translation>
+    </message>
+    <message>
+        <source>Port</source>
+        <translation>端口</translation>
+    </message>
+    <message>
+        <source>All on one host (:17800)</source>
+        <translation>全部在同一主机（:17800）</translation>
+    </message>
+    <message>
+        <source>The spec&apos;s layout: every command group on the laser row&apos;s host, port 17800</source>
+        <translation>协议文档的布局：所有命令组都使用激光导航行的主机，端口 17800</translation>
+    </message>
+    <message>
+        <source>Split units (.178:17804 / .200:17800)</source>
+        <translation>分体单元（.178:17804 / .200:17800）</translation>
+    </message>
+    <message>
+        <source>Field vehicles: laser navigation and dispatch on the navigation unit x.x.x.178:17804, QR, magnetic, variables and traffic on the logic unit x.x.x.200:17800</source>
+        <translation>现场车辆：激光导航和调度在导航单元 x.x.x.178:17804，二维码、磁导航、变量和交通管制在逻辑单元 x.x.x.200:17800</translation>
+    </message>
+    <message>
+        <source>Automatic retries for read-only queries; motion and write commands are never retried</source>
+        <translation>只读查询的自动重试次数；运动和写入命令从不重试</translation>
+    </message>
+    <message>
+        <source>Reply timeout</source>
+        <translation>应答超时</translation>
+    </message>
+    <message>
+        <source>Read retries</source>
+        <translation>读取重试</translation>
+    </message>
+    <message>
+        <source>The built-in simulator&apos;s endpoints follow its ports.</source>
+        <translation>内置仿真器的地址随其端口自动设置。</translation>
     </message>
 </context>
 <context>
@@ -199,118 +522,146 @@
     <name>MapDock</name>
     <message>
         <source>Site map</source>
-        <translation type="unfinished"></translation>
+        <translation>现场地图</translation>
+    </message>
+</context>
+<context>
+    <name>MapIntegration</name>
+    <message>
+        <source>Point {0} already ends the order</source>
+        <extracomment>0xAF push interval asked for (ms) and the subscription&apos;s duration (ms; the session renews it at 60 %). A short duration means a crashed tool stops the pushes soon. no push for this long (s) after subscribing or since the last one: poll instead polling period (ms) when there are no pushes: 0x17 + 0x1D each time (2.5 Hz) 0x1D period (ms) alongside the pushes, for the route how often (ms) the push watchdog looks</extracomment>
+        <translation>点 {0} 已是路径拼接的终点</translation>
+    </message>
+    <message>
+        <source>Order: point {0} added ({1} points) — press Send to send it</source>
+        <translation>路径拼接：已添加点 {0}（共 {1} 个点）— 按“发送”发出</translation>
+    </message>
+    <message>
+        <source>Navigate to point {0} filled in — press Send to send it</source>
+        <translation>已填入导航到点 {0} — 按“发送”发出</translation>
+    </message>
+    <message>
+        <source>Specified path {0} → {1} ({2} points) filled in — press Send to send it</source>
+        <translation>已填入指定路径 {0} → {1}（共 {2} 个点）— 按“发送”发出</translation>
+    </message>
+    <message>
+        <source>Relocation to x {0:.3f} y {1:.3f} m, {2:.1f}° filled in — press Send to send it</source>
+        <translation>已填入重定位到 x {0:.3f} y {1:.3f} m，{2:.1f}° — 按“发送”发出</translation>
+    </message>
+    <message>
+        <source>Navigate to x {0:.3f} y {1:.3f} m on path {2} → {3} filled in — press Send to send it</source>
+        <translation>已填入导航到路径 {2} → {3} 上的 x {0:.3f} y {1:.3f} m — 按“发送”发出</translation>
     </message>
 </context>
 <context>
     <name>MapPanel</name>
     <message>
         <source>Open map…</source>
-        <translation type="unfinished"></translation>
+        <translation>打开地图…</translation>
     </message>
     <message>
         <source>Open a site map (.xmap); the arrow lists recent maps. A map file can also be dropped onto the canvas.</source>
-        <translation type="unfinished"></translation>
+        <translation>打开现场地图（.xmap）；箭头列出最近的地图。也可将地图文件拖放到画布上。</translation>
     </message>
     <message>
         <source>Fit</source>
-        <translation type="unfinished"></translation>
+        <translation>全图</translation>
     </message>
     <message>
         <source>Show the whole map</source>
-        <translation type="unfinished"></translation>
+        <translation>显示整张地图</translation>
     </message>
     <message>
         <source>Select</source>
-        <translation type="unfinished"></translation>
+        <translation>选择</translation>
     </message>
     <message>
         <source>Drag to pan, wheel or right-drag to zoom; click a point to see what it is</source>
-        <translation type="unfinished"></translation>
+        <translation>拖动平移，滚轮或右键拖动缩放；单击点可查看其信息</translation>
     </message>
     <message>
         <source>Target</source>
-        <translation type="unfinished"></translation>
+        <translation>目标点</translation>
     </message>
     <message>
         <source>Click a point: navigation target (0x16 to a point; several clicks make a 0xAE order in click order). Shift-click adds to a path.</source>
-        <translation type="unfinished"></translation>
+        <translation>单击点：设为导航目标（0x16 导航到点；多次单击按单击顺序组成 0xAE 路径拼接）。按住 Shift 单击可加入路径。</translation>
     </message>
     <message>
         <source>Path</source>
-        <translation type="unfinished"></translation>
+        <translation>路径</translation>
     </message>
     <message>
         <source>Click points in order: a specified path (0x16), routed over the map between the clicks</source>
-        <translation type="unfinished"></translation>
+        <translation>按顺序单击各点：组成指定路径（0x16），单击点之间按地图自动寻路</translation>
     </message>
     <message>
         <source>Pose</source>
-        <translation type="unfinished"></translation>
+        <translation>位姿</translation>
     </message>
     <message>
         <source>Press at the vehicle&apos;s position and drag towards its heading: relocation (0x14). The middle button still pans.</source>
-        <translation type="unfinished"></translation>
+        <translation>在车辆位置按下并朝车头方向拖动：重定位（0x14）。中键仍可平移。</translation>
     </message>
     <message>
         <source>Point on path</source>
-        <translation type="unfinished"></translation>
+        <translation>路径上的点</translation>
     </message>
     <message>
         <source>Click a path: the nearest spot on it, heading along the path (0x16 mode 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>单击路径：取路径上最近的位置，朝向沿路径方向（0x16 模式 1）</translation>
     </message>
     <message>
         <source>Clear</source>
-        <translation type="unfinished"></translation>
+        <translation>清除</translation>
     </message>
     <message>
         <source>Clear targets, path, pose and spot (Esc)</source>
-        <translation type="unfinished"></translation>
+        <translation>清除目标点、路径、位姿和位置（Esc）</translation>
     </message>
     <message>
         <source>Find point: id or name</source>
-        <translation type="unfinished"></translation>
+        <translation>查找点：编号或名称</translation>
     </message>
     <message>
         <source>Legend</source>
-        <translation type="unfinished"></translation>
+        <translation>图例</translation>
     </message>
     <message>
         <source>Show or hide the legend and layer switches</source>
-        <translation type="unfinished"></translation>
+        <translation>显示或隐藏图例和图层开关</translation>
     </message>
     <message>
         <source>Recent maps</source>
-        <translation type="unfinished"></translation>
+        <translation>最近的地图</translation>
     </message>
     <message>
         <source>no map</source>
-        <translation type="unfinished"></translation>
+        <translation>无地图</translation>
     </message>
     <message>
         <source>Open site map</source>
-        <translation type="unfinished"></translation>
+        <translation>打开现场地图</translation>
     </message>
     <message>
         <source>Site maps (*.xmap);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>现场地图 (*.xmap);;所有文件 (*)</translation>
     </message>
     <message>
         <source>{0}: {1} points, {2} paths, {3} areas</source>
-        <translation type="unfinished"></translation>
+        <translation>{0}：{1} 个点，{2} 条路径，{3} 个区域</translation>
     </message>
     <message>
         <source>Clear list</source>
-        <translation type="unfinished"></translation>
+        <translation>清空列表</translation>
     </message>
     <message>
         <source>(no recent maps)</source>
-        <translation type="unfinished"></translation>
+        <translation>（没有最近的地图）</translation>
     </message>
     <message>
         <source>No point matches “{0}”</source>
-        <translation type="unfinished"></translation>
+        <translation>没有与“{0}”匹配的点</translation>
     </message>
 </context>
 <context>
@@ -318,31 +669,70 @@
     <message>
         <source>Press at the position and drag towards the heading</source>
         <extracomment>pan; a click selects a point (no signal beyond hover) click a point → point_picked; shift-click extends a path click successive points → path_picked press at the position, drag towards the heading → pose_picked click a curve → point_on_path_picked Layer keys for `MapView.set_layer_visible`; a group key (&quot;points&quot;, &quot;curves&quot;, &quot;areas&quot;) hides its members too.</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>在目标位置按下并朝车头方向拖动</translation>
     </message>
     <message>
         <source>No point here</source>
-        <translation type="unfinished"></translation>
+        <translation>此处没有点</translation>
     </message>
     <message>
         <source>No path here</source>
-        <translation type="unfinished"></translation>
+        <translation>此处没有路径</translation>
     </message>
     <message>
         <source>Drag further to give the heading</source>
-        <translation type="unfinished"></translation>
+        <translation>请拖动更远以确定朝向</translation>
     </message>
     <message>
         <source>Fit to map</source>
-        <translation type="unfinished"></translation>
+        <translation>显示全图</translation>
     </message>
     <message>
         <source>Copy coordinates {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>复制坐标 {0}</translation>
     </message>
     <message>
         <source>Clear picks</source>
-        <translation type="unfinished"></translation>
+        <translation>清除选取</translation>
+    </message>
+</context>
+<context>
+    <name>PacketDetail</name>
+    <message>
+        <source>Select a row to see its datagram decoded field by field.</source>
+        <translation>选择一行，查看其报文的逐字段解析。</translation>
+    </message>
+    <message>
+        <source>sent to {endpoint}</source>
+        <translation>发往 {endpoint}</translation>
+    </message>
+    <message>
+        <source>received from {endpoint}</source>
+        <translation>收自 {endpoint}</translation>
+    </message>
+    <message>
+        <source>from {endpoint}</source>
+        <translation>来自 {endpoint}</translation>
+    </message>
+    <message>
+        <source>sequence {seq}</source>
+        <translation>序列号 {seq}</translation>
+    </message>
+    <message>
+        <source>attempt {n}</source>
+        <translation>第 {n} 次尝试</translation>
+    </message>
+    <message>
+        <source>exec 0x{code:02X}</source>
+        <translation>执行码 0x{code:02X}</translation>
+    </message>
+    <message>
+        <source>RTT {ms} ms</source>
+        <translation>往返 {ms} ms</translation>
+    </message>
+    <message>
+        <source>{n} error(s)</source>
+        <translation>{n} 个错误</translation>
     </message>
 </context>
 <context>
@@ -607,6 +997,123 @@
     </message>
 </context>
 <context>
+    <name>SimulatorControl</name>
+    <message>
+        <source>Simulator not started: {why}</source>
+        <translation>仿真器未启动：{why}</translation>
+    </message>
+    <message>
+        <source>Simulator running on {addrs} with map {map}</source>
+        <translation>仿真器运行于 {addrs}，地图 {map}</translation>
+    </message>
+    <message>
+        <source>Simulator stopped</source>
+        <translation>仿真器已停止</translation>
+    </message>
+</context>
+<context>
+    <name>SimulatorDialog</name>
+    <message>
+        <source>Built-in simulator</source>
+        <translation>内置仿真器</translation>
+    </message>
+    <message>
+        <source>demo warehouse (bundled)</source>
+        <translation>演示仓库（内置）</translation>
+    </message>
+    <message>
+        <source>Start ready (automatic mode, position confirmed)</source>
+        <translation>启动即就绪（自动模式，位置已确认）</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per real second (motion, battery, actions)</source>
+        <translation>每实际秒对应的仿真秒数（运动、电池、动作）</translation>
+    </message>
+    <message>
+        <source>Listen on 17800 / 17804 (else free ports)</source>
+        <translation>监听 17800 / 17804（否则使用空闲端口）</translation>
+    </message>
+    <message>
+        <source>Map</source>
+        <translation>地图</translation>
+    </message>
+    <message>
+        <source>Time scale</source>
+        <translation>时间倍率</translation>
+    </message>
+    <message>
+        <source>Faults (applied at once)</source>
+        <translation>故障注入（立即生效）</translation>
+    </message>
+    <message>
+        <source>Drop replies</source>
+        <translation>丢弃应答</translation>
+    </message>
+    <message>
+        <source>Delay replies</source>
+        <translation>延迟应答</translation>
+    </message>
+    <message>
+        <source>Duplicate replies</source>
+        <translation>重复应答</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Simulator map</source>
+        <translation>仿真器地图</translation>
+    </message>
+    <message>
+        <source>Maps (*.xmap *.xml);;All files (*)</source>
+        <translation>地图 (*.xmap *.xml);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Restart</source>
+        <translation>重启</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>启动</translation>
+    </message>
+    <message>
+        <source>Stopped.</source>
+        <translation>已停止。</translation>
+    </message>
+    <message>
+        <source>Running on {addrs} · map {map}</source>
+        <translation>运行于 {addrs} · 地图 {map}</translation>
+    </message>
+</context>
+<context>
+    <name>SimulatorMenu</name>
+    <message>
+        <source>&amp;Simulator</source>
+        <translation>仿真器(&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Restart simulator</source>
+        <translation>重启仿真器(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Start simulator</source>
+        <translation>启动仿真器(&amp;S)</translation>
+    </message>
+    <message>
+        <source>S&amp;top simulator</source>
+        <translation>停止仿真器(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Make &amp;ready (automatic, localised)</source>
+        <translation>设为就绪（自动模式，已定位）(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Simulator &amp;settings…</source>
+        <translation>仿真器设置(&amp;S)…</translation>
+    </message>
+</context>
+<context>
     <name>TableEditor</name>
     <message>
         <source>Add</source>
@@ -675,6 +1182,197 @@
     <message>
         <source>ASCII text</source>
         <translation>ASCII 文本</translation>
+    </message>
+</context>
+<context>
+    <name>TrafficLogDock</name>
+    <message>
+        <source>All directions</source>
+        <translation>全部方向</translation>
+    </message>
+    <message>
+        <source>→ Sent</source>
+        <translation>→ 发送</translation>
+    </message>
+    <message>
+        <source>← Received</source>
+        <translation>← 接收</translation>
+    </message>
+    <message>
+        <source>⚠ Anomalies</source>
+        <translation>⚠ 异常</translation>
+    </message>
+    <message>
+        <source>All commands</source>
+        <translation>全部命令</translation>
+    </message>
+    <message>
+        <source>Filter: text, endpoint, command or hex bytes…</source>
+        <translation>筛选：文本、地址、命令或十六进制字节…</translation>
+    </message>
+    <message>
+        <source>Matches the summary, the endpoint, the command&apos;s code and names, and the raw bytes as hex (&quot;17 00 1c&quot;)</source>
+        <translation>匹配摘要、地址、命令码和命令名称，以及十六进制原始字节（&quot;17 00 1c&quot;）</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Stop adding rows (datagrams are still counted)</source>
+        <translation>停止添加新行（报文仍会计数）</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清空</translation>
+    </message>
+    <message>
+        <source>Remove every row</source>
+        <translation>删除所有行</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>导出 CSV</translation>
+    </message>
+    <message>
+        <source>All rows…</source>
+        <translation>所有行…</translation>
+    </message>
+    <message>
+        <source>Filtered rows…</source>
+        <translation>筛选后的行…</translation>
+    </message>
+    <message>
+        <source>Export traffic log</source>
+        <translation>导出通信日志</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV 文件 (*.csv)</translation>
+    </message>
+    <message>
+        <source>Cannot write {path}: {error}</source>
+        <translation>无法写入 {path}：{error}</translation>
+    </message>
+    <message>
+        <source>{n} rows written to {name}</source>
+        <translation>已将 {n} 行写入 {name}</translation>
+    </message>
+    <message>
+        <source>{shown} of {rows} rows</source>
+        <translation>{shown} / {rows} 行</translation>
+    </message>
+    <message>
+        <source>{rows} rows</source>
+        <translation>{rows} 行</translation>
+    </message>
+    <message>
+        <source>{n} oldest dropped</source>
+        <translation>已丢弃最早的 {n} 行</translation>
+    </message>
+    <message>
+        <source>paused: {n} not logged</source>
+        <translation>已暂停：{n} 条未记录</translation>
+    </message>
+    <message>
+        <source>{n} not logged while paused</source>
+        <translation>暂停期间 {n} 条未记录</translation>
+    </message>
+</context>
+<context>
+    <name>TrafficLogModel</name>
+    <message>
+        <source>attempt {n}</source>
+        <extracomment>the summary warmer works at most this long per tick (ms), every WARM_INTERVAL_MS: ≤ 10 % of a core</extracomment>
+        <translation>第 {n} 次尝试</translation>
+    </message>
+    <message>
+        <source>late reply (request {id} had timed out)</source>
+        <translation>迟到的应答（请求 {id} 已超时）</translation>
+    </message>
+    <message>
+        <source>duplicate reply (request {id} already answered)</source>
+        <translation>重复的应答（请求 {id} 已应答）</translation>
+    </message>
+    <message>
+        <source>unmatched reply: {reason}</source>
+        <translation>无法匹配的应答：{reason}</translation>
+    </message>
+    <message>
+        <source>bad datagram: {reason}</source>
+        <translation>错误报文：{reason}</translation>
+    </message>
+    <message>
+        <source>sent</source>
+        <translation>发送</translation>
+    </message>
+    <message>
+        <source>received</source>
+        <translation>接收</translation>
+    </message>
+    <message>
+        <source>anomaly</source>
+        <translation>异常</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>时间</translation>
+    </message>
+    <message>
+        <source>Endpoint</source>
+        <translation>地址</translation>
+    </message>
+    <message>
+        <source>Seq</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <source>Command</source>
+        <translation>命令</translation>
+    </message>
+    <message>
+        <source>Exec</source>
+        <translation>执行码</translation>
+    </message>
+    <message>
+        <source>RTT ms</source>
+        <translation>往返 ms</translation>
+    </message>
+    <message>
+        <source>Summary</source>
+        <translation>摘要</translation>
+    </message>
+    <message>
+        <source>Seconds since the first row (wall-clock time in each row&apos;s tooltip)</source>
+        <translation>自第一行起的秒数（每行的提示中显示实际时间）</translation>
+    </message>
+    <message>
+        <source>→ sent · ← received · ⚠ anomaly (late, duplicate or unmatched reply, bad datagram)</source>
+        <translation>→ 发送 · ← 接收 · ⚠ 异常（迟到、重复或无法匹配的应答，错误报文）</translation>
+    </message>
+    <message>
+        <source>The controller&apos;s address and port</source>
+        <translation>控制器的地址和端口</translation>
+    </message>
+    <message>
+        <source>Sequence number</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <source>Command code and name</source>
+        <translation>命令码和名称</translation>
+    </message>
+    <message>
+        <source>Execution code of a reply (green: success)</source>
+        <translation>应答的执行码（绿色：成功）</translation>
+    </message>
+    <message>
+        <source>Round-trip time of the reply that answered a request, in milliseconds</source>
+        <translation>请求得到应答的往返时间，单位毫秒</translation>
+    </message>
+    <message>
+        <source>The data area in one line</source>
+        <translation>数据区（单行显示）</translation>
     </message>
 </context>
 <context>

@@ -116,6 +116,8 @@ class MapPanel(QWidget):
         self.legend.collapse(self.layers.index_of("areas"))
         self.legend.setMinimumWidth(180)
         self.act_legend.toggled.connect(self.legend.setVisible)
+        self._legend_chosen = False  # until the user toggles it, the legend follows the width
+        self.act_legend.triggered.connect(self.on_act_legend_triggered)
 
         self.splitter = QSplitter(Qt.Orientation.Horizontal, self)
         self.splitter.addWidget(self.view)
@@ -166,6 +168,14 @@ class MapPanel(QWidget):
         self.on_recent_changed(self.recent.paths())
 
     # -- text -----------------------------------------------------------------------------------
+    def on_act_legend_triggered(self, _checked: bool) -> None:
+        self._legend_chosen = True
+
+    def resizeEvent(self, event) -> None:  # noqa: N802 - Qt override
+        super().resizeEvent(event)
+        if not self._legend_chosen:  # a narrow dock gives the canvas all the room
+            self.act_legend.setChecked(self.width() >= 760)
+
     def retranslate(self, *args: object) -> None:
         self.act_open.setText(self.tr("Open map…"))
         self.act_open.setToolTip(self.tr("Open a site map (.xmap); the arrow lists recent maps. "
