@@ -125,6 +125,10 @@ def polling(duration: float) -> dict:
             t0 = time.monotonic()
             k = 0
             while time.monotonic() - t0 < duration:
+                late = int((time.monotonic() - t0) / slot) - k
+                if late > 0:  # slots that passed while a late reply was awaited: missed, move on
+                    missed += late
+                    k += late
                 due = t0 + k * slot
                 client.run_until(lambda: False, limit=max(0.0, due - time.monotonic()))
                 start = time.monotonic()
@@ -138,7 +142,7 @@ def polling(duration: float) -> dict:
                     missed += 1
                     client.run_until(lambda: ex.done)  # let it finish before the next slot
                 k += 1
-    return {"duration_s": duration, "requests": sent, "answered_in_slot": answered, "missed": missed,
+    return {"duration_s": duration, "slots": k, "requests": sent, "answered_in_slot": answered, "missed": missed,
             "worst_rtt_ms": worst * 1000, "rate_hz": 1 / slot}
 
 
