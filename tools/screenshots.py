@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
@@ -47,11 +48,17 @@ def stage(window: MainWindow, store: PresetStore) -> None:
     window.show_reply(p.decode(reply, explain=True), 3.8)
 
 
+def _shows_reply(panel, code: int) -> bool:  # noqa: ANN001
+    pk = panel.packet() if panel.state() == "reply" else None
+    return pk is not None and pk.command is not None and pk.command.code == code
+
+
 def demo(app: QApplication, out: Path) -> None:
     """The window as `kctool --demo` opens it, after Send on 0x17 got its reply from the simulator."""
     from PySide6.QtCore import QEventLoop
 
     from kctool.ui.app import create_main
+    from kctool.ui.map.dock import MapPanel
 
     with tempfile.TemporaryDirectory() as tmp:
         for lang, name in (("en", "demo-en.png"), ("zh", "demo-zh.png")):
@@ -61,11 +68,22 @@ def demo(app: QApplication, out: Path) -> None:
             window.resize(1600, 980)
             window.show()
             window.select_command(0x17)
-            loop = QEventLoop()
-            controller.bridge.reply_received.connect(lambda *_a: loop.quit())
-            QTimer.singleShot(3000, loop.quit)
             window.workbench.send()
-            loop.exec()
+            # Other replies (the map dock's own 0xB1 subscription, pushes) arrive too: wait until
+            # the reply panel shows the 0x17 answer, not merely the first reply of the session.
+            panel = window.workbench.reply_panel
+            deadline = time.monotonic() + 5.0
+            while not _shows_reply(panel, 0x17) and time.monotonic() < deadline:
+                loop = QEventLoop()
+                QTimer.singleShot(20, loop.quit)
+                loop.exec()
+            if not _shows_reply(panel, 0x17):
+                controller.shutdown()
+                sys.exit(f"{name}: the reply panel never showed the 0x17 reply (state {panel.state()!r})")
+            # The legend follows the dock's width (hidden below 760 px); show it, as a user would.
+            map_panel = window.findChild(MapPanel)
+            if map_panel is not None and not map_panel.act_legend.isChecked():
+                map_panel.act_legend.trigger()
             for _ in range(5):
                 app.processEvents()
             path = out / name

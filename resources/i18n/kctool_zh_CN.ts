@@ -322,10 +322,137 @@
     </message>
 </context>
 <context>
+    <name>ConnectionDoctor</name>
+    <message>
+        <source>Local adapter: any (the system picks the adapter by route)</source>
+        <extracomment>probe commands, in order of preference (all read-only, no request body)</extracomment>
+        <translation>本机网卡：任意（由系统按路由选择网卡）</translation>
+    </message>
+    <message>
+        <source>Local adapter {ip} exists ({name})</source>
+        <translation>本机网卡 {ip} 存在（{name}）</translation>
+    </message>
+    <message>
+        <source>Local adapter {ip} is not an address of this machine</source>
+        <translation>本机网卡 {ip} 不是本机的地址</translation>
+    </message>
+    <message>
+        <source>Choose another adapter in the connection bar, or “any”; a cable unplugged or a changed DHCP lease takes the address away.</source>
+        <translation>在连接栏中选择其他网卡或“任意网卡”；拔掉网线或 DHCP 租约变化都会使该地址失效。</translation>
+    </message>
+    <message>
+        <source>Target {host} is a host name, not an IP address</source>
+        <translation>目标 {host} 是主机名，不是 IP 地址</translation>
+    </message>
+    <message>
+        <source>Controllers are reached by IP address; use the address from the vehicle&apos;s network settings.</source>
+        <translation>控制器须通过 IP 地址访问；使用车辆网络设置中的地址。</translation>
+    </message>
+    <message>
+        <source>Target {host} is this machine</source>
+        <translation>目标 {host} 是本机</translation>
+    </message>
+    <message>
+        <source> (the built-in simulator)</source>
+        <translation>（内置仿真器）</translation>
+    </message>
+    <message>
+        <source>Target {host} is on the local subnet {net} of {name}</source>
+        <translation>目标 {host} 位于 {name} 的本地子网 {net}</translation>
+    </message>
+    <message>
+        <source>This machine has no IPv4 network address</source>
+        <translation>本机没有 IPv4 网络地址</translation>
+    </message>
+    <message>
+        <source>Plug in the network cable (or join the vehicle&apos;s Wi-Fi) and enable the adapter; then give it an address in the vehicle&apos;s subnet.</source>
+        <translation>插好网线（或连接车辆的 Wi-Fi）并启用网卡，再为其设置车辆子网内的地址。</translation>
+    </message>
+    <message>
+        <source>Target {host} is not on any local subnet ({mine})</source>
+        <translation>目标 {host} 不在任何本地子网内（{mine}）</translation>
+    </message>
+    <message>
+        <source>Give this PC an address in {net} (for example {example}/24), or check the vehicle&apos;s IP address; without a route the packets go to the default gateway.</source>
+        <translation>为本机设置 {net} 网段的地址（例如 {example}/24），或检查车辆的 IP 地址；没有路由时报文会发往默认网关。</translation>
+    </message>
+    <message>
+        <source>Simulator ports {ports}</source>
+        <translation>仿真器端口 {ports}</translation>
+    </message>
+    <message>
+        <source>navigation unit</source>
+        <translation>导航单元</translation>
+    </message>
+    <message>
+        <source>controller / logic unit</source>
+        <translation>控制器 / 逻辑单元</translation>
+    </message>
+    <message>
+        <source>Port {port} ({unit}) for {groups}</source>
+        <translation>端口 {port}（{unit}）用于 {groups}</translation>
+    </message>
+    <message>
+        <source>Unusual port {port} for {groups}</source>
+        <translation>{groups} 使用了非常规端口 {port}</translation>
+    </message>
+    <message>
+        <source>Controllers listen on 17800; split vehicles serve laser navigation on the navigation unit at 17804.</source>
+        <translation>控制器监听 17800；分体式车辆的激光导航由导航单元在 17804 提供。</translation>
+    </message>
+    <message>
+        <source>(a reply came from {addr} instead: {why})</source>
+        <translation>（收到的应答来自 {addr}：{why}）</translation>
+    </message>
+    <message>
+        <source>No reply from {ep} to {cmd} within {ms} ms ({n} attempt(s))</source>
+        <translation>{ep} 在 {ms} ms 内没有应答 {cmd}（共 {n} 次尝试）</translation>
+    </message>
+    <message>
+        <source>Check the cable and link lights, the vehicle&apos;s IP address and port, and the firewall of this PC (allow UDP in); the navigation unit answers on 17804, the logic unit on 17800.</source>
+        <translation>检查网线和网口指示灯、车辆的 IP 地址和端口，以及本机防火墙（允许 UDP 入站）；导航单元在 17804 应答，逻辑单元在 17800 应答。</translation>
+    </message>
+    <message>
+        <source>{ep} answered {cmd} with exec 0xFF: wrong authorisation code</source>
+        <translation>{ep} 对 {cmd} 应答执行码 0xFF：授权码错误</translation>
+    </message>
+    <message>
+        <source>Enter the controller&apos;s 32-digit auth code in the connection bar (eye button to check it); the spec&apos;s sample code only works where it was never changed.</source>
+        <translation>在连接栏中输入控制器的 32 位授权码（可用眼睛按钮核对）；协议文档中的示例授权码仅在从未修改过时有效。</translation>
+    </message>
+    <message>
+        <source>{ep} is reachable: {cmd} answered exec 0x{code:02X} ({meaning}) in {rtt} ms</source>
+        <translation>{ep} 可达：{cmd} 在 {rtt} ms 内应答执行码 0x{code:02X}（{meaning}）</translation>
+    </message>
+    <message>
+        <source>The link works; the controller refused this query in its current state.</source>
+        <translation>链路正常；控制器在当前状态下拒绝了此查询。</translation>
+    </message>
+    <message>
+        <source>after {n} attempts</source>
+        <translation>（经 {n} 次尝试）</translation>
+    </message>
+    <message>
+        <source>{ep} answered {cmd} in {rtt} ms</source>
+        <translation>{ep} 在 {rtt} ms 内应答 {cmd}</translation>
+    </message>
+    <message>
+        <source>Some datagrams were lost: check the Wi-Fi or cabling.</source>
+        <translation>部分报文丢失：检查 Wi-Fi 或网线。</translation>
+    </message>
+    <message>
+        <source>Probe {cmd} not sent: {why}</source>
+        <translation>探测 {cmd} 未发送：{why}</translation>
+    </message>
+    <message>
+        <source>Probe to {ep} cancelled (the profile changed)</source>
+        <translation>对 {ep} 的探测已取消（连接配置已更改）</translation>
+    </message>
+</context>
+<context>
     <name>DoctorDialog</name>
     <message>
         <source>Connection doctor — {name}</source>
-        <extracomment>probe commands, in order of preference (all read-only, no request body)</extracomment>
         <translation>连接诊断 — {name}</translation>
     </message>
     <message>
@@ -551,6 +678,93 @@
     <message>
         <source>Navigate to x {0:.3f} y {1:.3f} m on path {2} → {3} filled in — press Send to send it</source>
         <translation>已填入导航到路径 {2} → {3} 上的 x {0:.3f} y {1:.3f} m — 按“发送”发出</translation>
+    </message>
+</context>
+<context>
+    <name>MapLayers</name>
+    <message>
+        <source>LandMark</source>
+        <translation>普通点</translation>
+    </message>
+    <message>
+        <source>ChargePoint</source>
+        <translation>充电点</translation>
+    </message>
+    <message>
+        <source>HomePoint</source>
+        <translation>停靠点</translation>
+    </message>
+    <message>
+        <source>ReturnPoint</source>
+        <translation>返回点</translation>
+    </message>
+    <message>
+        <source>Other points</source>
+        <translation>其他点</translation>
+    </message>
+    <message>
+        <source>Work areas (divide)</source>
+        <translation>工作区域（divide）</translation>
+    </message>
+    <message>
+        <source>Traffic areas</source>
+        <translation>交通管制区域</translation>
+    </message>
+    <message>
+        <source>Resource request areas</source>
+        <translation>资源申请区域</translation>
+    </message>
+    <message>
+        <source>Sensor override areas (advanced)</source>
+        <translation>传感器设置区域（advanced）</translation>
+    </message>
+    <message>
+        <source>Maintenance areas (examine)</source>
+        <translation>检修区域（examine）</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>点</translation>
+    </message>
+    <message>
+        <source>Point labels</source>
+        <translation>点标签</translation>
+    </message>
+    <message>
+        <source>Paths</source>
+        <translation>路径</translation>
+    </message>
+    <message>
+        <source>Drivable paths</source>
+        <translation>可行驶路径</translation>
+    </message>
+    <message>
+        <source>Forbidden paths</source>
+        <translation>禁行路径</translation>
+    </message>
+    <message>
+        <source>Direction arrows</source>
+        <translation>方向箭头</translation>
+    </message>
+    <message>
+        <source>Areas</source>
+        <translation>区域</translation>
+    </message>
+    <message>
+        <source>Vehicles</source>
+        <translation>车辆</translation>
+    </message>
+    <message>
+        <source>Trails (30 s)</source>
+        <translation>轨迹（30 s）</translation>
+    </message>
+    <message>
+        <source>Active routes</source>
+        <translation>当前路线</translation>
+    </message>
+    <message>
+        <source>Picks (target, path, pose)</source>
+        <translation>选取（目标点、路径、位姿）</translation>
     </message>
 </context>
 <context>

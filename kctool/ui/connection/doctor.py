@@ -45,19 +45,20 @@ class Check:
         return f"{self.mark} {self.title}" + (f" — {self.advice}" if self.advice else "")
 
 
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("ConnectionDoctor", text)
-
-
 def adapter_check(profile: ConnectionProfile, local: list[LocalAddress]) -> Check:
     if not profile.bind_address:
-        return Check(OK, _tr("Local adapter: any (the system picks the adapter by route)"))
+        return Check(OK, QCoreApplication.translate(
+            "ConnectionDoctor", "Local adapter: any (the system picks the adapter by route)"))
     for a in local:
         if a.ip == profile.bind_address:
-            return Check(OK, _tr("Local adapter {ip} exists ({name})").format(ip=a.ip, name=a.interface))
-    return Check(FAIL, _tr("Local adapter {ip} is not an address of this machine").format(ip=profile.bind_address),
-                 _tr("Choose another adapter in the connection bar, or “any”; a cable unplugged or a "
-                     "changed DHCP lease takes the address away."))
+            return Check(OK, QCoreApplication.translate(
+                "ConnectionDoctor", "Local adapter {ip} exists ({name})").format(ip=a.ip, name=a.interface))
+    return Check(FAIL, QCoreApplication.translate(
+                     "ConnectionDoctor", "Local adapter {ip} is not an address of this machine").format(
+                     ip=profile.bind_address),
+                 QCoreApplication.translate(
+                     "ConnectionDoctor", "Choose another adapter in the connection bar, or “any”; a cable "
+                     "unplugged or a changed DHCP lease takes the address away."))
 
 
 def host_checks(profile: ConnectionProfile, local: list[LocalAddress], simulator: bool = False) -> list[Check]:
@@ -68,50 +69,66 @@ def host_checks(profile: ConnectionProfile, local: list[LocalAddress], simulator
         try:
             ip = ipaddress.ip_address(host)
         except ValueError:
-            out.append(Check(WARN, _tr("Target {host} is a host name, not an IP address").format(host=host),
-                             _tr("Controllers are reached by IP address; use the address from the vehicle's "
-                                 "network settings.")))
+            out.append(Check(WARN, QCoreApplication.translate(
+                                 "ConnectionDoctor", "Target {host} is a host name, not an IP address").format(
+                                 host=host),
+                             QCoreApplication.translate(
+                                 "ConnectionDoctor", "Controllers are reached by IP address; use the address from "
+                                 "the vehicle's network settings.")))
             continue
         if ip.is_loopback:
-            out.append(Check(OK, _tr("Target {host} is this machine").format(host=host)
-                             + (_tr(" (the built-in simulator)") if simulator else "")))
+            out.append(Check(OK, QCoreApplication.translate(
+                "ConnectionDoctor", "Target {host} is this machine").format(host=host)
+                + (QCoreApplication.translate("ConnectionDoctor", " (the built-in simulator)") if simulator else "")))
             continue
         hit = next((a for a in adapters if ip.version == 4 and ip in a.network), None)
         if hit is not None:
-            out.append(Check(OK, _tr("Target {host} is on the local subnet {net} of {name}").format(
+            out.append(Check(OK, QCoreApplication.translate(
+                "ConnectionDoctor", "Target {host} is on the local subnet {net} of {name}").format(
                 host=host, net=str(hit.network), name=hit.interface)))
             continue
         if not real:
-            out.append(Check(FAIL, _tr("This machine has no IPv4 network address"),
-                             _tr("Plug in the network cable (or join the vehicle's Wi-Fi) and enable the adapter; "
-                                 "then give it an address in the vehicle's subnet.")))
+            out.append(Check(FAIL, QCoreApplication.translate(
+                                 "ConnectionDoctor", "This machine has no IPv4 network address"),
+                             QCoreApplication.translate(
+                                 "ConnectionDoctor", "Plug in the network cable (or join the vehicle's Wi-Fi) and "
+                                 "enable the adapter; then give it an address in the vehicle's subnet.")))
             continue
         mine = ", ".join(str(a) for a in (adapters or real) if not a.loopback) or "—"
         net = ".".join(host.split(".")[:3]) + ".x" if ip.version == 4 else host
-        out.append(Check(FAIL, _tr("Target {host} is not on any local subnet ({mine})").format(host=host, mine=mine),
-                         _tr("Give this PC an address in {net} (for example {example}/24), or check the "
-                             "vehicle's IP address; without a route the packets go to the default gateway.").format(
-                             net=net, example=".".join(host.split(".")[:3]) + ".10")))
+        out.append(Check(FAIL, QCoreApplication.translate(
+                             "ConnectionDoctor", "Target {host} is not on any local subnet ({mine})").format(
+                             host=host, mine=mine),
+                         QCoreApplication.translate(
+                             "ConnectionDoctor", "Give this PC an address in {net} (for example {example}/24), or "
+                             "check the vehicle's IP address; without a route the packets go to the default "
+                             "gateway.").format(net=net, example=".".join(host.split(".")[:3]) + ".10")))
     return out
 
 
 def port_checks(profile: ConnectionProfile, simulator: bool = False) -> list[Check]:
     if simulator:
         ports = sorted({ep.port for ep in profile.endpoints.values()})
-        return [Check(OK, _tr("Simulator ports {ports}").format(ports=", ".join(map(str, ports))))]
+        return [Check(OK, QCoreApplication.translate("ConnectionDoctor", "Simulator ports {ports}").format(
+            ports=", ".join(map(str, ports))))]
     out = []
     by_ep: dict[Endpoint, list[str]] = {}
     for g, ep in profile.endpoints.items():
         by_ep.setdefault(ep, []).append(g.en)
     for ep, groups in by_ep.items():
         if ep.port in (DEFAULT_PORT, NAVIGATION_PORT):
-            unit = _tr("navigation unit") if ep.port == NAVIGATION_PORT else _tr("controller / logic unit")
-            out.append(Check(OK, _tr("Port {port} ({unit}) for {groups}").format(
+            unit = (QCoreApplication.translate("ConnectionDoctor", "navigation unit") if ep.port == NAVIGATION_PORT
+                    else QCoreApplication.translate("ConnectionDoctor", "controller / logic unit"))
+            out.append(Check(OK, QCoreApplication.translate(
+                "ConnectionDoctor", "Port {port} ({unit}) for {groups}").format(
                 port=ep.port, unit=unit, groups=", ".join(groups))))
         else:
-            out.append(Check(WARN, _tr("Unusual port {port} for {groups}").format(port=ep.port, groups=", ".join(groups)),
-                             _tr("Controllers listen on 17800; split vehicles serve laser navigation on the "
-                                 "navigation unit at 17804.")))
+            out.append(Check(WARN, QCoreApplication.translate(
+                                 "ConnectionDoctor", "Unusual port {port} for {groups}").format(
+                                 port=ep.port, groups=", ".join(groups)),
+                             QCoreApplication.translate(
+                                 "ConnectionDoctor", "Controllers listen on 17800; split vehicles serve laser "
+                                 "navigation on the navigation unit at 17804.")))
     return out
 
 
@@ -131,26 +148,36 @@ def interpret(endpoint: Endpoint, exchange: Exchange, unmatched: list[UnmatchedR
         other = [u for u in unmatched if u.addr[0] == endpoint.host]
         hint = ""
         if other:
-            hint = " " + _tr("(a reply came from {addr} instead: {why})").format(
+            hint = " " + QCoreApplication.translate(
+                "ConnectionDoctor", "(a reply came from {addr} instead: {why})").format(
                 addr=f"{other[0].addr[0]}:{other[0].addr[1]}", why=other[0].reason)
-        return Check(FAIL, _tr("No reply from {ep} to {cmd} within {ms} ms ({n} attempt(s))").format(
+        return Check(FAIL, QCoreApplication.translate(
+            "ConnectionDoctor", "No reply from {ep} to {cmd} within {ms} ms ({n} attempt(s))").format(
             ep=endpoint, cmd=cmd.hex, ms=int(exchange.timeout * 1000), n=exchange.attempts) + hint,
-            _tr("Check the cable and link lights, the vehicle's IP address and port, and the firewall of this "
-                "PC (allow UDP in); the navigation unit answers on 17804, the logic unit on 17800."))
+            QCoreApplication.translate(
+                "ConnectionDoctor", "Check the cable and link lights, the vehicle's IP address and port, and the "
+                "firewall of this PC (allow UDP in); the navigation unit answers on 17804, the logic unit on 17800."))
     rtt = (exchange.rtt or 0.0) * 1000
     if pk.exec_code == WRONG_AUTH:
-        return Check(FAIL, _tr("{ep} answered {cmd} with exec 0xFF: wrong authorisation code").format(
+        return Check(FAIL, QCoreApplication.translate(
+            "ConnectionDoctor", "{ep} answered {cmd} with exec 0xFF: wrong authorisation code").format(
             ep=endpoint, cmd=cmd.hex),
-            _tr("Enter the controller's 32-digit auth code in the connection bar (eye button to check it); "
-                "the spec's sample code only works where it was never changed."))
+            QCoreApplication.translate(
+                "ConnectionDoctor", "Enter the controller's 32-digit auth code in the connection bar (eye button "
+                "to check it); the spec's sample code only works where it was never changed."))
     if pk.exec_code not in (0, None):
-        return Check(WARN, _tr("{ep} is reachable: {cmd} answered exec 0x{code:02X} ({meaning}) in {rtt} ms").format(
+        return Check(WARN, QCoreApplication.translate(
+            "ConnectionDoctor", "{ep} is reachable: {cmd} answered exec 0x{code:02X} ({meaning}) in {rtt} ms").format(
             ep=endpoint, cmd=cmd.hex, code=pk.exec_code, meaning=pk.exec_meaning(), rtt=f"{rtt:.1f}"),
-            _tr("The link works; the controller refused this query in its current state."))
-    retry = "" if exchange.attempts <= 1 else " " + _tr("after {n} attempts").format(n=exchange.attempts)
+            QCoreApplication.translate(
+                "ConnectionDoctor", "The link works; the controller refused this query in its current state."))
+    retry = "" if exchange.attempts <= 1 else " " + QCoreApplication.translate(
+        "ConnectionDoctor", "after {n} attempts").format(n=exchange.attempts)
     return Check(OK if exchange.attempts <= 1 else WARN,
-                 _tr("{ep} answered {cmd} in {rtt} ms").format(ep=endpoint, cmd=cmd.hex, rtt=f"{rtt:.1f}") + retry,
-                 "" if exchange.attempts <= 1 else _tr("Some datagrams were lost: check the Wi-Fi or cabling."))
+                 QCoreApplication.translate("ConnectionDoctor", "{ep} answered {cmd} in {rtt} ms").format(
+                     ep=endpoint, cmd=cmd.hex, rtt=f"{rtt:.1f}") + retry,
+                 "" if exchange.attempts <= 1 else QCoreApplication.translate(
+                     "ConnectionDoctor", "Some datagrams were lost: check the Wi-Fi or cabling."))
 
 
 class _DoctorTag:
@@ -191,7 +218,8 @@ class ConnectionDoctor(QObject):
             try:
                 ex = self.bridge.request(code, tag=self._tag)
             except LocalProtocolError as exc:
-                self.checks.append(Check(FAIL, _tr("Probe {cmd} not sent: {why}").format(cmd=hex(code), why=exc)))
+                self.checks.append(Check(FAIL, QCoreApplication.translate(
+                    "ConnectionDoctor", "Probe {cmd} not sent: {why}").format(cmd=hex(code), why=exc)))
                 continue
             self._probes[ex.id] = (ep, ex)
         self._maybe_finish()
@@ -217,7 +245,8 @@ class ConnectionDoctor(QObject):
         self.done = True
         for ep, ex in self._probes.values():
             if ex.state is ExchangeState.CANCELLED:
-                self.checks.append(Check(WARN, _tr("Probe to {ep} cancelled (the profile changed)").format(ep=ep)))
+                self.checks.append(Check(WARN, QCoreApplication.translate(
+                    "ConnectionDoctor", "Probe to {ep} cancelled (the profile changed)").format(ep=ep)))
             else:
                 self.checks.append(interpret(ep, ex, self._unmatched))
         for sig, slot in ((self.bridge.reply_received, self.on_bridge_reply_received),

@@ -11,7 +11,16 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 
-from PySide6.QtCore import QAbstractListModel, QCoreApplication, QModelIndex, QPointF, QRectF, Qt, Signal
+from PySide6.QtCore import (
+    QT_TRANSLATE_NOOP,
+    QAbstractListModel,
+    QCoreApplication,
+    QModelIndex,
+    QPointF,
+    QRectF,
+    Qt,
+    Signal,
+)
 from PySide6.QtGui import QBrush, QColor, QIcon, QPainter, QPainterPath, QPen, QPixmap, QStandardItem, QStandardItemModel
 
 from kctool.maps import SiteMap
@@ -194,14 +203,21 @@ def select_icon(spec: str) -> QIcon:
 
 
 # -- layers -------------------------------------------------------------------------------------
-_POINT_LABELS = {"LandMark": "LandMark", "ChargePoint": "ChargePoint", "HomePoint": "HomePoint",
-                 "ReturnPoint": "ReturnPoint", "other": "Other points"}
+# Layer names are kept in English (marked for lupdate) and translated when shown, so
+# `LayerModel.retranslate` can relabel the legend when the language changes.
+_POINT_LABELS = {
+    "LandMark": QT_TRANSLATE_NOOP("MapLayers", "LandMark"),
+    "ChargePoint": QT_TRANSLATE_NOOP("MapLayers", "ChargePoint"),
+    "HomePoint": QT_TRANSLATE_NOOP("MapLayers", "HomePoint"),
+    "ReturnPoint": QT_TRANSLATE_NOOP("MapLayers", "ReturnPoint"),
+    "other": QT_TRANSLATE_NOOP("MapLayers", "Other points"),
+}
 _AREA_LABELS = {
-    "divide_area": "Work areas (divide)",
-    "traffic_area": "Traffic areas",
-    "resource_request_area": "Resource request areas",
-    "advanced_area": "Sensor override areas (advanced)",
-    "examine_area": "Maintenance areas (examine)",
+    "divide_area": QT_TRANSLATE_NOOP("MapLayers", "Work areas (divide)"),
+    "traffic_area": QT_TRANSLATE_NOOP("MapLayers", "Traffic areas"),
+    "resource_request_area": QT_TRANSLATE_NOOP("MapLayers", "Resource request areas"),
+    "advanced_area": QT_TRANSLATE_NOOP("MapLayers", "Sensor override areas (advanced)"),
+    "examine_area": QT_TRANSLATE_NOOP("MapLayers", "Maintenance areas (examine)"),
 }
 
 
@@ -241,22 +257,27 @@ class LayerModel(QStandardItemModel):
     def _build(self) -> None:
         t = self._theme
         root = self.invisibleRootItem()
-        pts = self._row(root, "points", "Points", symbol_icon("o", *style.POINT_STYLES["LandMark"][2:]))
+        pts = self._row(root, "points", QT_TRANSLATE_NOOP("MapLayers", "Points"),
+                        symbol_icon("o", *style.POINT_STYLES["LandMark"][2:]))
         for cls in style.POINT_CLASS_ORDER:
             sym, _, fill, outline = style.POINT_STYLES[cls]
             self._row(pts, f"point:{cls}", _POINT_LABELS[cls], symbol_icon(sym, fill, outline))
-        self._row(root, "labels", "Point labels", text_icon(t.label))
-        cur = self._row(root, "curves", "Paths", line_icon(t.curve))
-        self._row(cur, "curves:normal", "Drivable paths", line_icon(t.curve))
-        self._row(cur, "curves:forbidden", "Forbidden paths", line_icon(t.curve_forbidden, dashed=True))
-        self._row(root, "arrows", "Direction arrows", arrow_icon(t.arrow))
-        areas = self._row(root, "areas", "Areas", area_icon(*style.AREA_STYLES["divide_area"]))
+        self._row(root, "labels", QT_TRANSLATE_NOOP("MapLayers", "Point labels"), text_icon(t.label))
+        cur = self._row(root, "curves", QT_TRANSLATE_NOOP("MapLayers", "Paths"), line_icon(t.curve))
+        self._row(cur, "curves:normal", QT_TRANSLATE_NOOP("MapLayers", "Drivable paths"), line_icon(t.curve))
+        self._row(cur, "curves:forbidden", QT_TRANSLATE_NOOP("MapLayers", "Forbidden paths"),
+                  line_icon(t.curve_forbidden, dashed=True))
+        self._row(root, "arrows", QT_TRANSLATE_NOOP("MapLayers", "Direction arrows"), arrow_icon(t.arrow))
+        areas = self._row(root, "areas", QT_TRANSLATE_NOOP("MapLayers", "Areas"),
+                          area_icon(*style.AREA_STYLES["divide_area"]))
         for kind in style.AREA_ORDER:
             self._row(areas, f"area:{kind}", _AREA_LABELS[kind], area_icon(*style.AREA_STYLES[kind]))
-        self._row(root, "vehicles", "Vehicles", arrow_icon(style.VEHICLE_COLOURS[0], with_body=True))
-        self._row(root, "trail", "Trails (30 s)", trail_icon(style.VEHICLE_COLOURS[0]))
-        self._row(root, "route", "Active routes", line_icon(style.VEHICLE_COLOURS[0], width=3.0))
-        self._row(root, "picks", "Picks (target, path, pose)", flag_icon(style.TARGET))
+        self._row(root, "vehicles", QT_TRANSLATE_NOOP("MapLayers", "Vehicles"),
+                  arrow_icon(style.VEHICLE_COLOURS[0], with_body=True))
+        self._row(root, "trail", QT_TRANSLATE_NOOP("MapLayers", "Trails (30 s)"), trail_icon(style.VEHICLE_COLOURS[0]))
+        self._row(root, "route", QT_TRANSLATE_NOOP("MapLayers", "Active routes"),
+                  line_icon(style.VEHICLE_COLOURS[0], width=3.0))
+        self._row(root, "picks", QT_TRANSLATE_NOOP("MapLayers", "Picks (target, path, pose)"), flag_icon(style.TARGET))
         self.retranslate()
 
     def key_of(self, index: QModelIndex) -> str:
