@@ -59,8 +59,10 @@ def create_main(settings: Settings | None = None, *, demo: bool = False, store=N
 
 
 def attach_docks(window, controller, settings: Settings) -> None:
-    """The traffic log and the site map, both fed by the controller's session bridge."""
+    """The traffic log and the site map, both fed by the controller's session bridge; the map
+    also shows the watched vehicles (`controller.fleet`, kctool.ui.map.fleet)."""
     from kctool.resources import resource_path
+    from kctool.ui.map.fleet import MapFleet
     from kctool.ui.map.integration import attach_map
     from kctool.ui.traffic import TrafficLogDock
 
@@ -70,9 +72,13 @@ def attach_docks(window, controller, settings: Settings) -> None:
     site = controller.server or resource_path("maps", "demo-warehouse.xmap")
     controller.map = attach_map(window, controller.bridge, site=site, vehicle_id=controller.profile.name,
                                 connected=controller.connected()[0], qsettings=settings.qsettings)
-    controller.profile_changed.connect(controller.map.on_profile_changed)
+    # other vehicles (watched profiles, the simulator's fleet): the fleet passes the profile and
+    # connection changes on to the map, after taking care of its own vehicles
+    controller.fleet = fleet = MapFleet(controller.map, controller.profiles, controller.simulator)
+    controller.profile_changed.connect(fleet.on_profile_changed)
     controller.simulator_changed.connect(controller.map.on_simulator_changed)
-    controller.connected_changed.connect(controller.map.set_connected)
+    controller.simulator_changed.connect(fleet.on_simulator_changed)
+    controller.connected_changed.connect(fleet.set_connected)
     controller.traffic_log = log
 
 
@@ -88,6 +94,9 @@ def run(argv: list[str] | None = None) -> int:
     try:
         return app.exec()
     finally:
+        fleet = getattr(controller, "fleet", None)
+        if fleet is not None:  # watched vehicles' sockets and subscriptions end with the app
+            fleet.close()
         controller.shutdown()
 
 

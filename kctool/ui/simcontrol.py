@@ -3,7 +3,9 @@
 `SimulatorControl` owns the in-process `SimServer` (its own thread, loopback, free ports unless
 "standard ports" is set); `SimulatorDialog` edits its settings; `SimulatorMenu` is the
 "Simulator" menu of the main window. Map, ready and time scale are remembered in the declared
-settings; faults are not (a newcomer's next start is a clean simulator).
+settings; faults and the number of vehicles are not (a newcomer's next start is a clean simulator
+with one vehicle). With `vehicles` > 1 it runs a fleet (`start_fleet`): `server` is vehicle 1 (the
+simulator profile's), `fleet` all of them, vehicle 1 first.
 
 Signals (SimulatorControl):
     changed(object)   the running SimServer, or None after it stopped
@@ -23,10 +25,12 @@ from PySide6.QtWidgets import (
 
 from kctool.errors import KctoolError
 from kctool.resources import resource_path
-from kctool.sim import FaultConfig, SimConfig, SimServer
+from kctool.sim import FaultConfig, SimConfig, SimServer, start_fleet
 from kctool.ui.settings import Settings
 
 STANDARD_PORTS = (17800, 17804)
+#: how many vehicles the simulator can run at once
+MAX_VEHICLES = 8
 
 
 def demo_map_path() -> Path:
@@ -41,11 +45,22 @@ class SimulatorControl(QObject):
         super().__init__(parent)
         self.settings = settings
         self._server: SimServer | None = None
+        self._fleet: list[SimServer] = []
         self.faults = FaultConfig()
+        self.vehicles = 1  # vehicles `start` runs (1..MAX_VEHICLES); this session only
 
     @property
     def server(self) -> SimServer | None:
         return self._server
+
+    @property
+    def fleet(self) -> list[SimServer]:
+        """Every running vehicle's server, vehicle 1 (`server`) first; [] when stopped."""
+        return list(self._fleet)
+
+    def set_vehicles(self, n: int) -> None:
+        """How many vehicles the next `start` runs (clamped to 1..MAX_VEHICLES)."""
+        self.vehicles = max(1, min(MAX_VEHICLES, int(n)))
 
     @property
     def running(self) -> bool:
@@ -67,22 +82,30 @@ class SimulatorControl(QObject):
         """Start (or restart) with the current settings; None (and a message) if it cannot."""
         self.stop(quiet=True)
         try:
-            server = SimServer(self.config(), ports=list(self.ports())).start()
+            if self.vehicles > 1:  # each on its own start point and ports
+                fleet = start_fleet(self.vehicles, self.config(), ports=list(self.ports()))
+            else:
+                fleet = [SimServer(self.config(), ports=list(self.ports())).start()]
         except (KctoolError, OSError) as exc:
             self.message.emit(self.tr("Simulator not started: {why}").format(why=exc))
             self.changed.emit(None)
             return None
-        self._server = server
-        self.message.emit(self.tr("Simulator running on {addrs} with map {map}").format(
-            addrs=", ".join(f"{h}:{p}" for h, p in server.addresses), map=self.map_path().name))
+        self._fleet = fleet
+        self._server = server = fleet[0]
+        text = self.tr("Simulator running on {addrs} with map {map}").format(
+            addrs=", ".join(f"{h}:{p}" for h, p in server.addresses), map=self.map_path().name)
+        if len(fleet) > 1:
+            text += self.tr(" ({n} vehicles)").format(n=len(fleet))
+        self.message.emit(text)
         self.changed.emit(server)
         return server
 
     def stop(self, quiet: bool = False) -> None:
         if self._server is None:
             return
-        server, self._server = self._server, None
-        server.stop()
+        fleet, self._fleet, self._server = self._fleet, [], None
+        for server in fleet:
+            server.stop()
         if not quiet:
             self.message.emit(self.tr("Simulator stopped"))
             self.changed.emit(None)
@@ -90,18 +113,19 @@ class SimulatorControl(QObject):
     def set_faults(self, **changes: float) -> None:
         """drop / duplicate (percent), delay_ms …: applied at once to a running simulator."""
         self.faults = self.faults.changed(**changes)
-        if self._server is not None:
-            with self._server.locked() as sim:
+        for server in self._fleet:
+            with server.locked() as sim:
                 sim.set_faults(self.faults)
 
     def set_time_scale(self, factor: float) -> None:
         self.settings.set("simulator/time_scale", float(factor))
-        if self._server is not None:
-            self._server.control(f"time-scale {factor:g}")
+        for server in self._fleet:
+            server.control(f"time-scale {factor:g}")
 
     def make_ready(self) -> None:
-        if self._server is not None:
-            self.message.emit(self._server.control("ready"))
+        answers = [server.control("ready") for server in self._fleet]
+        if answers:
+            self.message.emit(answers[0])
 
 
 class SimulatorDialog(QDialog):
@@ -131,11 +155,18 @@ class SimulatorDialog(QDialog):
         self.scale_spin.setToolTip(self.tr("Simulated seconds per real second (motion, battery, actions)"))
         self.ports_check = QCheckBox(self.tr("Listen on 17800 / 17804 (else free ports)"))
         self.ports_check.setChecked(s.get("simulator/standard_ports"))
+        self.vehicles_spin = QSpinBox()
+        self.vehicles_spin.setRange(1, MAX_VEHICLES)
+        self.vehicles_spin.setValue(control.vehicles)
+        self.vehicles_spin.setToolTip(self.tr(
+            "Vehicles on the map, each on its own start point and ports; vehicle 1 is the simulator "
+            "profile's, the others are watched on the map (status only)"))
         form = QFormLayout()
         form.addRow(self.tr("Map"), map_row)
         form.addRow("", self.ready_check)
         form.addRow(self.tr("Time scale"), self.scale_spin)
         form.addRow("", self.ports_check)
+        form.addRow(self.tr("Vehicles"), self.vehicles_spin)
 
         f = control.faults
         self.drop_spin = self._percent(f.drop)
@@ -187,6 +218,7 @@ class SimulatorDialog(QDialog):
         s.set("simulator/map_path", self.map_edit.text().strip())
         s.set("simulator/ready", self.ready_check.isChecked())
         s.set("simulator/standard_ports", self.ports_check.isChecked())
+        self.control.set_vehicles(self.vehicles_spin.value())
         self.control.set_time_scale(self.scale_spin.value())
 
     def on_browse_clicked(self) -> None:

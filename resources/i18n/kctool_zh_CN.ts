@@ -653,6 +653,30 @@
     </message>
 </context>
 <context>
+    <name>MapFleet</name>
+    <message>
+        <source>Watch profile</source>
+        <extracomment>key prefix of the simulator fleet&apos;s vehicles 2..N (stored profile keys always hold a &quot;/&quot;)</extracomment>
+        <translation>查看配置</translation>
+    </message>
+    <message>
+        <source>Stop watching</source>
+        <translation>停止查看</translation>
+    </message>
+    <message>
+        <source>(no other profile)</source>
+        <translation>（没有其他配置）</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <source>(none watched)</source>
+        <translation>（未查看任何车辆）</translation>
+    </message>
+</context>
+<context>
     <name>MapIntegration</name>
     <message>
         <source>Point {0} already ends the order</source>
@@ -832,6 +856,14 @@
     <message>
         <source>Clear targets, path, pose and spot (Esc)</source>
         <translation>清除目标点、路径、位姿和位置（Esc）</translation>
+    </message>
+    <message>
+        <source>Vehicles</source>
+        <translation>车辆</translation>
+    </message>
+    <message>
+        <source>Watch other vehicles on the map (status only)</source>
+        <translation>在地图上查看其他车辆（仅状态）</translation>
     </message>
     <message>
         <source>Find point: id or name</source>
@@ -1214,11 +1246,16 @@
     <name>SimulatorControl</name>
     <message>
         <source>Simulator not started: {why}</source>
+        <extracomment>how many vehicles the simulator can run at once</extracomment>
         <translation>仿真器未启动：{why}</translation>
     </message>
     <message>
         <source>Simulator running on {addrs} with map {map}</source>
         <translation>仿真器运行于 {addrs}，地图 {map}</translation>
+    </message>
+    <message>
+        <source> ({n} vehicles)</source>
+        <translation>（{n} 台车辆）</translation>
     </message>
     <message>
         <source>Simulator stopped</source>
@@ -1248,12 +1285,20 @@
         <translation>监听 17800 / 17804（否则使用空闲端口）</translation>
     </message>
     <message>
+        <source>Vehicles on the map, each on its own start point and ports; vehicle 1 is the simulator profile&apos;s, the others are watched on the map (status only)</source>
+        <translation>地图上的车辆，各有自己的起点和端口；1 号车属于仿真器配置，其他车辆在地图上查看（仅状态）</translation>
+    </message>
+    <message>
         <source>Map</source>
         <translation>地图</translation>
     </message>
     <message>
         <source>Time scale</source>
         <translation>时间倍率</translation>
+    </message>
+    <message>
+        <source>Vehicles</source>
+        <translation>车辆</translation>
     </message>
     <message>
         <source>Faults (applied at once)</source>

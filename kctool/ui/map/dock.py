@@ -25,7 +25,7 @@ from PySide6.QtWidgets import (
 from kctool.maps import SiteMap
 from kctool.ui.map import style
 from kctool.ui.map.models import (
-    LayerModel, PointSearchModel, flag_icon, path_icon, pose_icon, select_icon, spot_icon,
+    LayerModel, PointSearchModel, arrow_icon, flag_icon, path_icon, pose_icon, select_icon, spot_icon,
 )
 from kctool.ui.map.recent import RecentMaps
 from kctool.ui.map.view import MapView, Tool, point_class_key
@@ -84,6 +84,15 @@ class MapPanel(QWidget):
         self.tool_group.triggered.connect(self.on_tool_triggered)
         self.act_clear = self.toolbar.addAction(
             icons.standardIcon(QStyle.StandardPixmap.SP_DialogResetButton), "", self.view.clear_picks)
+        self.toolbar.addSeparator()
+        # Vehicles ▸ …: filled by whoever shows more vehicles (kctool.ui.map.fleet) when it opens
+        self.vehicles_menu = QMenu(self)
+        self.vehicles_button = QToolButton(self)
+        self.vehicles_button.setIcon(arrow_icon(style.VEHICLE_COLOURS[1], with_body=True))
+        self.vehicles_button.setMenu(self.vehicles_menu)
+        self.vehicles_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
+        self.vehicles_button.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
+        self.toolbar.addWidget(self.vehicles_button)
         self.toolbar.addSeparator()
 
         self.search = QLineEdit(self)
@@ -202,6 +211,8 @@ class MapPanel(QWidget):
             self.tool_actions[tool].setToolTip(f"<b>{text}</b><br>{tip}")
         self.act_clear.setText(self.tr("Clear"))
         self.act_clear.setToolTip(self.tr("Clear targets, path, pose and spot (Esc)"))
+        self.vehicles_button.setText(self.tr("Vehicles"))
+        self.vehicles_button.setToolTip(self.tr("Watch other vehicles on the map (status only)"))
         self.search.setPlaceholderText(self.tr("Find point: id or name"))
         self.act_legend.setText(self.tr("Legend"))
         self.act_legend.setToolTip(self.tr("Show or hide the legend and layer switches"))

@@ -38,7 +38,7 @@ POINT_ON_PATH = "#e05cf0"
 HIGHLIGHT = "#ffffff"
 
 #: Vehicles, in the order they are first seen.
-VEHICLE_COLOURS = ("#4f9dff", "#f06ba8", "#f2c14e", "#8fe36f", "#c792ea", "#ff8c69")
+VEHICLE_COLOURS = ("#4f9dff", "#f06ba8", "#f2c14e", "#8fe36f", "#c792ea", "#ff8c69", "#4dd0e1", "#e0e0e0")
 ROUTE_PASSED = "#7d8590"
 
 

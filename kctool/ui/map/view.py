@@ -490,7 +490,9 @@ class MapView(pg.PlotWidget):
     def _vehicle(self, vehicle_id: Hashable) -> _Vehicle:
         v = self._vehicles.get(vehicle_id)
         if v is None:
-            spec = style.VEHICLE_COLOURS[len(self._vehicles) % len(style.VEHICLE_COLOURS)]
+            used = {x.colour for x in self._vehicles.values()}  # the first colour no vehicle wears
+            spec = next((c for c in style.VEHICLE_COLOURS if c not in used),
+                        style.VEHICLE_COLOURS[len(self._vehicles) % len(style.VEHICLE_COLOURS)])
             t = self._theme
             item = self._add(VehicleItem(spec, self.footprint, t.text_vehicle, t.text_vehicle_back),
                              "vehicle")
