@@ -2,16 +2,14 @@
 
 from __future__ import annotations
 
-import socket
-
 import pytest
-from PySide6.QtCore import QCoreApplication, QEvent
+from apphelpers import app_window_factory, close_app, unused_port
+from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QLineEdit
 
 from kctool.errors import LocalProtocolError
 from kctool.protocol.registry import ServiceGroup
 from kctool.session.profile import ConnectionProfile, Endpoint
-from kctool.ui.app import create_main
 from kctool.ui.connection import IDLE, SIMULATOR_KEY, ProfileStore, parse_auth
 from kctool.ui.connection.bar import endpoints_summary
 from kctool.ui.connection.doctor import FAIL, OK, WARN, adapter_check, host_checks, port_checks
@@ -20,32 +18,11 @@ from kctool.ui.connection.network import LocalAddress
 from kctool.ui.settings import Settings
 
 
-def unused_port() -> int:
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
 @pytest.fixture
 def make_app_window(qtbot, settings, store):
-    made = []
-
-    def make(demo=True, settings_=None):
-        window, controller = create_main(settings_ or settings, demo=demo, store=store)
-        qtbot.addWidget(window)
-        window.show()
-        qtbot.waitExposed(window)
-        made.append((window, controller))
-        return window, controller
-
+    make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
     yield make
-    for w, c in made:
-        c.shutdown()
-        w.close()
-        w.deleteLater()
-    QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+    cleanup()
 
 
 def edit(line: QLineEdit, text: str) -> None:

@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import socket
-
 import pytest
-from PySide6.QtCore import QCoreApplication, QEvent, Qt
+from apphelpers import app_window_factory, close_app, unused_port
+from PySide6.QtCore import Qt
 
 from kctool import protocol as p
 from kctool.presets import PresetStore
@@ -23,36 +22,11 @@ F5_BODY = {"total_segments": 1, "segments": [{"end_tag_id": 5, "dx": 1000}]}
 NAV_BODY = {"operation": 0, "point_id": "2"}
 
 
-def unused_port() -> int:
-    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    s.bind(("127.0.0.1", 0))
-    port = s.getsockname()[1]
-    s.close()
-    return port
-
-
-def close(window, controller) -> None:
-    controller.shutdown()
-    window.close()
-    window.deleteLater()
-    QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
-
-
 @pytest.fixture
 def make_app_window(qtbot, settings, store):
-    made = []
-
-    def make(demo=True, settings_=None):
-        window, controller = create_main(settings_ or settings, demo=demo, store=store, docks=False)
-        qtbot.addWidget(window)
-        window.show()
-        qtbot.waitExposed(window)
-        made.append((window, controller))
-        return window, controller
-
+    make, cleanup = app_window_factory(qtbot, settings, store, docks=False)
     yield make
-    for w, c in made:
-        close(w, c)
+    cleanup()
 
 
 @pytest.fixture
@@ -91,7 +65,7 @@ def shared_demo(qapp, tmp_path_factory):
     window, controller = create_main(Settings(path=tmp / "kctool.ini"), demo=True, store=PresetStore(tmp / "presets"))
     window.show()
     yield window, controller
-    close(window, controller)
+    close_app(window, controller)
 
 
 @pytest.mark.parametrize("cmd", list(p.REGISTRY), ids=lambda c: f"0x{c.code:02X}-{c.key}")
