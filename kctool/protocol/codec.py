@@ -255,7 +255,14 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
                 body["trailing"] = area
         elif area or not (mtype == REPLY and exec_code != 0):
             plan = _PLANS.get(id(layout)) or _PLANS.setdefault(id(layout), compile_layout(layout))
-            value, consumed, bdiags, bspans = decode_area(plan, area, HEADER_SIZE, explain, prefix="body.")
+            fast = plan.fast_value if spans is None else None
+            value = None
+            if fast is not None and plan.fixed_size <= area_len:  # a fixed reply read in place
+                value = fast(data, HEADER_SIZE)
+            if value is not None:
+                consumed, bdiags, bspans = plan.fixed_size, (), None
+            else:
+                value, consumed, bdiags, bspans = decode_area(plan, area, HEADER_SIZE, explain, prefix="body.")
             packet.body = body = value  # body is still empty here: no copy
             diags.extend(bdiags)
             if spans is not None:
@@ -274,7 +281,9 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
     if area_len < actual:
         _note(diags, Severity.WARNING, "trailing-bytes",
               f"{actual - area_len} byte(s) beyond data_length", HEADER_SIZE + area_len)
-    return _finish(packet, strict)
+    if strict:
+        packet.diagnostics = [d.escalated() for d in diags]
+    return packet
 
 
 def _trailing_hint(plan, body: dict, extra: int) -> str:
