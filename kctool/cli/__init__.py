@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
 from collections.abc import Sequence
 
@@ -65,6 +66,13 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _gui(parser: argparse.ArgumentParser, *, demo: bool) -> int:
     """The bare ``kctool``: the workbench window (Qt imported here, never at CLI start)."""
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+                                                 or os.environ.get("QT_QPA_PLATFORM")):
+        # Qt would abort the process with a plugin message; say what is wrong instead
+        print("kctool: no display to open the workbench on (DISPLAY is not set). Run it on a desktop, "
+              "over ssh -X, or under xvfb-run; the sub-commands (kctool --help) work without one.",
+              file=sys.stderr)
+        return 2
     try:
         from kctool.ui.app import run
     except ImportError as exc:  # a CLI-only install without PySide6

@@ -120,3 +120,12 @@ def test_cli_imports_no_qt():
 def test_unknown_command_is_explained(capsys, argv):
     code, _, err = run(capsys, *argv)
     assert code == 2 and "kctool commands" in err
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the display check is for X11/Wayland")
+def test_bare_kctool_without_a_display_says_so_instead_of_aborting():
+    import os
+
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    r = subprocess.run([sys.executable, "-m", "kctool"], capture_output=True, text=True, timeout=60, env=env)
+    assert r.returncode == 2 and "no display" in r.stderr and "Traceback" not in r.stderr
