@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication
 
 from kctool.ui import i18n
@@ -63,6 +64,8 @@ def attach_docks(window, controller, settings: Settings) -> None:
     also shows the watched vehicles (`controller.fleet`, kctool.ui.map.fleet)."""
     from kctool.resources import resource_path
     from kctool.ui.map.fleet import MapFleet
+    from kctool.ui.tasks import TaskDock
+    from kctool.ui.tasks.order_editor import OrderEditor
     from kctool.ui.map.integration import attach_map
     from kctool.ui.traffic import TrafficLogDock
 
@@ -81,6 +84,15 @@ def attach_docks(window, controller, settings: Settings) -> None:
     controller.connected_changed.connect(fleet.set_connected)
     controller.traffic_log = log
 
+    # the task editors (QR and magnetic segments, dispatch orders), tabbed with the traffic log
+    controller.tasks = TaskDock(controller.bridge, controller.map.view)
+    orders = OrderEditor(controller.bridge, lambda: controller.map.view.site)
+    orders.connect_map(controller.map.view)
+    controller.tasks.add_tab(orders, lambda: window.tr("Dispatch order"))
+    controller.orders = orders
+    dock = window.add_dock("tasks", lambda: window.tr("Tasks"), controller.tasks, Qt.DockWidgetArea.BottomDockWidgetArea)
+    window.tabifyDockWidget(window.docks["traffic_log"], dock)
+
 
 def run(argv: list[str] | None = None) -> int:
     """Start the GUI; returns the process exit code."""
@@ -97,6 +109,9 @@ def run(argv: list[str] | None = None) -> int:
         fleet = getattr(controller, "fleet", None)
         if fleet is not None:  # watched vehicles' sockets and subscriptions end with the app
             fleet.close()
+        orders = getattr(controller, "orders", None)
+        if orders is not None:
+            orders.shutdown()
         controller.shutdown()
 
 

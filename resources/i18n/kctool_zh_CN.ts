@@ -2,6 +2,171 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name></name>
+    <message>
+        <source>QR task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Magnetic task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Order id</source>
+        <extracomment>the action types offered, in menu order parameters the tool fills for the active order (instant-action types used inside an order) picked points of the draft (click order); the route between them is derived map picks already sent (the map keeps its flags; only picks after these are new) draft actions: (&quot;point&quot; | &quot;path&quot;, sequence) → action dicts rows of the keys sent for the active order: (kind, row dict, task key)</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Task key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>point ids, e.g. 1, 5, 9 — or pick targets on the map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation type="unfinished">添加</translation>
+    </message>
+    <message>
+        <source>Remove last</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seq</source>
+        <translation type="unfinished">序列号</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Actions</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Actions of the selected point or path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Execution</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Add action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Remove action</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Extend order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished">暂停</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stop now</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress (0xAF)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Follow (subscribe to 0xAF)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>AGV state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Last passed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>To go</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action states</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Abnormal events</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot build the order: {0}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Task parameters</source>
+        <extracomment>kinds this editor accepts from a file</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send task</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation type="unfinished">保存…</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Build from map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Store segment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>AppController</name>
     <message>
         <source>STOP: sent {names}{more}</source>
@@ -943,6 +1108,85 @@
     </message>
 </context>
 <context>
+    <name>OrderEditor</name>
+    <message>
+        <source>point</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Action refused: {0}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type point ids as numbers, e.g. 1, 5, 9</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot build the order: {0}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not sent: {0}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{0}: sent, waiting for the reply…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Extend order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished">暂停</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{0}: no reply (timed out)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot follow: {0}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>order {0} key {1}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>point {0} (seq {1}) · path {2}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>points {0} · paths {1}</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>PacketDetail</name>
     <message>
         <source>Select a row to see its datagram decoded field by field.</source>
@@ -1683,6 +1927,17 @@
     <message>
         <source>Motion commands are disarmed</source>
         <translation>运动类命令未解锁</translation>
+    </message>
+</context>
+<context>
+    <name>window</name>
+    <message>
+        <source>Dispatch order</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -12,26 +12,15 @@ from typing import Any
 
 from kctool.protocol.commands.dispatch import ActionStatus, RunningStatus
 from kctool.protocol.events import describe_event
+from kctool.protocol.schema import schema_of
 
 AGV_IDLE = 0
 
 
-def _labels(layout, name: str) -> dict[int, tuple[str, str]]:
-    for f in layout.fields:
-        if getattr(f, "name", None) == name:
-            return {c.code: (c.zh, c.en) for c in (f.meta.choices or ())}
-    return {}
-
-
 def _label_table(layout, name: str) -> dict[int, tuple[str, str]]:
-    try:
-        return _labels(layout, name)
-    except AttributeError:  # layout objects without `.fields`: fall back to the schema
-        from kctool.protocol.schema import schema_of
-
-        info = schema_of(layout)
-        f = next(f for f in info.fields if f.name == name)
-        return {c.code: (c.zh, c.en) for c in (f.meta.choices or ())}
+    """code → (zh, en) of an enumerated field, from the protocol schema (never retyped)."""
+    f = next(f for f in schema_of(layout).fields if f.name == name)
+    return {c.code: (c.zh, c.en) for c in (f.meta.choices or ())}
 
 
 AGV_STATES = _label_table(RunningStatus, "agv_state")

@@ -1,0 +1,476 @@
+"""The QR (0xF1/0xF5/0xF6/0xF7) and magnetic (0xE0) task editors.
+
+The vendor tool's workflow, with the arithmetic done for the user: fill one segment's fields
+(a form generated from the segment layout), 存入任务段参数 / Store segment, repeat; edit the list;
+set the few task parameters; read the findings of `check_task`; Send. Offsets, counts, path
+sequence numbers and the split into packets come from `kctool.tasks`, never typed.
+
+Widgets never touch sockets: an upload is a `BridgeUpload` (upload_bridge.py) over the
+controller's `SessionBridge`.
+
+Signals (both editors):
+    changed(): the task changed (segments, parameters, kind, a file loaded).
+    upload_finished(object): the `UploadFinished` of the last upload.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from PySide6.QtCore import Qt, Signal
+from PySide6.QtWidgets import (
+    QComboBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem,
+    QMessageBox, QPlainTextEdit, QProgressBar, QPushButton, QSplitter, QStyle, QVBoxLayout, QWidget,
+)
+
+from kctool.errors import KctoolError
+from kctool.protocol.diagnostics import Severity
+from kctool.tasks import (
+    Finding, Task, TaskError, TaskFileError, TaskKind, UploadFinished, UploadState, check_task, load_task,
+    save_task, segments_from_map, split_task,
+)
+from kctool.ui import i18n
+from kctool.ui.forms import editors as E
+from kctool.ui.forms.form import field_tooltip
+from kctool.ui.tasks.segment_list import SegmentListEditor
+from kctool.ui.tasks.texts import tr
+from kctool.ui.tasks.upload_bridge import BridgeUpload
+
+QR_KINDS = (TaskKind.QR, TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS, TaskKind.SPLICE_QR)
+
+_ICONS = {Severity.ERROR: QStyle.StandardPixmap.SP_MessageBoxCritical,
+          Severity.WARNING: QStyle.StandardPixmap.SP_MessageBoxWarning,
+          Severity.INFO: QStyle.StandardPixmap.SP_MessageBoxInformation}
+
+
+class TaskEditor(QWidget):
+    """What both editors share: parameters, totals, findings, Send/Cancel/progress, files.
+    Subclasses build their `lists` ({table name: SegmentListEditor}) in `_build_lists`."""
+
+    changed = Signal()
+    upload_finished = Signal(object)
+
+    #: kinds this editor accepts from a file
+    kinds: tuple[TaskKind, ...] = ()
+
+    def __init__(self, task: Task, bridge=None, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.task = task
+        self.bridge = bridge
+        self.upload: BridgeUpload | None = None
+        self.findings: list[Finding] = []
+        self.message_box: QMessageBox | None = None  # the last problem shown (tests read it)
+        self.param_editors: dict[str, QWidget] = {}
+        self._touched: set[str] = set()
+        lay = QVBoxLayout(self)
+        self.top = QHBoxLayout()
+        lay.addLayout(self.top)
+        self.params_box = QGroupBox()
+        self.params_form = QFormLayout(self.params_box)
+        self.top.addWidget(self.params_box)
+        self.top.addStretch(1)
+        self.lists: dict[str, SegmentListEditor] = {}
+        self.lists_area = QSplitter(Qt.Orientation.Horizontal)
+        lay.addWidget(self.lists_area, 1)
+        self._build_lists()
+        for ed in self.lists.values():
+            ed.changed.connect(self.on_list_changed)
+            ed.problem.connect(self.show_problem)
+        self.totals_label = QLabel()
+        self.totals_label.setObjectName("task_totals")
+        lay.addWidget(self.totals_label)
+        self.findings_view = QListWidget()
+        self.findings_view.setMaximumHeight(110)
+        self.findings_view.itemDoubleClicked.connect(self.on_findings_itemDoubleClicked)
+        lay.addWidget(self.findings_view)
+        send = QHBoxLayout()
+        self.send_button = QPushButton()
+        self.send_button.clicked.connect(self.on_send_clicked)
+        self.cancel_button = QPushButton()
+        self.cancel_button.setEnabled(False)
+        self.cancel_button.clicked.connect(self.on_cancel_clicked)
+        self.progress = QProgressBar()
+        self.progress.setRange(0, 1)
+        self.progress.setValue(0)
+        self.progress.setFormat("packet %v/%m")
+        self.status_label = QLabel()
+        self.status_label.setWordWrap(True)
+        self.save_button = QPushButton()
+        self.save_button.clicked.connect(self.on_save_clicked)
+        self.load_button = QPushButton()
+        self.load_button.clicked.connect(self.on_load_clicked)
+        for w in (self.send_button, self.cancel_button, self.progress):
+            send.addWidget(w)
+        send.addWidget(self.status_label, 1)
+        send.addWidget(self.save_button)
+        send.addWidget(self.load_button)
+        lay.addLayout(send)
+        self.log = QPlainTextEdit()
+        self.log.setReadOnly(True)
+        self.log.setMaximumBlockCount(500)
+        self.log.setMaximumHeight(90)
+        lay.addWidget(self.log)
+        self._build_params()
+        i18n.language().changed.connect(self.retranslate)
+        self.retranslate()
+        self.recheck()
+
+    # to override ------------------------------------------------------------------------------
+    def _build_lists(self) -> None:
+        raise NotImplementedError
+
+    def _attach_lists(self) -> None:
+        """Point the list editors at the current task's lists."""
+        raise NotImplementedError
+
+    # language ---------------------------------------------------------------------------------
+    def retranslate(self, *_args) -> None:
+        self.params_box.setTitle(tr("Task parameters"))
+        self.send_button.setText(tr("Send task"))
+        self.cancel_button.setText(tr("Cancel"))
+        self.save_button.setText(tr("Save…"))
+        self.load_button.setText(tr("Load…"))
+        self.progress.setFormat(("数据包 %v/%m" if i18n.lang() == "zh" else "packet %v/%m"))
+        for ed in self.lists.values():
+            ed.retranslate()
+        self._build_params()
+        self.recheck()
+
+    # the task ---------------------------------------------------------------------------------
+    @property
+    def kind(self) -> TaskKind:
+        return self.task.kind
+
+    def set_task(self, task: Task) -> None:
+        """Edit `task` (a file loaded, the kind switched); the list editors follow."""
+        self.task = task
+        self._touched = set(k for k in task.params if task.params.get(k) is not None)
+        self._attach_lists()
+        self._build_params()
+        self.recheck()
+        self.changed.emit()
+
+    def _build_params(self) -> None:
+        while self.params_form.rowCount():
+            self.params_form.removeRow(0)
+        self.param_editors = {}
+        spec = self.task.spec
+        lang = i18n.lang()
+        header = self.task.header()
+        for f in spec.header_schema.fields:
+            if f.name not in spec.params or not f.settable:
+                continue
+            ed = E.make_editor(f, lambda n=f.name: n)
+            ed.set_base_tooltip(field_tooltip(f, f.name))
+            ed.set_value(header.get(f.name, spec.defaults.get(f.name)))
+            ed.changed.connect(lambda n=f.name: self.on_param_changed(n))
+            self.params_form.addRow(f.meta.label(lang) or f.name, ed)
+            self.param_editors[f.name] = ed
+
+    def on_param_changed(self, name: str) -> None:
+        ed = self.param_editors[name]
+        self._touched.add(name)
+        self.task.params[name] = ed.get_value()
+        header = self.task.header()  # derived parameters (angle limit on/off) follow
+        for n, other in self.param_editors.items():
+            if n != name and n not in self._touched:
+                other.blockSignals(True)
+                other.set_value(header.get(n))
+                other.blockSignals(False)
+        self.recheck()
+        self.changed.emit()
+
+    def set_param(self, name: str, value: Any) -> None:
+        """Set a task parameter as the user would (the editor shows it)."""
+        self.param_editors[name].set_value(value)
+        self.on_param_changed(name)
+
+    def on_list_changed(self) -> None:
+        self.recheck()
+        self.changed.emit()
+
+    # totals and findings ----------------------------------------------------------------------
+    def recheck(self) -> None:
+        try:
+            t = self.task.totals()
+            sizes = ", ".join(str(b) for b in t.packet_bytes) or "—"
+            text = (f"{t.segments} segment(s) · {t.packets} packet(s) · bytes per packet: {sizes}"
+                    if i18n.lang() != "zh" else f"{t.segments} 段 · {t.packets} 包 · 每包字节数: {sizes}")
+        except KctoolError as e:
+            text = str(e)
+        if self.task.tagmarks is not None:
+            text = f"{len(self.task.tagmarks)} tagmark(s) · " + text
+        self.totals_label.setText(text)
+        self.findings = check_task(None, self.task)
+        self.findings_view.clear()
+        style = self.style()
+        errors: dict[str, dict[int, str]] = {name: {} for name in self.lists}
+        for f in self.findings:
+            item = QListWidgetItem(style.standardIcon(_ICONS.get(f.severity, _ICONS[Severity.INFO])), str(f))
+            item.setData(Qt.ItemDataRole.UserRole, (f.table, f.index))
+            self.findings_view.addItem(item)
+            if f.index is not None and f.severity >= Severity.ERROR:
+                errors.setdefault(self._table_for(f.table), {}).setdefault(f.index, f.message)
+        for name, ed in self.lists.items():
+            ed.set_row_errors(errors.get(name, {}))
+        busy = self.upload is not None and not self.upload.uploader.finished
+        self.send_button.setEnabled(not busy and self.bridge is not None and len(self.task.segments) > 0)
+
+    def _table_for(self, table: str) -> str:
+        return table if table in self.lists else next(iter(self.lists))
+
+    def on_findings_itemDoubleClicked(self, item: QListWidgetItem) -> None:
+        table, index = item.data(Qt.ItemDataRole.UserRole)
+        if index is not None:
+            self.lists[self._table_for(table)].select_row(index)
+
+    # problems ---------------------------------------------------------------------------------
+    def show_problem(self, title: str, text: str) -> None:
+        """A message box that does not block (the event loop, and tests, go on)."""
+        self.log_line(f"{title}: {text}")
+        if self.message_box is not None:
+            self.message_box.close()
+        box = QMessageBox(QMessageBox.Icon.Warning, title, text, QMessageBox.StandardButton.Ok, self)
+        box.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose, False)
+        box.open()
+        self.message_box = box
+
+    def log_line(self, text: str) -> None:
+        self.log.appendPlainText(text)
+
+    # sending ----------------------------------------------------------------------------------
+    def set_bridge(self, bridge) -> None:
+        self.bridge = bridge
+        self.recheck()
+
+    def send(self, faults: dict[int, dict[str, Any]] | None = None, timeout_ms: int | None = None) -> bool:
+        """Split the task and upload it through the bridge; False (and a problem shown) if the task
+        cannot go out. `faults` is the uploader's fault option ({packet index: {field: value}})."""
+        if self.bridge is None or (self.upload is not None and not self.upload.uploader.finished):
+            return False
+        bad = [f for f in self.findings if f.severity >= Severity.ERROR]
+        if bad:
+            self.show_problem(tr("Send task"), "\n".join(str(f) for f in bad[:10]))
+            return False
+        try:
+            packets = split_task(None, self.task)
+            self.upload = BridgeUpload(self.bridge, packets, kind=self.kind, faults=faults,
+                                       timeout_ms=timeout_ms, parent=self)
+        except KctoolError as e:
+            self.show_problem(tr("Send task"), str(e))
+            return False
+        up = self.upload
+        up.packet_sent.connect(self.on_upload_packet_sent)
+        up.packet_acked.connect(self.on_upload_packet_acked)
+        up.finished.connect(self.on_upload_finished)
+        self.progress.setRange(0, len(packets))
+        self.progress.setValue(0)
+        self.status_label.setStyleSheet("")
+        self.status_label.setText(f"{self.kind.hex}: {len(packets)} packet(s)…")
+        self.log_line(f"{self.kind.label(i18n.lang())}: {len(self.task.segments)} segment(s) in "
+                      f"{len(packets)} packet(s)")
+        self.cancel_button.setEnabled(True)
+        self.send_button.setEnabled(False)
+        up.start()
+        return True
+
+    def cancel_upload(self) -> None:
+        if self.upload is not None:
+            self.upload.cancel()
+
+    def _packet_text(self, index: int) -> str:
+        st = self.upload.status[index]
+        at = f" ({st.position})" if st.position else ""
+        return f"packet {index + 1}/{len(self.upload.status)}{at}, {st.segments} segment(s)"
+
+    def on_upload_packet_sent(self, index: int) -> None:
+        self.log_line(self._packet_text(index) + ": sent")
+
+    def on_upload_packet_acked(self, index: int, progress) -> None:
+        rtt = self.upload.status[index].rtt
+        self.progress.setValue(progress.packets_done)
+        self.log_line(self._packet_text(index) + f": acknowledged ({(rtt or 0) * 1000:.0f} ms)")
+
+    def on_upload_finished(self, result: UploadFinished) -> None:
+        self.progress.setValue(result.progress.packets_done)
+        self.cancel_button.setEnabled(False)
+        text = result.message
+        if result.exec_code is not None:
+            meaning = result.meaning_zh if i18n.lang() == "zh" else result.meaning_en
+            text = f"0x{result.exec_code:02X} {meaning} — {result.message}"
+        ok = result.state is UploadState.DONE
+        self.status_label.setStyleSheet("" if ok else "color: #c62828;")
+        self.status_label.setText(text)
+        self.log_line(text)
+        self.recheck()
+        self.upload_finished.emit(result)
+
+    def on_send_clicked(self) -> None:
+        self.send()
+
+    def on_cancel_clicked(self) -> None:
+        self.cancel_upload()
+
+    # files ------------------------------------------------------------------------------------
+    def save_to(self, path: str | Path) -> bool:
+        try:
+            save_task(self.task, path)
+        except (KctoolError, OSError) as e:
+            self.show_problem(tr("Save…"), f"{path}: {e}")
+            return False
+        self.log_line(f"saved {path}")
+        return True
+
+    def load_from(self, path: str | Path) -> bool:
+        """Load a JSON task file; a bad file changes nothing and is reported with its lines."""
+        try:
+            task = load_task(path)
+        except TaskFileError as e:
+            self.show_problem(tr("Load…"), e.report())
+            return False
+        except (KctoolError, OSError) as e:
+            self.show_problem(tr("Load…"), f"{path}: {e}")
+            return False
+        if task.kind not in self.kinds:
+            self.show_problem(tr("Load…"), f"{path}: a {task.kind.label(i18n.lang())} task does not belong here")
+            return False
+        self.set_task(task)
+        self.log_line(f"loaded {path}")
+        return True
+
+    def on_save_clicked(self) -> None:
+        path, _ = QFileDialog.getSaveFileName(self, tr("Save…"), "", "JSON (*.json)")
+        if path:
+            self.save_to(path)
+
+    def on_load_clicked(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(self, tr("Load…"), "", "JSON (*.json);;* (*)")
+        if path:
+            self.load_from(path)
+
+
+class QrTaskEditor(TaskEditor):
+    """0xF1 / 0xF5 / 0xF6 / 0xF7, chosen in a selector; one segment list; Build from map."""
+
+    kinds = QR_KINDS
+
+    def __init__(self, bridge=None, map_view=None, parent: QWidget | None = None, *,
+                 kind: TaskKind | int = TaskKind.LONG_QR) -> None:
+        self.map_view = None
+        self._picked: list[int] = []
+        super().__init__(Task.new(kind), bridge, parent)
+        self.kind_combo = QComboBox()
+        self.kind_combo.setObjectName("task_kind")
+        for k in QR_KINDS:
+            self.kind_combo.addItem(k.label(i18n.lang()), int(k))
+        self.kind_combo.setCurrentIndex(QR_KINDS.index(self.kind))
+        self.kind_combo.currentIndexChanged.connect(self.on_kind_combo_currentIndexChanged)
+        self.top.insertWidget(0, self.kind_combo, 0, Qt.AlignmentFlag.AlignTop)
+        self.map_button = QPushButton()
+        self.map_button.clicked.connect(self.on_map_button_clicked)
+        self.top.addWidget(self.map_button, 0, Qt.AlignmentFlag.AlignTop)
+        if map_view is not None:
+            self.attach_map(map_view)
+        self.retranslate()
+
+    @property
+    def segment_list(self) -> SegmentListEditor:
+        return self.lists["segments"]
+
+    def _build_lists(self) -> None:
+        self.lists["segments"] = SegmentListEditor(self.task.segments, "Segments")
+        self.lists_area.addWidget(self.lists["segments"])
+
+    def _attach_lists(self) -> None:
+        self.lists["segments"].set_segments(self.task.segments)
+        if hasattr(self, "kind_combo") and self.kind_combo.currentData() != int(self.kind):
+            self.kind_combo.blockSignals(True)
+            self.kind_combo.setCurrentIndex(QR_KINDS.index(self.kind))
+            self.kind_combo.blockSignals(False)
+
+    def retranslate(self, *args) -> None:
+        super().retranslate(*args)
+        if hasattr(self, "kind_combo"):
+            for i, k in enumerate(QR_KINDS):
+                self.kind_combo.setItemText(i, k.label(i18n.lang()))
+            self.map_button.setText(tr("Build from map"))
+
+    def set_kind(self, kind: TaskKind | int) -> None:
+        """Switch the command; segments carry over with the fields both layouts have (a
+        segment the new layout refuses is dropped and the log says so)."""
+        kind = TaskKind(int(kind))
+        if kind == self.kind:
+            return
+        new = Task.new(kind, angle_limit=self.task.params.get("angle_limit", 0)) if kind != TaskKind.SPLICE_QR \
+            else Task.new(kind)
+        keep = set(new.segments.new())
+        dropped = 0
+        for seg in self.task.segments:
+            try:
+                new.segments.store({k: v for k, v in seg.items() if k in keep})
+            except TaskError:
+                dropped += 1
+        if dropped:
+            self.log_line(f"{dropped} segment(s) did not fit {kind.hex} and were left out")
+        self.set_task(new)
+
+    def on_kind_combo_currentIndexChanged(self, i: int) -> None:
+        self.set_kind(QR_KINDS[i])
+
+    # the map --------------------------------------------------------------------------------
+    def attach_map(self, view) -> None:
+        """Follow `view` (a MapView): its last picked path (or targets) feeds Build from map."""
+        self.map_view = view
+        view.path_picked.connect(self.on_map_path_picked)
+        view.targets_changed.connect(self.on_map_targets_changed)
+
+    def on_map_path_picked(self, point_ids: list) -> None:
+        self._picked = [int(i) for i in point_ids]
+
+    def on_map_targets_changed(self, point_ids: list) -> None:
+        self._picked = [int(i) for i in point_ids]
+
+    def build_from_map(self, point_ids: list[int] | None = None) -> bool:
+        """Fill the list with `segments_from_map` for the current kind, from `point_ids` or the
+        map's last picked path/targets. The segments stay editable."""
+        ids = list(point_ids) if point_ids is not None else list(self._picked)
+        site = getattr(self.map_view, "site", None)
+        if site is None:
+            self.show_problem(tr("Build from map"), "no map is loaded")
+            return False
+        if len(ids) < 2:
+            self.show_problem(tr("Build from map"),
+                              "pick a path (or at least two targets) on the map first")
+            return False
+        try:
+            segs = segments_from_map(site, ids, self.kind)
+            self.task.segments.replace_all(segs)
+        except KctoolError as e:
+            self.show_problem(tr("Build from map"), str(e))
+            return False
+        self.log_line(f"built {len(segs)} segment(s) from map points {ids}")
+        return True
+
+    def on_map_button_clicked(self) -> None:
+        self.build_from_map()
+
+
+class MagneticTaskEditor(TaskEditor):
+    """0xE0: landmarks (segments) and tagmarks, one packet."""
+
+    kinds = (TaskKind.MAGNETIC,)
+
+    def __init__(self, bridge=None, parent: QWidget | None = None) -> None:
+        super().__init__(Task.new(TaskKind.MAGNETIC), bridge, parent)
+
+    def _build_lists(self) -> None:
+        self.lists["landmarks"] = SegmentListEditor(self.task.segments, "Landmarks (segments)")
+        self.lists["tagmarks"] = SegmentListEditor(self.task.tagmarks, "Tagmarks")
+        self.lists_area.setOrientation(Qt.Orientation.Vertical)
+        for ed in self.lists.values():
+            self.lists_area.addWidget(ed)
+
+    def _attach_lists(self) -> None:
+        self.lists["landmarks"].set_segments(self.task.segments)
+        self.lists["tagmarks"].set_segments(self.task.tagmarks)
