@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtWidgets import QApplication
 
 from kctool.ui import i18n
@@ -92,6 +92,9 @@ def attach_docks(window, controller, settings: Settings) -> None:
     controller.orders = orders
     dock = window.add_dock("tasks", lambda: window.tr("Tasks"), controller.tasks, Qt.DockWidgetArea.BottomDockWidgetArea)
     window.tabifyDockWidget(window.docks["traffic_log"], dock)
+    if not getattr(window, "_layout_restored", True):  # first start: room for the segment editors
+        QTimer.singleShot(0, lambda: window.resizeDocks([dock], [300], Qt.Orientation.Vertical))
+    window.docks["traffic_log"].raise_()
 
 
 def run(argv: list[str] | None = None) -> int:
