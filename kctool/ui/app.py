@@ -10,7 +10,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from PySide6.QtCore import Qt, QTimer
+from PySide6.QtCore import QCoreApplication, Qt, QTimer
 from PySide6.QtWidgets import QApplication
 
 from kctool.ui import i18n
@@ -88,9 +88,10 @@ def attach_docks(window, controller, settings: Settings) -> None:
     controller.tasks = TaskDock(controller.bridge, controller.map.view)
     orders = OrderEditor(controller.bridge, lambda: controller.map.view.site)
     orders.connect_map(controller.map.view)
-    controller.tasks.add_tab(orders, lambda: window.tr("Dispatch order"))
+    controller.tasks.add_tab(orders, lambda: QCoreApplication.translate("MainWindow", "Dispatch order"))
     controller.orders = orders
-    dock = window.add_dock("tasks", lambda: window.tr("Tasks"), controller.tasks, Qt.DockWidgetArea.BottomDockWidgetArea)
+    dock = window.add_dock("tasks", lambda: QCoreApplication.translate("MainWindow", "Tasks"), controller.tasks,
+                           Qt.DockWidgetArea.BottomDockWidgetArea)
     window.tabifyDockWidget(window.docks["traffic_log"], dock)
     if not getattr(window, "_layout_restored", True):  # first start: room for the segment editors
         QTimer.singleShot(0, lambda: window.resizeDocks([dock], [300], Qt.Orientation.Vertical))

@@ -5,165 +5,48 @@
     <name></name>
     <message>
         <source>QR task</source>
-        <translation type="unfinished"></translation>
+        <translation>二维码任务</translation>
     </message>
     <message>
         <source>Magnetic task</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Order id</source>
-        <extracomment>the action types offered, in menu order parameters the tool fills for the active order (instant-action types used inside an order) picked points of the draft (click order); the route between them is derived map picks already sent (the map keeps its flags; only picks after these are new) draft actions: (&quot;point&quot; | &quot;path&quot;, sequence) → action dicts rows of the keys sent for the active order: (kind, row dict, task key)</extracomment>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Task key</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>New order</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>point ids, e.g. 1, 5, 9 — or pick targets on the map</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Add</source>
-        <translation type="unfinished">添加</translation>
-    </message>
-    <message>
-        <source>Remove last</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Clear</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Seq</source>
-        <translation type="unfinished">序列号</translation>
-    </message>
-    <message>
-        <source>Kind</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Id</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Actions</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Actions of the selected point or path</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Action</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Execution</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Add action</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Remove action</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Send order</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Extend order</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Pause</source>
-        <translation type="unfinished">暂停</translation>
-    </message>
-    <message>
-        <source>Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>磁导航任务</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>stop now</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Progress (0xAF)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Follow (subscribe to 0xAF)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>AGV state</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Last passed</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>To go</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Action states</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Abnormal events</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Cannot build the order: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>取消</translation>
     </message>
     <message>
         <source>Task parameters</source>
         <extracomment>kinds this editor accepts from a file</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>任务参数</translation>
     </message>
     <message>
         <source>Send task</source>
-        <translation type="unfinished"></translation>
+        <translation>下发任务</translation>
     </message>
     <message>
         <source>Save…</source>
-        <translation type="unfinished">保存…</translation>
+        <translation>保存…</translation>
     </message>
     <message>
         <source>Load…</source>
-        <translation type="unfinished"></translation>
+        <translation>打开…</translation>
     </message>
     <message>
         <source>Build from map</source>
-        <translation type="unfinished"></translation>
+        <translation>从地图生成</translation>
     </message>
     <message>
         <source>Store segment</source>
-        <translation type="unfinished"></translation>
+        <translation>存入任务段参数</translation>
     </message>
     <message>
         <source>Import CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>导入 CSV…</translation>
     </message>
     <message>
         <source>Export CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 CSV…</translation>
     </message>
 </context>
 <context>
@@ -809,6 +692,14 @@
         <source>kctool — test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0 protocol).</source>
         <translation>kctool — 科聪 MRC 车载控制器测试与调试工具（UDP 2.0 协议）。</translation>
     </message>
+    <message>
+        <source>Dispatch order</source>
+        <translation>调度订单</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>任务</translation>
+    </message>
 </context>
 <context>
     <name>MapDock</name>
@@ -1111,79 +1002,176 @@
     <name>OrderEditor</name>
     <message>
         <source>point</source>
-        <translation type="unfinished"></translation>
+        <translation>路径点</translation>
     </message>
     <message>
         <source>path</source>
-        <translation type="unfinished"></translation>
+        <translation>路径</translation>
     </message>
     <message>
         <source>Action refused: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>动作被拒绝：{0}</translation>
     </message>
     <message>
         <source>Type point ids as numbers, e.g. 1, 5, 9</source>
-        <translation type="unfinished"></translation>
+        <translation>请以数字输入路径点编号，如 1, 5, 9</translation>
     </message>
     <message>
         <source>Cannot build the order: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>无法生成订单：{0}</translation>
     </message>
     <message>
         <source>Not sent: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>未下发：{0}</translation>
     </message>
     <message>
         <source>{0}: sent, waiting for the reply…</source>
-        <translation type="unfinished"></translation>
+        <translation>{0}：已下发，等待应答…</translation>
     </message>
     <message>
         <source>Send order</source>
-        <translation type="unfinished"></translation>
+        <translation>下发订单</translation>
+    </message>
+    <message>
+        <source>Order id</source>
+        <extracomment>the action types offered, in menu order parameters the tool fills for the active order (instant-action types used inside an order) picked points of the draft (click order); the route between them is derived map picks already sent (the map keeps its flags; only picks after these are new) draft actions: (&quot;point&quot; | &quot;path&quot;, sequence) → action dicts rows of the keys sent for the active order: (kind, row dict, task key)</extracomment>
+        <translation>订单ID</translation>
+    </message>
+    <message>
+        <source>Task key</source>
+        <translation>任务KEY</translation>
+    </message>
+    <message>
+        <source>New order</source>
+        <translation>新建订单</translation>
+    </message>
+    <message>
+        <source>point ids, e.g. 1, 5, 9 — or pick targets on the map</source>
+        <translation>路径点 ID，例如 1, 5, 9 — 或在地图上选取目标点</translation>
+    </message>
+    <message>
+        <source>Add</source>
+        <translation>添加</translation>
+    </message>
+    <message>
+        <source>Remove last</source>
+        <translation>移除最后一个</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清除</translation>
+    </message>
+    <message>
+        <source>Seq</source>
+        <translation>序列号</translation>
+    </message>
+    <message>
+        <source>Kind</source>
+        <translation>类型</translation>
+    </message>
+    <message>
+        <source>Id</source>
+        <translation>ID</translation>
+    </message>
+    <message>
+        <source>Actions</source>
+        <translation>动作</translation>
+    </message>
+    <message>
+        <source>Actions of the selected point or path</source>
+        <translation>所选路径点或路径的动作</translation>
+    </message>
+    <message>
+        <source>Action</source>
+        <translation>动作</translation>
+    </message>
+    <message>
+        <source>Execution</source>
+        <translation>执行方式</translation>
+    </message>
+    <message>
+        <source>Add action</source>
+        <translation>添加动作</translation>
+    </message>
+    <message>
+        <source>Remove action</source>
+        <translation>移除动作</translation>
     </message>
     <message>
         <source>Extend order</source>
-        <translation type="unfinished"></translation>
+        <translation>追加订单</translation>
     </message>
     <message>
         <source>Pause</source>
-        <translation type="unfinished">暂停</translation>
+        <translation>暂停</translation>
     </message>
     <message>
         <source>Resume</source>
-        <translation type="unfinished"></translation>
+        <translation>继续</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>stop now</source>
+        <translation>立即停止</translation>
+    </message>
+    <message>
+        <source>Progress (0xAF)</source>
+        <translation>进度（0xAF）</translation>
+    </message>
+    <message>
+        <source>Follow (subscribe to 0xAF)</source>
+        <translation>跟踪（订阅 0xAF）</translation>
+    </message>
+    <message>
+        <source>AGV state</source>
+        <translation>AGV 状态</translation>
+    </message>
+    <message>
+        <source>Last passed</source>
+        <translation>最后经过</translation>
+    </message>
+    <message>
+        <source>To go</source>
+        <translation>待执行</translation>
+    </message>
+    <message>
+        <source>Action states</source>
+        <translation>动作状态</translation>
+    </message>
+    <message>
+        <source>Abnormal events</source>
+        <translation>异常事件</translation>
     </message>
     <message>
         <source>{0}: no reply (timed out)</source>
-        <translation type="unfinished"></translation>
+        <translation>{0}：无应答（超时）</translation>
     </message>
     <message>
         <source>Cannot follow: {0}</source>
-        <translation type="unfinished"></translation>
+        <translation>无法跟踪：{0}</translation>
     </message>
     <message>
         <source>order {0} key {1}</source>
-        <translation type="unfinished"></translation>
+        <translation>订单 {0} 任务KEY {1}</translation>
     </message>
     <message>
         <source>no order</source>
-        <translation type="unfinished"></translation>
+        <translation>无订单</translation>
     </message>
     <message>
         <source>done</source>
-        <translation type="unfinished"></translation>
+        <translation>已完成</translation>
     </message>
     <message>
         <source>point {0} (seq {1}) · path {2}</source>
-        <translation type="unfinished"></translation>
+        <translation>路径点 {0}（序号 {1}）· 路径 {2}</translation>
     </message>
     <message>
         <source>points {0} · paths {1}</source>
-        <translation type="unfinished"></translation>
+        <translation>路径点 {0} · 路径 {1}</translation>
     </message>
 </context>
 <context>
@@ -1676,6 +1664,94 @@
     </message>
 </context>
 <context>
+    <name>TaskEditor</name>
+    <message>
+        <source>Store segment</source>
+        <extracomment>texts used through variables; the marks make lupdate extract them</extracomment>
+        <translation>存入任务段参数</translation>
+    </message>
+    <message>
+        <source>Update</source>
+        <translation>修改</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>上移</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>下移</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>复制</translation>
+    </message>
+    <message>
+        <source>Send task</source>
+        <translation>下发任务</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Build from map</source>
+        <translation>从地图生成</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>保存…</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation>打开…</translation>
+    </message>
+    <message>
+        <source>Import CSV…</source>
+        <translation>导入 CSV…</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>导出 CSV…</translation>
+    </message>
+    <message>
+        <source>Task parameters</source>
+        <translation>任务参数</translation>
+    </message>
+    <message>
+        <source>Segments</source>
+        <translation>任务段</translation>
+    </message>
+    <message>
+        <source>Landmarks (segments)</source>
+        <translation>路段</translation>
+    </message>
+    <message>
+        <source>Tagmarks</source>
+        <translation>标签</translation>
+    </message>
+    <message>
+        <source>QR task</source>
+        <translation>二维码任务</translation>
+    </message>
+    <message>
+        <source>Magnetic task</source>
+        <translation>磁导航任务</translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation>任务</translation>
+    </message>
+    <message>
+        <source>Task command</source>
+        <translation>任务命令</translation>
+    </message>
+</context>
+<context>
     <name>TextEditor</name>
     <message>
         <source>ASCII text, up to {n} characters</source>
@@ -1927,17 +2003,6 @@
     <message>
         <source>Motion commands are disarmed</source>
         <translation>运动类命令未解锁</translation>
-    </message>
-</context>
-<context>
-    <name>window</name>
-    <message>
-        <source>Dispatch order</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>Tasks</source>
-        <translation type="unfinished"></translation>
     </message>
 </context>
 </TS>

@@ -1,47 +1,44 @@
-"""Button and label texts of the task editors.
+"""Button and label texts of the task editors, in one Qt translation context.
 
-Strings go through Qt's `tr()` like the rest of the GUI. The Chinese catalogue
-(`resources/i18n/kctool_zh_CN.ts`) does not carry these strings yet, so while Chinese is on and
-`tr()` hands the English back unchanged, the vendor tool's own Chinese wording below is used —
-the labels an engineer knows from the vendor's tool (存入任务段参数 …). Once the catalogue has
-them (tools/update_translations.py), `tr()` wins and this table is only a fallback.
+Some of these reach `tr()` as variables (the editors build button rows in loops), so each is
+marked below for lupdate; literal `tr("…")` calls elsewhere in the task editors are filed by
+lupdate under the empty context, which `tr()` consults second.
 """
 
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication
-
-from kctool.ui import i18n
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 
 CONTEXT = "TaskEditor"
 
-_ZH = {
-    "Store segment": "存入任务段参数",
-    "Update": "修改",
-    "Delete": "删除",
-    "Up": "上移",
-    "Down": "下移",
-    "Duplicate": "复制",
-    "Send task": "发送任务",
-    "Cancel": "取消",
-    "Build from map": "从地图生成",
-    "Save…": "保存…",
-    "Load…": "打开…",
-    "Import CSV…": "导入 CSV…",
-    "Export CSV…": "导出 CSV…",
-    "Task parameters": "任务参数",
-    "Segments": "任务段",
-    "Landmarks (segments)": "路段",
-    "Tagmarks": "标签",
-    "QR task": "二维码任务",
-    "Magnetic task": "磁导航任务",
-    "Tasks": "任务",
-    "Task command": "任务命令",
-}
+#: texts used through variables; the marks make lupdate extract them
+MARKED = (
+    QT_TRANSLATE_NOOP("TaskEditor", "Store segment"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Update"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Delete"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Up"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Down"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Duplicate"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Send task"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Cancel"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Build from map"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Save…"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Load…"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Import CSV…"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Export CSV…"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Task parameters"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Segments"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Landmarks (segments)"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Tagmarks"),
+    QT_TRANSLATE_NOOP("TaskEditor", "QR task"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Magnetic task"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Tasks"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Task command"),
+)
 
 
 def tr(text: str) -> str:
     out = QCoreApplication.translate(CONTEXT, text)
-    if out == text and i18n.lang() == "zh":
-        return _ZH.get(text, text)
+    if out == text:  # literal tr("…") calls in plain functions: lupdate files them under ""
+        out = QCoreApplication.translate("", text)
     return out
