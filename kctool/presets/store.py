@@ -17,6 +17,11 @@ A file (sorted keys, indent 2, UTF-8, bytes as hex — it diffs cleanly)::
 Writes are atomic (temporary file in the same folder, fsync, `os.replace`): a crash mid-save
 leaves the old file or the new one, never half a file. The preset's name lives inside the
 file; the file name is a safe spelling of it.
+
+A task preset (format version 2) holds a whole task instead of one command's body: ``"task"``
+is the task file's JSON (``kctool-task`` with its ``kind``, or ``kctool-order`` for 0xAE), and
+``"command"`` names the task's command for the list. Command presets are still written as
+version 1, so files that never held a task do not change.
 """
 
 from __future__ import annotations
@@ -35,7 +40,9 @@ from kctool.errors import InputFileError
 from kctool.protocol.registry import Command
 
 FORMAT = "kctool-preset"
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
+#: the version a command preset (no task) is written as; readers before tasks read it
+COMMAND_VERSION = 1
 SUFFIX = ".json"
 _UNSAFE = re.compile(r'[\\/:*?"<>|\x00-\x1f]')
 _RESERVED = {"con", "prn", "aux", "nul", *(f"com{i}" for i in range(1, 10)), *(f"lpt{i}" for i in range(1, 10))}
@@ -72,13 +79,23 @@ class Preset:
     created: str = ""
     modified: str = ""
     path: Path | None = field(default=None, compare=False)
+    #: a task preset: the task's JSON dict (kctool-task with its kind, or kctool-order); else None
+    task: dict[str, Any] | None = None
+
+    @property
+    def is_task(self) -> bool:
+        return self.task is not None
 
     def to_json(self) -> dict[str, Any]:
-        return {
-            "format": FORMAT, "format_version": FORMAT_VERSION, "name": self.name,
+        d = {
+            "format": FORMAT, "format_version": COMMAND_VERSION if self.task is None else FORMAT_VERSION,
+            "name": self.name,
             "command": {"key": self.command_key, "code": self.command_code, "hex": f"0x{self.command_code:02X}"},
             "body": self.body, "note": self.note, "created": self.created, "modified": self.modified,
         }
+        if self.task is not None:
+            d["task"] = self.task
+        return d
 
     @classmethod
     def from_json(cls, data: Any, *, folder: str = "", path: Path | None = None) -> "Preset":
@@ -97,16 +114,34 @@ class Preset:
         body = data.get("body") or {}
         if not isinstance(body, dict):
             raise InputFileError("\"body\" must be an object of fields", path=where)
+        task = data.get("task")
+        if task is not None and not (isinstance(task, dict) and isinstance(task.get("format"), str)):
+            raise InputFileError("\"task\" must be a task object (with its \"format\")", path=where)
         code = cmd.get("code")
         return cls(name=name, folder=folder, command_key=str(cmd.get("key") or ""),
                    command_code=code if isinstance(code, int) else -1, body=body,
                    note=str(data.get("note") or ""), created=str(data.get("created") or ""),
-                   modified=str(data.get("modified") or ""), path=path)
+                   modified=str(data.get("modified") or ""), path=path, task=task)
 
 
 def migrate(data: dict) -> dict:
-    """Bring an older format version up to `FORMAT_VERSION` (version 1 is the first)."""
+    """Bring an older format version up to `FORMAT_VERSION`: version 1 (command presets) reads
+    as version 2 without a task."""
     return data
+
+
+def task_command(task: dict) -> Command | None:
+    """The command a task dict stands for: its kind (kctool-task) or 0xAE (kctool-order)."""
+    from kctool.protocol import REGISTRY
+
+    if task.get("format") == "kctool-order":
+        code: Any = 0xAE
+    else:
+        try:
+            code = int(str(task.get("kind", "")), 0)
+        except ValueError:
+            return None
+    return REGISTRY.get(code)
 
 
 def dumps(data: Any) -> str:
@@ -263,6 +298,25 @@ class PresetStore:
             except InputFileError:
                 pass
         preset = Preset(name, folder, command.key, command.code, body_to_json(None, body), note, created)
+        return self.save(preset, overwrite=overwrite)
+
+    def create_task(self, folder: str, name: str, task: dict, note: str = "", *,
+                    overwrite: bool = False) -> Preset:
+        """A task preset: `task` is the task's JSON dict (`task_to_dict` / `order_to_dict`)."""
+        name = name.strip()
+        if not name:
+            raise InputFileError("a preset needs a name")
+        if not isinstance(task, dict) or not isinstance(task.get("format"), str):
+            raise InputFileError("not a task to save (no \"format\")")
+        cmd = task_command(task)
+        created = ""
+        if overwrite and self.exists(folder, name):
+            try:
+                created = self.get(folder, name).created
+            except InputFileError:
+                pass
+        preset = Preset(name, folder, cmd.key if cmd else "", cmd.code if cmd else -1, {}, note, created,
+                        task=json.loads(json.dumps(task)))
         return self.save(preset, overwrite=overwrite)
 
     def rename(self, preset: Preset, new_name: str) -> Preset:

@@ -291,5 +291,10 @@ def resolve_json(key: str | None, code: int | None, data: Any) -> Resolved:
 
 
 def resolve(preset: "Preset") -> Resolved:
-    """The command and codec body a preset stands for today, with what no longer fits."""
+    """The command and codec body a preset stands for today, with what no longer fits. A task
+    preset has no single body: it opens in the Tasks dock (kctool.ui.presets.tasks)."""
+    if getattr(preset, "task", None) is not None:
+        cmd, _ = find_command(preset.command_key, preset.command_code)
+        return Resolved(None, {}, [Dropped("task", f"a task preset ({cmd.hex if cmd else '?'}); "
+                                                   "it opens in the Tasks dock")])
     return resolve_json(preset.command_key, preset.command_code, preset.body)

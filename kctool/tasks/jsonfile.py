@@ -130,3 +130,177 @@ def _plain(v: Any) -> Any:
     if isinstance(v, (bytes, bytearray)):
         return bytes(v).hex(" ")
     return v
+
+
+# ---------------------------------------------------------------------------------------------
+# Dispatch orders (0xAE): one task key with its points, paths and actions, in the same style.
+#
+#     {"format": "kctool-order", "version": 1, "order_id": 1, "task_key": 1, "navigation_mode": 0,
+#      "joins_previous": false, "points": [{"sequence": 0, "point_id": 1, "actions": [...]}, ...],
+#      "paths": [{"sequence": 1, "path_id": 7, "posture": 0, ...}, ...]}
+#
+# Reading checks the body with the codec; every problem names its file line when the text is
+# at hand (`loads_order` / `load_order`).
+
+ORDER_FORMAT = "kctool-order"
+ORDER_VERSION = 1
+ORDER_MIGRATIONS: dict[int, Any] = {}
+
+
+def order_to_dict(key: Any) -> dict[str, Any]:
+    """`key` is an `OrderKey` (kctool.tasks.orders)."""
+    return {"format": ORDER_FORMAT, "version": ORDER_VERSION, "order_id": key.order_id,
+            "task_key": key.task_key, "navigation_mode": key.navigation_mode,
+            "joins_previous": bool(key.joins_previous),
+            "points": _plain(key.points), "paths": _plain(key.paths)}
+
+
+def dumps_order(key: Any) -> str:
+    return json.dumps(order_to_dict(key), indent=2, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+def save_order(key: Any, path: str | Path) -> None:
+    Path(path).write_text(dumps_order(key), encoding="utf-8")
+
+
+def loads_order(text: str, *, path: str | None = None):
+    try:
+        doc = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise TaskFileError([FileProblem(e.lineno, None, f"not JSON: {e.msg} (column {e.colno})")],
+                            path=path) from None
+    return order_from_dict(doc, path=path, lines=json_lines(text))
+
+
+def load_order(path: str | Path):
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8-sig")
+    except (OSError, UnicodeDecodeError) as e:
+        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e}")], path=str(p)) from None
+    return loads_order(text, path=str(p))
+
+
+def order_from_dict(doc: Any, *, path: str | None = None, lines: dict[str, int] | None = None):
+    """An `OrderKey` from its JSON form; `lines` (from `json_lines`) puts file lines on problems."""
+    from kctool import protocol as P
+    from kctool.tasks.orders import ORDER, OrderKey
+
+    lines = lines or {}
+
+    def problem(where: str | None, msg: str) -> FileProblem:
+        return FileProblem(_line_of(lines, where), where, msg)
+
+    if not isinstance(doc, dict) or doc.get("format") != ORDER_FORMAT:
+        raise TaskFileError([problem(None, f"not a kctool order file (expected \"format\": \"{ORDER_FORMAT}\")")],
+                            path=path)
+    version = doc.get("version")
+    if not isinstance(version, int) or isinstance(version, bool) or version < 1:
+        raise TaskFileError([problem("version", f"bad format version {version!r}")], path=path)
+    if version > ORDER_VERSION:
+        raise TaskFileError([problem("version", f"format version {version} is newer than this kctool reads "
+                                                f"({ORDER_VERSION}); update kctool")], path=path)
+    while version < ORDER_VERSION:
+        doc = ORDER_MIGRATIONS[version](doc)
+        version += 1
+    problems: list[FileProblem] = []
+    ints: dict[str, int] = {}
+    for name, low, default in (("order_id", 1, None), ("task_key", 1, None), ("navigation_mode", 0, 0)):
+        v = doc.get(name, default)
+        if not isinstance(v, int) or isinstance(v, bool) or v < low:
+            problems.append(problem(name if name in doc else None,
+                                    f"{name} must be a whole number of at least {low}, found {v!r}"))
+        else:
+            ints[name] = v
+    rows: dict[str, list] = {}
+    for name in ("points", "paths"):
+        v = doc.get(name, [])
+        if not isinstance(v, list) or not all(isinstance(r, dict) for r in v):
+            problems.append(problem(name if name in doc else None, f"{name} must be a list of objects"))
+        else:
+            rows[name] = v
+    if "points" in rows and not rows["points"]:
+        problems.append(problem("points", "an order needs at least one point"))
+    if not problems:
+        for i, r in enumerate(rows["points"] + rows["paths"]):
+            if not isinstance(r.get("actions", []), list):
+                kind, j = ("points", i) if i < len(rows["points"]) else ("paths", i - len(rows["points"]))
+                problems.append(problem(f"{kind}[{j}].actions", "actions must be a list"))
+    if not problems:
+        body = {**ints, "points": rows["points"], "paths": rows["paths"]}
+        try:
+            P.encode_body(ORDER, P.REQUEST, body)
+        except LocalProtocolError as e:
+            problems.append(problem(e.field, str(e)))
+    if problems:
+        raise TaskFileError(problems, path=path)
+    points = [{**r, "actions": list(r.get("actions", []))} for r in rows["points"]]
+    paths = [{**r, "actions": list(r.get("actions", []))} for r in rows["paths"]]
+    return OrderKey(ints["order_id"], ints["task_key"], points, paths, ints["navigation_mode"],
+                    bool(doc.get("joins_previous", False)))
+
+
+def _line_of(lines: dict[str, int], where: str | None) -> int | None:
+    """The file line of `where` ("points[1].actions[0].params.height") or of its nearest parent."""
+    if not lines:
+        return None
+    w = where or ""
+    while True:
+        if w in lines:
+            return lines[w]
+        if not w:
+            return None
+        cut = max(w.rfind("."), w.rfind("["))
+        w = w[:cut] if cut > 0 else ""
+
+
+def json_lines(text: str) -> dict[str, int]:
+    """Where each value of a (valid) JSON text starts: {"points[0].point_id": 7, "": 1, …}."""
+    import bisect
+    import re
+    from json.decoder import scanstring
+
+    ws = re.compile(r"[ \t\n\r]*")
+    newlines = [i for i, c in enumerate(text) if c == "\n"]
+    out: dict[str, int] = {}
+    dec = json.JSONDecoder()
+
+    def skip(i: int) -> int:
+        return ws.match(text, i).end()
+
+    def value(i: int, path: str) -> int:
+        i = skip(i)
+        out.setdefault(path, bisect.bisect_left(newlines, i) + 1)
+        c = text[i]
+        if c == "{":
+            i = skip(i + 1)
+            if text[i] == "}":
+                return i + 1
+            while True:
+                key, i = scanstring(text, i + 1)
+                i = skip(i) + 1  # past ':'
+                i = skip(value(i, f"{path}.{key}" if path else key))
+                if text[i] == ",":
+                    i = skip(i + 1)
+                    continue
+                return i + 1
+        if c == "[":
+            i = skip(i + 1)
+            if text[i] == "]":
+                return i + 1
+            n = 0
+            while True:
+                i = skip(value(i, f"{path}[{n}]"))
+                n += 1
+                if text[i] == ",":
+                    i += 1
+                    continue
+                return i + 1
+        _, end = dec.raw_decode(text, i)
+        return end
+
+    try:
+        value(0, "")
+    except (ValueError, IndexError):  # not valid JSON after all: no lines, the messages still stand
+        return {}
+    return out

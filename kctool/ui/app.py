@@ -90,6 +90,10 @@ def attach_docks(window, controller, settings: Settings) -> None:
     orders.connect_map(controller.map.view)
     controller.tasks.add_tab(orders, lambda: QCoreApplication.translate("MainWindow", "Dispatch order"))
     controller.orders = orders
+    from kctool.ui.presets.tasks import attach_task_presets  # task presets: editors ↔ Presets dock
+
+    attach_task_presets(window, window.presets, controller.tasks,
+                        [controller.tasks.qr, controller.tasks.magnetic, orders])
     dock = window.add_dock("tasks", lambda: QCoreApplication.translate("MainWindow", "Tasks"), controller.tasks,
                            Qt.DockWidgetArea.BottomDockWidgetArea)
     window.tabifyDockWidget(window.docks["traffic_log"], dock)

@@ -3,6 +3,11 @@
 Every action has a dialog-free method (`save_current`, `rename`, `duplicate`, `delete`,
 `import_files`, `export_to`, `create_folder`) that tests and the main window call; the buttons
 ask for names or files first, then call those.
+
+Task presets (a whole QR/magnetic task or dispatch order, `Preset.task`) are saved with
+`save_task` (the task editors' Save as preset… ask through `ask_save_task`) and, when
+activated, come out of `task_preset_activated` instead of `preset_activated`; the wiring in
+`kctool.ui.presets.tasks` opens them in the Tasks dock.
 """
 
 from __future__ import annotations
@@ -66,6 +71,7 @@ class PresetsPanel(QWidget):
     """
 
     preset_activated = Signal(object)
+    task_preset_activated = Signal(object)
     message = Signal(str)
 
     def __init__(self, store: PresetStore, parent: QWidget | None = None) -> None:
@@ -159,6 +165,8 @@ class PresetsPanel(QWidget):
         for p in presets:
             cmd = REGISTRY.get(p.command_code) if p.command_code >= 0 else None
             label = f"{p.name}  ·  0x{p.command_code:02X}" if p.command_code >= 0 else p.name
+            if p.task is not None:
+                label += "  ·  " + self.tr("task")
             it = QStandardItem(file_icon, label)
             it.setData(p, PRESET_ROLE)
             tip = [f"<b>{p.name}</b>", f"0x{p.command_code:02X} {cmd.name(lang) if cmd else p.command_key}"]
@@ -216,6 +224,41 @@ class PresetsPanel(QWidget):
         self.message.emit(self.tr("Saved preset “{name}”").format(name=preset.name))
         return preset
 
+    def save_task(self, name: str, task: dict, folder: str = "", note: str = "", *,
+                  overwrite: bool = False) -> Preset:
+        """Save a task (its JSON dict, with kind) as a preset."""
+        if folder and folder not in self.store.folders():
+            self.store.create_folder(folder)
+        preset = self.store.create_task(folder, name, task, note, overwrite=overwrite)
+        self.refresh(select=preset)
+        self.message.emit(self.tr("Saved task preset “{name}”").format(name=preset.name))
+        return preset
+
+    def ask_save_task(self, task: dict, default_name: str, parent: QWidget | None = None) -> Preset | None:
+        """The Save preset dialog for a task; None when cancelled or refused (a box says why)."""
+        dlg = SavePresetDialog(self.store.folders(), self.selected_folder(), default_name, "", parent or self)
+        if dlg.exec() != QDialog.DialogCode.Accepted:
+            return None
+        name, folder, note = dlg.values()
+        if not name:
+            return None
+        overwrite = False
+        if self.store.exists(folder, name):
+            answer = QMessageBox.question(parent or self, self.tr("Save preset"),
+                                          self.tr("A preset named “{name}” exists. Replace it?").format(name=name))
+            if answer != QMessageBox.StandardButton.Yes:
+                return None
+            overwrite = True
+        try:
+            return self.save_task(name, task, folder, note, overwrite=overwrite)
+        except (InputFileError, OSError) as exc:
+            self._fail(exc)
+            return None
+
+    def activate(self, preset: Preset) -> None:
+        """Load `preset`: a command preset into the form, a task preset into the Tasks dock."""
+        (self.task_preset_activated if preset.task is not None else self.preset_activated).emit(preset)
+
     def rename(self, preset: Preset, new_name: str) -> Preset:
         p = self.store.rename(preset, new_name)
         self.refresh(select=p)
@@ -254,12 +297,12 @@ class PresetsPanel(QWidget):
     def on_view_doubleClicked(self, index: QModelIndex) -> None:
         p = index.data(PRESET_ROLE)
         if p is not None:
-            self.preset_activated.emit(p)
+            self.activate(p)
 
     def on_load_button_clicked(self) -> None:
         p = self.selected_preset()
         if p is not None:
-            self.preset_activated.emit(p)
+            self.activate(p)
 
     def on_save_button_clicked(self) -> None:
         cur = self._current_fn()

@@ -16,6 +16,12 @@ typed: the builder counts them.
 renews it) and shows the AGV state, the last point/path passed, what is still to go, action
 states and abnormal events; rows behind the vehicle are greyed out.
 
+**Save… / Load…** write and read the draft as an order file (`kctool.tasks.jsonfile`,
+``kctool-order``): its points, paths (with their postures and limits) and actions. A loaded
+draft keeps the file's rows as long as its points are not changed; its order id is shown when
+it is not below the builder's count (ids never go back). **Save as preset…** hands the same dict
+to the saver the app wires (`set_preset_saver`); `load_order_dict` takes it back.
+
 All requests are tagged ``("order", n)`` so other panels can ignore them.
 
 Signals:
@@ -34,7 +40,7 @@ from typing import Any
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import (
-    QAbstractItemView, QCheckBox, QComboBox, QFormLayout, QGroupBox, QHBoxLayout, QLabel, QLineEdit,
+    QAbstractItemView, QCheckBox, QComboBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout, QLabel, QLineEdit,
     QListWidget, QListWidgetItem, QPushButton, QSplitter, QTreeWidget, QTreeWidgetItem, QVBoxLayout, QWidget,
 )
 
@@ -42,6 +48,8 @@ from kctool.errors import KctoolError
 from kctool.maps import SiteMap
 from kctool.protocol import actions as A
 from kctool.protocol.schema import schema_of
+from kctool.tasks.errors import TaskFileError
+from kctool.tasks.jsonfile import load_order, order_from_dict, order_to_dict, save_order
 from kctool.tasks.orders import INSTANT_ACTION, ORDER, OrderBuilder, OrderKey
 from kctool.ui import i18n
 from kctool.ui.forms.form import FormContext, StructForm
@@ -106,6 +114,10 @@ class OrderEditor(QWidget):
         self._tags = itertools.count(1)
         self._sub: Any = None
         self._view: Any = None
+        #: a loaded draft: (point ids, points, paths) from the file, kept while the targets match
+        self._fixed: tuple[list[int], list[dict], list[dict]] | None = None
+        #: (order dict, default name) → saves a task preset; set by the app (`set_preset_saver`)
+        self.preset_saver: Callable[[dict, str], Any] | None = None
         self._build_ui()
         bridge.reply_received.connect(self.on_bridge_reply_received)
         bridge.timed_out.connect(self.on_bridge_timed_out)
@@ -130,6 +142,12 @@ class OrderEditor(QWidget):
         ids.addWidget(self.task_key_label)
         ids.addWidget(self.task_key_edit)
         ids.addStretch(1)
+        self.save_button = QPushButton(clicked=self.on_save_clicked, objectName="save_order")
+        self.load_button = QPushButton(clicked=self.on_load_clicked, objectName="load_order")
+        self.preset_button = QPushButton(clicked=self.on_preset_clicked, objectName="save_order_preset")
+        self.preset_button.setVisible(False)
+        for b in (self.save_button, self.load_button, self.preset_button):
+            ids.addWidget(b)
         ids.addWidget(self.new_button)
         root.addLayout(ids)
 
@@ -216,6 +234,9 @@ class OrderEditor(QWidget):
         self.order_id_label.setText(self.tr("Order id"))
         self.task_key_label.setText(self.tr("Task key"))
         self.new_button.setText(self.tr("New order"))
+        self.save_button.setText(self.tr("Save…"))
+        self.load_button.setText(self.tr("Load…"))
+        self.preset_button.setText(self.tr("Save as preset…"))
         self.point_edit.setPlaceholderText(self.tr("point ids, e.g. 1, 5, 9 — or pick targets on the map"))
         self.add_button.setText(self.tr("Add"))
         self.undo_button.setText(self.tr("Remove last"))
@@ -311,12 +332,20 @@ class OrderEditor(QWidget):
         return b
 
     def _make_key(self, builder: OrderBuilder, extend: bool) -> OrderKey:
+        fixed = self._fixed if self._fixed is not None and self._fixed[0] == self.targets else None
+        path_ids = [pa["path_id"] for pa in fixed[2]] if fixed is not None else None
         if extend:
-            return builder.extend(self.targets)
-        # OrderBuilder has no setter for its next id; the tool raises it when the vehicle reports
-        # a later order (see _on_status), so the builder's counter is kept in step here
-        builder._next_order = max(builder._next_order, self._next_order_id)
-        return builder.new_order(self.targets)
+            key = builder.extend(self.targets, path_ids=path_ids)
+        else:
+            # OrderBuilder has no setter for its next id; the tool raises it when the vehicle reports
+            # a later order (see _on_status), so the builder's counter is kept in step here
+            builder._next_order = max(builder._next_order, self._next_order_id)
+            key = builder.new_order(self.targets, path_ids=path_ids)
+        if fixed is not None:  # the file's rows as they were (postures, angles, limits)
+            for rows, saved in ((key.points, fixed[1]), (key.paths, fixed[2])):
+                for row, old in zip(rows, saved):
+                    row.update({k: copy.deepcopy(v) for k, v in old.items() if k not in ("sequence", "actions")})
+        return key
 
     def _compute_draft(self) -> None:
         self._site()
@@ -495,6 +524,113 @@ class OrderEditor(QWidget):
         if self._view is not None:
             self._view.clear_picks()
         self.set_targets([])
+
+    # -- files and presets ---------------------------------------------------------------------
+    def draft_key(self) -> OrderKey | None:
+        """The draft as the 0xAE key Send would build now, actions attached (None: no draft)."""
+        self._compute_draft()
+        if self.draft is None:
+            return None
+        key = copy.deepcopy(self.draft)
+        for kind, rows in (("point", key.points), ("path", key.paths)):
+            for i, row in enumerate(rows):
+                if kind == "point" and i == 0 and key.joins_previous:
+                    continue
+                row["actions"] = copy.deepcopy(self.draft_actions.get((kind, row["sequence"]), []))
+        return key
+
+    def order_dict(self) -> dict | None:
+        key = self.draft_key()
+        return None if key is None else order_to_dict(key)
+
+    def save_to(self, path: Any) -> bool:
+        key = self.draft_key()
+        if key is None:
+            self.result_label.setText(self.tr("Nothing to save: add points first"))
+            return False
+        try:
+            save_order(key, path)
+        except (KctoolError, OSError) as e:
+            self.result_label.setText(self.tr("Not saved: {0}").format(e))
+            return False
+        self.result_label.setText(self.tr("Saved {0}").format(path))
+        return True
+
+    def load_from(self, path: Any) -> bool:
+        """Load an order file into the draft; a bad file changes nothing and names its lines."""
+        try:
+            key = load_order(path)
+        except TaskFileError as e:
+            self.result_label.setText(self.tr("Not loaded: {0}").format(e.report()))
+            return False
+        except (KctoolError, OSError) as e:
+            self.result_label.setText(self.tr("Not loaded: {0}").format(f"{path}: {e}"))
+            return False
+        self.set_draft(key)
+        self.result_label.setText(self.tr("Loaded {0}").format(path))
+        return True
+
+    def load_order_dict(self, doc: dict, source: str = "preset") -> bool:
+        try:
+            key = order_from_dict(doc, path=source)
+        except TaskFileError as e:
+            self.result_label.setText(self.tr("Not loaded: {0}").format(e.report()))
+            return False
+        except KctoolError as e:
+            self.result_label.setText(self.tr("Not loaded: {0}").format(f"{source}: {e}"))
+            return False
+        self.set_draft(key)
+        self.result_label.setText(self.tr("Loaded {0}").format(source))
+        return True
+
+    def load_task_dict(self, doc: dict, source: str = "preset") -> bool:  # same name as the task editors
+        return self.load_order_dict(doc, source)
+
+    def set_draft(self, key: OrderKey) -> None:
+        """Make `key` (from a file) the draft: its points, paths and actions; its order id when
+        not below the count. The map's picks are left alone."""
+        pts = [{k: v for k, v in r.items() if k != "actions"} for r in key.points]
+        pas = [{k: v for k, v in r.items() if k != "actions"} for r in key.paths]
+        ids = [r["point_id"] for r in key.points]
+        self._fixed = (ids, pts, pas)
+        if not self.active:
+            self._next_order_id = max(self._next_order_id, key.order_id)
+        used = [a.get("action_id", 0) for r in key.points + key.paths for a in r.get("actions", [])]
+        if used:  # fresh action ids go on after the loaded ones
+            self.builder._action_ids = itertools.count(max(used) + 1)
+        self.targets = ids
+        self.draft_actions = {}
+        self._compute_draft()
+        if self.draft is not None:
+            for kind, rows, saved in (("point", self.draft.points, key.points), ("path", self.draft.paths, key.paths)):
+                for row, old in zip(rows, saved):
+                    if old.get("actions"):
+                        self.draft_actions[(kind, row["sequence"])] = copy.deepcopy(old["actions"])
+        self._refresh()
+
+    def set_preset_saver(self, fn: Callable[[dict, str], Any] | None) -> None:
+        self.preset_saver = fn
+        self.preset_button.setVisible(fn is not None)
+
+    def preset_name(self) -> str:
+        return self.tr("order {0}").format(" ".join(str(i) for i in self.targets))
+
+    def on_save_clicked(self) -> None:
+        path, _ = QFileDialog.getSaveFileName(self, self.tr("Save…"), "", "JSON (*.json)")
+        if path:
+            self.save_to(path)
+
+    def on_load_clicked(self) -> None:
+        path, _ = QFileDialog.getOpenFileName(self, self.tr("Load…"), "", "JSON (*.json);;* (*)")
+        if path:
+            self.load_from(path)
+
+    def on_preset_clicked(self) -> None:
+        doc = self.order_dict()
+        if doc is None:
+            self.result_label.setText(self.tr("Nothing to save: add points first"))
+        elif self.preset_saver is not None:
+            self.preset_saver(doc, self.preset_name())
 
     def on_new_clicked(self) -> None:
         """Forget the active order; the next Send opens the next order id with task key 1."""

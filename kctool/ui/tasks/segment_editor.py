@@ -8,6 +8,10 @@ sequence numbers and the split into packets come from `kctool.tasks`, never type
 Widgets never touch sockets: an upload is a `BridgeUpload` (upload_bridge.py) over the
 controller's `SessionBridge`.
 
+Files and presets: Save…/Load… write and read a task JSON file (`kctool.tasks.jsonfile`);
+Save as preset… hands `task_dict()` to the saver the app wires (`set_preset_saver`; the
+Presets dock asks for name and note), and `load_task_dict` takes a task preset back.
+
 Signals (both editors):
     changed(): the task changed (segments, parameters, kind, a file loaded).
     upload_finished(object): the `UploadFinished` of the last upload.
@@ -28,7 +32,7 @@ from kctool.errors import KctoolError
 from kctool.protocol.diagnostics import Severity
 from kctool.tasks import (
     Finding, Task, TaskError, TaskFileError, TaskKind, UploadFinished, UploadState, check_task, load_task,
-    save_task, segments_from_map, split_task,
+    save_task, segments_from_map, split_task, task_from_dict, task_to_dict,
 )
 from kctool.ui import i18n
 from kctool.ui.forms import editors as E
@@ -100,11 +104,18 @@ class TaskEditor(QWidget):
         self.save_button.clicked.connect(self.on_save_clicked)
         self.load_button = QPushButton()
         self.load_button.clicked.connect(self.on_load_clicked)
+        #: (task dict, default name) → saves a task preset; set by the app (`set_preset_saver`)
+        self.preset_saver = None
+        self.preset_button = QPushButton()
+        self.preset_button.setObjectName("save_task_preset")
+        self.preset_button.clicked.connect(self.on_preset_clicked)
+        self.preset_button.setVisible(False)
         for w in (self.send_button, self.cancel_button, self.progress):
             send.addWidget(w)
         send.addWidget(self.status_label, 1)
         send.addWidget(self.save_button)
         send.addWidget(self.load_button)
+        send.addWidget(self.preset_button)
         lay.addLayout(send)
         self.log = QPlainTextEdit()
         self.log.setReadOnly(True)
@@ -131,6 +142,7 @@ class TaskEditor(QWidget):
         self.cancel_button.setText(tr("Cancel"))
         self.save_button.setText(tr("Save…"))
         self.load_button.setText(tr("Load…"))
+        self.preset_button.setText(tr("Save as preset…"))
         self.progress.setFormat(("数据包 %v/%m" if i18n.lang() == "zh" else "packet %v/%m"))
         for ed in self.lists.values():
             ed.retranslate()
@@ -337,6 +349,40 @@ class TaskEditor(QWidget):
             return False
         self.set_task(task)
         self.log_line(f"loaded {path}")
+        return True
+
+    # presets ----------------------------------------------------------------------------------
+    def set_preset_saver(self, fn) -> None:
+        """`fn(task_dict, default_name)` saves a task preset (the app wires the Presets dock)."""
+        self.preset_saver = fn
+        self.preset_button.setVisible(fn is not None)
+
+    def task_dict(self) -> dict:
+        """The task as its JSON file holds it (with its kind)."""
+        return task_to_dict(self.task)
+
+    def preset_name(self) -> str:
+        return f"{self.kind.hex} {self.kind.label(i18n.lang())}"
+
+    def on_preset_clicked(self) -> None:
+        if self.preset_saver is not None:
+            self.preset_saver(self.task_dict(), self.preset_name())
+
+    def load_task_dict(self, doc: dict, source: str = "preset") -> bool:
+        """Load a task from its JSON dict (a task preset); a bad one changes nothing."""
+        try:
+            task = task_from_dict(doc, path=source)
+        except TaskFileError as e:
+            self.show_problem(tr("Load…"), e.report())
+            return False
+        except KctoolError as e:
+            self.show_problem(tr("Load…"), f"{source}: {e}")
+            return False
+        if task.kind not in self.kinds:
+            self.show_problem(tr("Load…"), f"{source}: a {task.kind.label(i18n.lang())} task does not belong here")
+            return False
+        self.set_task(task)
+        self.log_line(f"loaded {source}")
         return True
 
     def on_save_clicked(self) -> None:
