@@ -218,12 +218,13 @@ class Session:
             else:
                 self._events.append(LateReply(recent, packet))
             return
-        sub = self._subscription_for(header["command"], addr)
-        if sub is not None:
-            sub.pushes += 1
-            sub.last_push = now
-            sub.expires_at = max(sub.expires_at, now)
-            self._events.append(Pushed(sub, packet))
+        subs = self._subscriptions_for(header["command"], addr)
+        if subs:  # pushes carry no uuid: every subscriber to this command from this peer gets them
+            for sub in subs:
+                sub.pushes += 1
+                sub.last_push = now
+                sub.expires_at = max(sub.expires_at, now)
+                self._events.append(Pushed(sub, packet))
             return
         self._events.append(UnmatchedReply(packet, addr, self._why_unmatched(header, addr)))
 
@@ -307,11 +308,9 @@ class Session:
         ex = self._recent_exchange(key)
         return ex.body if ex is not None else None
 
-    def _subscription_for(self, command: int, addr: tuple) -> Subscription | None:
-        for sub in self._subs.values():
-            if sub.active and command in sub.commands and sub.endpoint.host == addr[0]:
-                return sub
-        return None
+    def _subscriptions_for(self, command: int, addr: tuple) -> list[Subscription]:
+        return [sub for sub in self._subs.values()
+                if sub.active and command in sub.commands and sub.endpoint.host == addr[0]]
 
     def _why_unmatched(self, header: dict, addr: tuple) -> str:
         seq, code = header["sequence"], header["command"]

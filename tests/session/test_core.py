@@ -229,3 +229,14 @@ def test_every_request_ends_in_exactly_one_reply_or_timeout(drop, dup, corrupt, 
             assert h["command"] == e.exchange.command.code and h["sequence"] == e.exchange.sequence
     assert all(outcome[ex.id] == 1 for ex in exchanges)
     assert all(ex.done for ex in exchanges) and s.pending == 0
+
+
+def test_pushes_reach_every_subscriber_to_that_command():
+    s = Session(profile())
+    link = Link(s, echo_peer())
+    a = s.subscribe([(0xAF, 200, 10000)], now=0.0, uuid="map")
+    b = s.subscribe([(0xAF, 100, 10000)], now=0.0, uuid="orders")
+    link.run(0.5)
+    s.receive_datagram(p.encode_reply(0xAF, {}, sequence=0), PEER, 0.6)
+    got = [e.subscription for e in s.events() if isinstance(e, Pushed)]
+    assert got == [a, b]

@@ -36,7 +36,8 @@ class QrTask(DriveTask):
         self._blocking: list = []
         self.start_tag = vehicle.last_tag_id
         super().__init__(vehicle, [], paused=True)
-        self._end = (vehicle.pose.x, vehicle.pose.y, vehicle.pose.angle, self.start_tag)
+        # legs run between map point ids (what 0x15/0x17/0xAF report); tags are read off the segments
+        self._end = (vehicle.pose.x, vehicle.pose.y, vehicle.pose.angle, vehicle.point_id)
         self.add_segments(segments, path_sequence)
         for seg in segments:
             for act in seg.get("actions", []):
@@ -45,23 +46,23 @@ class QrTask(DriveTask):
     # -- building ----------------------------------------------------------------------------
     def add_segments(self, segments: list[dict], path_sequence: int = 0) -> None:
         site = self.vehicle.site
-        x0, y0, h0, tag0 = self._end
+        x0, y0, h0, point0 = self._end
         legs: list[Leg] = []
         for seg in segments:
             tag = int(seg.get("end_tag_id", 0))
             p = site.points_by_tag.get(tag)
             if p is not None:
-                x1, y1 = p.x, p.y
-            else:
-                x1, y1 = x0 + seg.get("dx", 0) / 1000.0, y0 + seg.get("dy", 0) / 1000.0
+                x1, y1, point1 = p.x, p.y, p.id
+            else:  # a tag the map does not know: drive the offsets, on no map point
+                x1, y1, point1 = x0 + seg.get("dx", 0) / 1000.0, y0 + seg.get("dy", 0) / 1000.0, 0
             speed = seg.get("speed", 0) / 100.0 or site.default_speed()
             end_h = wrap(math.radians(seg.get("heading", 0) / 10.0))
-            leg = line_leg(x0, y0, x1, y1, speed, end_heading=end_h, start_id=tag0, end_id=tag,
+            leg = line_leg(x0, y0, x1, y1, speed, end_heading=end_h, start_id=point0, end_id=point1,
                            path_id=int(seg.get("segment_id", 0)),
                            tag={"segment": seg, "path_sequence": path_sequence})
             legs.append(leg)
-            x0, y0, h0, tag0 = x1, y1, end_h, tag
-        self._end = (x0, y0, h0, tag0)
+            x0, y0, h0, point0 = x1, y1, end_h, point1
+        self._end = (x0, y0, h0, point0)
         self.drive.extend(legs)
         if self.state == COMPLETED and legs:  # spliced onto a finished task: carry on
             self.state = RUNNING
@@ -112,13 +113,13 @@ class QrTask(DriveTask):
     def on_arrive(self, index: int) -> None:
         leg = self.drive.legs[index]
         seg = leg.tag["segment"]
-        self.vehicle.last_tag_id = leg.end_id
+        self.vehicle.last_tag_id = int(seg.get("end_tag_id", 0))
         end = leg.pose_at(leg.length)
         self.vehicle.last_tag_xy = (end.x, end.y)
         self._run_actions(seg, 1)
         if seg.get("stop"):
             self.state = PAUSED
-            self.waiting_tag = leg.end_id
+            self.waiting_tag = self.vehicle.last_tag_id
 
     def waiting(self) -> bool:
         self._blocking = [ra for ra in self._blocking if ra in self.vehicle.actions.running]
