@@ -17,7 +17,7 @@
     </message>
     <message>
         <source>Task parameters</source>
-        <extracomment>kinds this editor accepts from a file</extracomment>
+        <extracomment>kinds this editor accepts from a file (task dict, default name) → saves a task preset; set by the app (`set_preset_saver`)</extracomment>
         <translation>任务参数</translation>
     </message>
     <message>
@@ -31,6 +31,10 @@
     <message>
         <source>Load…</source>
         <translation>打开…</translation>
+    </message>
+    <message>
+        <source>Save as preset…</source>
+        <translation>保存为预设…</translation>
     </message>
     <message>
         <source>Build from map</source>
@@ -1034,7 +1038,7 @@
     </message>
     <message>
         <source>Order id</source>
-        <extracomment>the action types offered, in menu order parameters the tool fills for the active order (instant-action types used inside an order) picked points of the draft (click order); the route between them is derived map picks already sent (the map keeps its flags; only picks after these are new) draft actions: (&quot;point&quot; | &quot;path&quot;, sequence) → action dicts rows of the keys sent for the active order: (kind, row dict, task key)</extracomment>
+        <extracomment>the action types offered, in menu order parameters the tool fills for the active order (instant-action types used inside an order) picked points of the draft (click order); the route between them is derived map picks already sent (the map keeps its flags; only picks after these are new) draft actions: (&quot;point&quot; | &quot;path&quot;, sequence) → action dicts rows of the keys sent for the active order: (kind, row dict, task key) a loaded draft: (point ids, points, paths) from the file, kept while the targets match (order dict, default name) → saves a task preset; set by the app (`set_preset_saver`)</extracomment>
         <translation>订单ID</translation>
     </message>
     <message>
@@ -1044,6 +1048,18 @@
     <message>
         <source>New order</source>
         <translation>新建订单</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>保存…</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation>打开…</translation>
+    </message>
+    <message>
+        <source>Save as preset…</source>
+        <translation>保存为预设…</translation>
     </message>
     <message>
         <source>point ids, e.g. 1, 5, 9 — or pick targets on the map</source>
@@ -1144,6 +1160,30 @@
     <message>
         <source>Abnormal events</source>
         <translation>异常事件</translation>
+    </message>
+    <message>
+        <source>Nothing to save: add points first</source>
+        <translation>没有可保存的内容：请先添加路径点</translation>
+    </message>
+    <message>
+        <source>Not saved: {0}</source>
+        <translation>未保存：{0}</translation>
+    </message>
+    <message>
+        <source>Saved {0}</source>
+        <translation>已保存 {0}</translation>
+    </message>
+    <message>
+        <source>Not loaded: {0}</source>
+        <translation>未加载：{0}</translation>
+    </message>
+    <message>
+        <source>Loaded {0}</source>
+        <translation>已加载 {0}</translation>
+    </message>
+    <message>
+        <source>order {0}</source>
+        <translation>订单 {0}</translation>
     </message>
     <message>
         <source>{0}: no reply (timed out)</source>
@@ -1260,6 +1300,10 @@
         <translation>导出…</translation>
     </message>
     <message>
+        <source>task</source>
+        <translation>任务</translation>
+    </message>
+    <message>
         <source>modified {when}</source>
         <translation>修改于 {when}</translation>
     </message>
@@ -1270,6 +1314,10 @@
     <message>
         <source>Saved preset “{name}”</source>
         <translation>已保存预设“{name}”</translation>
+    </message>
+    <message>
+        <source>Saved task preset “{name}”</source>
+        <translation>已保存任务预设“{name}”</translation>
     </message>
     <message>
         <source>Presets</source>
@@ -2003,6 +2051,17 @@
     <message>
         <source>Motion commands are disarmed</source>
         <translation>运动类命令未解锁</translation>
+    </message>
+</context>
+<context>
+    <name>panel</name>
+    <message>
+        <source>No task editor takes the preset “{name}”</source>
+        <translation>没有任务编辑器能打开预设“{name}”</translation>
+    </message>
+    <message>
+        <source>Loaded task preset “{name}”</source>
+        <translation>已加载任务预设“{name}”</translation>
     </message>
 </context>
 </TS>
