@@ -248,3 +248,17 @@ def test_dock_holds_both_editors(qtbot, bridge):
     i18n.set_language("zh")
     assert dock.tabs.tabText(1) == "磁导航任务"
     assert QApplication.instance() is not None
+
+
+def test_the_packet_view_shows_the_packet_under_the_cursor(qtbot, qr):
+    from kctool import protocol as p
+
+    qr.set_kind(TaskKind.LONG_QR)
+    qr.segment_list.segments.replace_all(
+        [dict(end_tag_id=1001 + i, dx=1200, heading=0, speed=80) for i in range(100)])
+    qr.segment_list.select_row(64)  # segment 65: the third packet, offset 60
+    shown = p.decode(qr.packet_view.hex.data())
+    assert shown.command.code == 0xF5 and shown.ok
+    assert shown.body["segment_offset"] == 60 and shown.body["segment_count"] == 30
+    assert shown.body["segments"][4]["end_tag_id"] == 1065
+    assert "3/4" in qr.packet_view.title.text() and "61–90" in qr.packet_view.title.text()

@@ -28,15 +28,17 @@ from PySide6.QtWidgets import (
     QMessageBox, QPlainTextEdit, QProgressBar, QPushButton, QSplitter, QStyle, QVBoxLayout, QWidget,
 )
 
+from kctool import protocol as p
 from kctool.errors import KctoolError
 from kctool.protocol.diagnostics import Severity
 from kctool.tasks import (
     Finding, Task, TaskError, TaskFileError, TaskKind, UploadFinished, UploadState, check_task, load_task,
-    save_task, segments_from_map, split_task, task_from_dict, task_to_dict,
+    packet_ranges, save_task, segments_from_map, split_task, task_from_dict, task_to_dict,
 )
 from kctool.ui import i18n
 from kctool.ui.forms import editors as E
 from kctool.ui.forms.form import field_tooltip
+from kctool.ui.hexview.panel import HexPanel
 from kctool.ui.tasks.segment_list import SegmentListEditor
 from kctool.ui.tasks.texts import tr
 from kctool.ui.tasks.upload_bridge import BridgeUpload
@@ -81,6 +83,14 @@ class TaskEditor(QWidget):
         for ed in self.lists.values():
             ed.changed.connect(self.on_list_changed)
             ed.problem.connect(self.show_problem)
+            ed.row_selected.connect(self.on_list_row_selected)
+        # the packet that carries the selected segment, as it will go on the wire
+        self.packet_view = HexPanel(self)
+        self.packet_view.setObjectName("task_packet_view")
+        self.lists_area.addWidget(self.packet_view)
+        self.lists_area.setStretchFactor(0, 3)
+        self.lists_area.setStretchFactor(self.lists_area.count() - 1, 2)
+        self._packet_row = 0
         self.totals_label = QLabel()
         self.totals_label.setObjectName("task_totals")
         lay.addWidget(self.totals_label)
@@ -200,7 +210,36 @@ class TaskEditor(QWidget):
 
     def on_list_changed(self) -> None:
         self.recheck()
+        self.show_packet_of(self._packet_row)
         self.changed.emit()
+
+    def on_list_row_selected(self, row: int) -> None:
+        if row >= 0:
+            self.show_packet_of(row)
+
+    def show_packet_of(self, row: int) -> int | None:
+        """Show the packet carrying segment `row` (0-based) in the packet view; returns its
+        index, or None when the task cannot be split yet (the findings say why)."""
+        self._packet_row = row
+        try:
+            packets = split_task(None, self.task)
+            ranges = packet_ranges(self.task)
+        except KctoolError:
+            self.packet_view.clear()
+            self.packet_view.set_title("")
+            return None
+        if not packets:
+            self.packet_view.clear()
+            return None
+        index = next((i for i, r in enumerate(ranges) if row in r), len(packets) - 1 if row >= 0 else 0)
+        sequence = self.bridge.session.peek_sequence() if self.bridge is not None else 0
+        data = p.encode_request(self.task.kind.command, packets[index], sequence=sequence)
+        self.packet_view.set_packet(data, p.decode(data, explain=True))
+        r = ranges[index]
+        title = (f"数据包 {index + 1}/{len(packets)} · 任务段 {r.start + 1}–{r.stop}" if i18n.lang() == "zh"
+                 else f"packet {index + 1}/{len(packets)} · segments {r.start + 1}–{r.stop}")
+        self.packet_view.set_title(title)
+        return index
 
     # totals and findings ----------------------------------------------------------------------
     def recheck(self) -> None:
