@@ -288,6 +288,12 @@ class PresetStore:
                overwrite: bool = False) -> Preset:
         from kctool.presets.validate import body_to_json
 
+        name, created = self._name_and_created(folder, name, overwrite)
+        preset = Preset(name, folder, command.key, command.code, body_to_json(None, body), note, created)
+        return self.save(preset, overwrite=overwrite)
+
+    def _name_and_created(self, folder: str, name: str, overwrite: bool) -> tuple[str, str]:
+        """The cleaned name, and the creation time a replaced preset keeps."""
         name = name.strip()
         if not name:
             raise InputFileError("a preset needs a name")
@@ -297,24 +303,15 @@ class PresetStore:
                 created = self.get(folder, name).created
             except InputFileError:
                 pass
-        preset = Preset(name, folder, command.key, command.code, body_to_json(None, body), note, created)
-        return self.save(preset, overwrite=overwrite)
+        return name, created
 
     def create_task(self, folder: str, name: str, task: dict, note: str = "", *,
                     overwrite: bool = False) -> Preset:
         """A task preset: `task` is the task's JSON dict (`task_to_dict` / `order_to_dict`)."""
-        name = name.strip()
-        if not name:
-            raise InputFileError("a preset needs a name")
         if not isinstance(task, dict) or not isinstance(task.get("format"), str):
             raise InputFileError("not a task to save (no \"format\")")
+        name, created = self._name_and_created(folder, name, overwrite)
         cmd = task_command(task)
-        created = ""
-        if overwrite and self.exists(folder, name):
-            try:
-                created = self.get(folder, name).created
-            except InputFileError:
-                pass
         preset = Preset(name, folder, cmd.key if cmd else "", cmd.code if cmd else -1, {}, note, created,
                         task=json.loads(json.dumps(task)))
         return self.save(preset, overwrite=overwrite)
