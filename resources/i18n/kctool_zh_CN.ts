@@ -25,6 +25,11 @@
         <translation>下发任务</translation>
     </message>
     <message>
+        <source>Start</source>
+        <extracomment>(command, body) that starts an uploaded task; None where the packets carry it (0xF7)</extracomment>
+        <translation>启动任务</translation>
+    </message>
+    <message>
         <source>Save…</source>
         <translation>保存…</translation>
     </message>
@@ -1741,6 +1746,10 @@
     <message>
         <source>Send task</source>
         <translation>下发任务</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>启动任务</translation>
     </message>
     <message>
         <source>Cancel</source>

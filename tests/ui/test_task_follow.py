@@ -140,6 +140,16 @@ def send_and_wait(qtbot, controller, code, body):
     return ex
 
 
+def start_and_wait(qtbot, editor):
+    assert editor.start_button.isEnabled()
+    editor.start_button.click()
+    ex = editor._start_exchange
+    qtbot.waitUntil(lambda: ex.done, timeout=3000)
+    assert ex.reply is not None and ex.reply.exec_code == 0, (ex.state, ex.reply)
+    assert "exec 0x00" in editor.status_label.text()
+    return ex
+
+
 def neighbour_chain(site, start: int, n: int) -> list[int]:
     """`n` points from `start`, each joined to the previous by a curve, going straight on."""
     g = RouteGraph(site)
@@ -207,10 +217,10 @@ def test_qr_task_built_on_the_map_is_followed(qtbot, app):
         assert task is not None and task.source == 0xF5 and not task.started
         assert [leg.tag["segment"]["speed"] for leg in task.drive.legs][1] == new_speed
 
-    # 0xF0 start: the marker leaves the start point and ends on the last picked point
+    # the editor's Start (0xF0 control 3): the marker leaves the start point and ends on the last pick
     track = Track(controller)
     track.sample()
-    send_and_wait(qtbot, controller, 0xF0, {"control": 3})
+    start_and_wait(qtbot, qr)
     end = view.site.point(chain[-1])
     track.wait_until_at(qtbot, (end.x, end.y), timeout=10000)
     assert math.dist(track.seen[-1], start_xy) > 1.0
@@ -266,7 +276,7 @@ def test_magnetic_task_is_followed(qtbot, app):
 
     track = Track(controller)
     track.sample()
-    send_and_wait(qtbot, controller, 0xE1, {"control": 3})
+    start_and_wait(qtbot, mag)  # the editor's Start: 0xE1 control 3
     end = view.site.point(chain[-1])
     track.wait_until_at(qtbot, (end.x, end.y), timeout=10000)
     assert math.dist(track.seen[-1], start_xy) > 1.0

@@ -120,7 +120,9 @@ class TaskEditor(QWidget):
         self.preset_button.setObjectName("save_task_preset")
         self.preset_button.clicked.connect(self.on_preset_clicked)
         self.preset_button.setVisible(False)
-        for w in (self.send_button, self.cancel_button, self.progress):
+        self.start_button = QPushButton()  # the task runs once started (0xF0 / 0xE1 control 3)
+        self.start_button.clicked.connect(self.on_start_clicked)
+        for w in (self.send_button, self.start_button, self.cancel_button, self.progress):
             send.addWidget(w)
         send.addWidget(self.status_label, 1)
         send.addWidget(self.save_button)
@@ -149,6 +151,7 @@ class TaskEditor(QWidget):
     def retranslate(self, *_args) -> None:
         self.params_box.setTitle(tr("Task parameters"))
         self.send_button.setText(tr("Send task"))
+        self.start_button.setText(tr("Start"))
         self.cancel_button.setText(tr("Cancel"))
         self.save_button.setText(tr("Save…"))
         self.load_button.setText(tr("Load…"))
@@ -267,6 +270,7 @@ class TaskEditor(QWidget):
             ed.set_row_errors(errors.get(name, {}))
         busy = self.upload is not None and not self.upload.uploader.finished
         self.send_button.setEnabled(not busy and self.bridge is not None and len(self.task.segments) > 0)
+        self.start_button.setEnabled(not busy and self.bridge is not None and self.start_request is not None)
 
     def _table_for(self, table: str) -> str:
         return table if table in self.lists else next(iter(self.lists))
@@ -360,6 +364,35 @@ class TaskEditor(QWidget):
     def on_send_clicked(self) -> None:
         self.send()
 
+    #: (command, body) that starts an uploaded task; None where the packets carry it (0xF7)
+    start_request: tuple[int, dict] | None = None
+
+    def on_start_clicked(self) -> None:
+        self.start()
+
+    def start(self):
+        """Send the start command; the reply is shown in the status line. Returns the exchange."""
+        if self.bridge is None or self.start_request is None:
+            return None
+        code, body = self.start_request
+        try:
+            ex = self.bridge.request(code, body, tag=("task", "start"))
+        except KctoolError as e:
+            self.show_problem(tr("Start"), str(e))
+            return None
+        self._start_exchange = ex
+        self.bridge.reply_received.connect(self._on_start_reply)
+        return ex
+
+    def _on_start_reply(self, ex, packet, _rtt) -> None:
+        if ex is not getattr(self, "_start_exchange", None):
+            return
+        self.bridge.reply_received.disconnect(self._on_start_reply)
+        meaning = packet.exec_meaning(i18n.lang())
+        text = f"0x{ex.command.code:02X}: exec 0x{packet.exec_code:02X} {meaning}"
+        self.status_label.setText(text)
+        self.log_line(text)
+
     def on_cancel_clicked(self) -> None:
         self.cancel_upload()
 
@@ -439,6 +472,10 @@ class QrTaskEditor(TaskEditor):
     """0xF1 / 0xF5 / 0xF6 / 0xF7, chosen in a selector; one segment list; Build from map."""
 
     kinds = QR_KINDS
+
+    @property
+    def start_request(self):  # 0xF7 packets carry their own control field
+        return None if self.task.kind is TaskKind.SPLICE_QR else (0xF0, {"control": 3})
 
     def __init__(self, bridge=None, map_view=None, parent: QWidget | None = None, *,
                  kind: TaskKind | int = TaskKind.LONG_QR) -> None:
@@ -545,6 +582,7 @@ class MagneticTaskEditor(TaskEditor):
     """0xE0: landmarks (segments) and tagmarks, one packet."""
 
     kinds = (TaskKind.MAGNETIC,)
+    start_request = (0xE1, {"control": 3})
 
     def __init__(self, bridge=None, parent: QWidget | None = None) -> None:
         super().__init__(Task.new(TaskKind.MAGNETIC), bridge, parent)

@@ -20,6 +20,7 @@ MARKED = (
     QT_TRANSLATE_NOOP("TaskEditor", "Down"),
     QT_TRANSLATE_NOOP("TaskEditor", "Duplicate"),
     QT_TRANSLATE_NOOP("TaskEditor", "Send task"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Start"),
     QT_TRANSLATE_NOOP("TaskEditor", "Cancel"),
     QT_TRANSLATE_NOOP("TaskEditor", "Build from map"),
     QT_TRANSLATE_NOOP("TaskEditor", "Save…"),
