@@ -13,7 +13,7 @@ from typing import Any
 
 from kctool.protocol import plan as P
 from kctool.protocol import types as T
-from kctool.protocol.meta import FieldKind, FieldMeta
+from kctool.protocol.meta import FieldMeta
 
 
 @dataclass(frozen=True)

@@ -78,6 +78,7 @@ def attach_docks(window, controller, settings: Settings) -> None:
     # other vehicles (watched profiles, the simulator's fleet): the fleet passes the profile and
     # connection changes on to the map, after taking care of its own vehicles
     controller.fleet = fleet = MapFleet(controller.map, controller.profiles, controller.simulator)
+    controller.on_shutdown(fleet.close)  # watched vehicles' sockets and subscriptions end with the app
     controller.profile_changed.connect(fleet.on_profile_changed)
     controller.simulator_changed.connect(controller.map.on_simulator_changed)
     controller.simulator_changed.connect(fleet.on_simulator_changed)
@@ -90,6 +91,7 @@ def attach_docks(window, controller, settings: Settings) -> None:
     orders.connect_map(controller.map.view)
     controller.tasks.add_tab(orders, lambda: QCoreApplication.translate("MainWindow", "Dispatch order"))
     controller.orders = orders
+    controller.on_shutdown(orders.shutdown)
     from kctool.ui.presets.tasks import attach_task_presets  # task presets: editors ↔ Presets dock
 
     attach_task_presets(window, window.presets, controller.tasks,
@@ -114,12 +116,6 @@ def run(argv: list[str] | None = None) -> int:
     try:
         return app.exec()
     finally:
-        fleet = getattr(controller, "fleet", None)
-        if fleet is not None:  # watched vehicles' sockets and subscriptions end with the app
-            fleet.close()
-        orders = getattr(controller, "orders", None)
-        if orders is not None:
-            orders.shutdown()
         controller.shutdown()
 
 

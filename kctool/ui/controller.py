@@ -200,6 +200,7 @@ class AppController(QObject):
 
     def __init__(self, window, settings: Settings | None = None, *, parent: QObject | None = None) -> None:
         super().__init__(parent if parent is not None else window)
+        self._closers: list = []
         self.window = window
         self.settings = settings or window.settings
         self.profiles = ProfileStore(self.settings, self)
@@ -261,8 +262,17 @@ class AppController(QObject):
         if self.profiles.is_simulator() and not self.simulator.running:
             self.simulator.start()
 
+    def on_shutdown(self, closer) -> None:
+        """Run `closer()` first when the controller shuts down (parts attached to the session:
+        watched vehicles, the order editor's subscription …)."""
+        self._closers.append(closer)
+
     def shutdown(self) -> None:
-        """Stop repeating, close the socket, stop the simulator thread (idempotent)."""
+        """Close what was attached, stop repeating, close the socket, stop the simulator thread
+        (idempotent)."""
+        closers, self._closers = self._closers, []
+        for close in closers:
+            close()
         self._repeat_timer.stop()
         self.bridge.close()
         self.simulator.stop(quiet=True)

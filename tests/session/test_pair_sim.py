@@ -4,11 +4,9 @@ from __future__ import annotations
 
 from collections import Counter
 
-import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from kctool import protocol as p
 from kctool.session.core import Session
 from kctool.session.events import Cancelled, Pushed, ReplyReceived, TimedOut
 from kctool.session.profile import ConnectionProfile

@@ -6,7 +6,8 @@ import subprocess
 import sys
 
 import pytest
-from PySide6.QtCore import QCoreApplication, QEvent, Qt
+from apphelpers import app_window_factory
+from PySide6.QtCore import Qt
 
 from kctool.ui.app import create_main, parse_args
 from kctool.ui.connection import GOOD, SIMULATOR_KEY
@@ -14,15 +15,9 @@ from kctool.ui.connection import GOOD, SIMULATOR_KEY
 
 @pytest.fixture
 def demo(qtbot, settings, store):
-    window, controller = create_main(settings, demo=True, store=store)
-    qtbot.addWidget(window)
-    window.show()
-    qtbot.waitExposed(window)
-    yield window, controller
-    controller.shutdown()
-    window.close()
-    window.deleteLater()
-    QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+    make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
+    yield make()
+    cleanup()
 
 
 def field(panel, label):

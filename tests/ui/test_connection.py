@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from apphelpers import app_window_factory, close_app, unused_port
+from apphelpers import app_window_factory, unused_port
 from PySide6.QtCore import QCoreApplication
 from PySide6.QtWidgets import QLineEdit
 

@@ -14,13 +14,13 @@ from __future__ import annotations
 import math
 
 import pytest
-from PySide6.QtCore import QCoreApplication, QEvent, QPoint, QPointF, Qt
+from apphelpers import app_window_factory
+from PySide6.QtCore import QPoint, QPointF, Qt
 
 from kctool.maps import RouteGraph
 from kctool.protocol import actions as A
 from kctool.resources import resource_path
 from kctool.tasks import TaskKind, UploadState
-from kctool.ui.app import create_main
 from kctool.ui.map.view import Tool
 
 QR_MAP = resource_path("maps", "demo-qr.xmap")
@@ -32,17 +32,9 @@ NEAR = 0.15  # m: "the marker is at that point"
 # -- helpers ------------------------------------------------------------------------------------
 @pytest.fixture
 def app(qtbot, settings, store):
-    window, controller = create_main(settings, demo=True, store=store)
-    qtbot.addWidget(window)
-    window.show()
-    qtbot.waitExposed(window)
-    yield window, controller
-    controller.orders.shutdown()
-    controller.fleet.close()
-    controller.shutdown()
-    window.close()
-    window.deleteLater()
-    QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+    make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
+    yield make()
+    cleanup()
 
 
 def switch_simulator(qtbot, controller, map_path) -> None:

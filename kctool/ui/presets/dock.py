@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
 from kctool.errors import InputFileError
 from kctool.presets import Preset, PresetStore
 from kctool.protocol import REGISTRY
-from kctool.protocol.registry import Command
+from kctool.protocol.registry import Command  # noqa: F401 - named in CurrentFn
 from kctool.ui import i18n
 
 PRESET_ROLE = Qt.ItemDataRole.UserRole + 1

@@ -199,9 +199,9 @@ class ReplyPanel(QWidget):
         errors = sum(1 for d in packet.diagnostics if d.severity is Severity.ERROR)
         warnings = sum(1 for d in packet.diagnostics if d.severity is Severity.WARNING)
         if errors:
-            parts.append(f"<span style='color:#b71c1c'>" + self.tr("{n} error(s)").format(n=errors) + "</span>")
+            parts.append("<span style='color:#b71c1c'>" + self.tr("{n} error(s)").format(n=errors) + "</span>")
         if warnings:
-            parts.append(f"<span style='color:#8d5b00'>" + self.tr("{n} warning(s)").format(n=warnings) + "</span>")
+            parts.append("<span style='color:#8d5b00'>" + self.tr("{n} warning(s)").format(n=warnings) + "</span>")
         self._set_banner("ok" if ok and not errors else "bad", " · ".join(parts))
 
         self.raw.set_packet(packet.raw, packet)

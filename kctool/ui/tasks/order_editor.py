@@ -380,7 +380,6 @@ class OrderEditor(QWidget):
         cur = self.rows.currentItem()
         cur_key = cur.data(0, ROLE_ROW) if cur is not None else None
         self.rows.clear()
-        tr = self.tr
         for kind, row, key in self.sent_rows:
             self._add_row(kind, row, sent=True, task_key=key)
         for kind, row in self._draft_rows():

@@ -27,8 +27,7 @@ def app(qtbot, settings, store):
     qtbot.waitExposed(window)
     assert controller.map.map_visible()
     yield window, controller
-    controller.fleet.close()
-    controller.shutdown()
+    controller.shutdown()  # closes the fleet too
     window.close()
     window.deleteLater()
     QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
