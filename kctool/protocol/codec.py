@@ -281,9 +281,7 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
     if area_len < actual:
         _note(diags, Severity.WARNING, "trailing-bytes",
               f"{actual - area_len} byte(s) beyond data_length", HEADER_SIZE + area_len)
-    if strict:
-        packet.diagnostics = [d.escalated() for d in diags]
-    return packet
+    return _finish(packet, strict)
 
 
 def _trailing_hint(plan, body: dict, extra: int) -> str:
