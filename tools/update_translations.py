@@ -1,9 +1,9 @@
-"""Regenerate resources/i18n/kctool_zh_CN.ts from the GUI sources and compile the .qm.
+"""Regenerate kctool/resources/i18n/kctool_zh_CN.ts from the GUI sources and compile the .qm.
 
     python3 tools/update_translations.py
 
 `pyside6-lupdate` keeps existing translations and marks new strings "unfinished"; translate those
-in Qt Linguist (``pyside6-linguist resources/i18n/kctool_zh_CN.ts``) or by hand, then run this again
+in Qt Linguist (``pyside6-linguist kctool/resources/i18n/kctool_zh_CN.ts``) or by hand, then run this again
 so `pyside6-lrelease` writes the .qm the application loads. Commit both files.
 """
 
@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
-TS = REPO / "resources" / "i18n" / "kctool_zh_CN.ts"
+TS = REPO / "kctool" / "resources" / "i18n" / "kctool_zh_CN.ts"
 QM = TS.with_suffix(".qm")
 
 

@@ -12,6 +12,7 @@ from kctool.maps.geometry import geometry_of
 from kctool.maps.parser import DEFAULT_MAX_BYTES, load_map
 from kctool.maps.routing import RouteGraph
 from kctool.maps.validate import validate
+from kctool.resources import resolve_map_argument
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -19,7 +20,9 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     sub = top.add_subparsers(dest="map_command", metavar="ACTION", required=True)
 
     def common(p: argparse.ArgumentParser) -> None:
-        p.add_argument("file", metavar="FILE", help=".xmap map file")
+        p.add_argument("file", metavar="FILE",
+                       help=".xmap map file, or demo:NAME for a bundled demo map "
+                            "(demo:warehouse, demo:qr)")
         p.add_argument("--max-size", type=float, metavar="MB",
                        default=DEFAULT_MAX_BYTES / (1024 * 1024),
                        help="refuse files larger than this (default %(default).0f MB)")
@@ -51,7 +54,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _load(args: argparse.Namespace):  # noqa: ANN202
-    return load_map(args.file, max_bytes=int(args.max_size * 1024 * 1024))
+    try:
+        path = resolve_map_argument(args.file)
+    except KeyError as exc:
+        raise SystemExit(f"kctool map: {exc.args[0]}") from None
+    return load_map(path, max_bytes=int(args.max_size * 1024 * 1024))
 
 
 def _counts_text(d: dict[str, int]) -> str:

@@ -24,7 +24,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--auth", metavar="HEX", help="16-byte authorisation code as 32 hex digits "
                                                  "(default: the spec's example code)")
     p.add_argument("--map", metavar="FILE", help="site map .xmap (default: the bundled demo warehouse)")
-    p.add_argument("--variables", metavar="FILE", help="variable table JSON (default: resources/sim/variables.json)")
+    p.add_argument("--variables", metavar="FILE", help="variable table JSON (default: the bundled kctool/resources/sim/variables.json)")
     p.add_argument("--time-scale", type=float, default=1.0, metavar="F",
                    help="simulated seconds per real second (motion, battery, actions)")
     p.add_argument("--robots", type=int, default=1, metavar="N",

@@ -1,6 +1,6 @@
 """Generates the bundled demo sites and the synthetic benchmark map.
 
-    python3 -m kctool.maps.demo_site                # rewrites resources/maps/demo-*.xmap
+    python3 -m kctool.maps.demo_site                # rewrites kctool/resources/maps/demo-*.xmap
     python3 -m kctool.maps.demo_site --large OUT    # 50k points / 60k curves, for bench/
 
 The demo warehouse (60 × 40 m) has a two-way ring road with arc corners, nine one-way pick
@@ -327,7 +327,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m kctool.maps.demo_site", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path, default=resource_path("maps"),
-                    help="folder for the demo maps (default: resources/maps)")
+                    help="folder for the demo maps (default: kctool/resources/maps)")
     ap.add_argument("--large", type=Path, metavar="FILE",
                     help="write the synthetic benchmark map here instead")
     ap.add_argument("--points", type=int, default=50_000)

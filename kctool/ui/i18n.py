@@ -1,6 +1,6 @@
 """Run-time language switching: one mechanism for the whole GUI.
 
-UI strings use Qt's ``tr()``; `resources/i18n/kctool_zh_CN.ts` holds their Chinese (regenerate
+UI strings use Qt's ``tr()``; `kctool/resources/i18n/kctool_zh_CN.ts` holds their Chinese (regenerate
 with ``tools/update_translations.py``). Protocol labels (field, command and enum names) come
 from the registry's own ``zh``/``en`` metadata, so they are never translated twice.
 

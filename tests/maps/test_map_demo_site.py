@@ -23,7 +23,7 @@ from kctool.resources import resource_path
 def test_committed_demo_maps_match_the_generator(name, build) -> None:
     committed = resource_path("maps", name).read_bytes()
     assert to_bytes(build(), style="full") == committed, (
-        "resources/maps is stale: run python3 -m kctool.maps.demo_site")
+        "kctool/resources/maps is stale: run python3 -m kctool.maps.demo_site")
 
 
 def test_warehouse_has_what_the_issue_asks_for() -> None:

@@ -17,4 +17,4 @@ REPO = HERE.parent.parent
 def demo_qr():
     from kctool.maps import load_map
 
-    return load_map(REPO / "resources" / "maps" / "demo-qr.xmap")
+    return load_map(REPO / "kctool" / "resources" / "maps" / "demo-qr.xmap")
