@@ -29,7 +29,7 @@ from kctool.session.events import (
     BadDatagram, Cancelled, DatagramReceived, DatagramSent, DuplicateReply, Event, Exchange, ExchangeState,
     LateReply, Pushed, ReplyReceived, Retrying, Subscription, SubscriptionChanged, TimedOut, UnmatchedReply,
 )
-from kctool.session.profile import ConnectionProfile, Endpoint
+from kctool.session.profile import MIN_PACING_MS, ConnectionProfile, Endpoint
 
 SUBSCRIBE = 0xB1
 #: how long answered/timed-out exchanges are remembered to recognise late and duplicate replies
@@ -52,6 +52,9 @@ class Session:
         self._ids = itertools.count(1)
         self._queues: dict[Endpoint, deque[Exchange]] = {}
         self._next_slot: dict[Endpoint, float] = {}
+        #: the priority lane (STOP): FIFO, served before the queue at the controller's minimum interval
+        self._urgent: dict[Endpoint, deque[Exchange]] = {}
+        self._last_sent: dict[Endpoint, float] = {}
         self._in_flight: dict[tuple, Exchange] = {}
         self._deadlines: dict[int, float] = {}
         self._recent: dict[tuple, tuple[Exchange, float]] = {}
@@ -75,7 +78,10 @@ class Session:
                 timeout_ms: int | None = None, tag: Any = None, urgent: bool = False, keep_counts: bool = False,
                 unchecked: bool = False, overrides: dict | None = None) -> Exchange:
         """Queue one exchange. `retries` defaults to the profile's for read-only queries and to 0
-        for anything that moves the vehicle or writes state; `urgent` jumps the queue (STOP)."""
+        for anything that moves the vehicle or writes state; `urgent` puts it in the priority lane
+        (STOP): urgent exchanges leave in the order asked, ahead of everything queued, back to back at
+        the controller's minimum interval (50 ms after the previous datagram) instead of the
+        profile's pacing; the queue waits until the lane is empty."""
         cmd = p.resolve_command(command)
         if retries is None:
             retries = self.profile.read_retries if cmd.effect is Effect.READ else 0
@@ -87,11 +93,8 @@ class Session:
                                     keep_counts=keep_counts, unchecked=unchecked, overrides=overrides)
         ex = Exchange(next(self._ids), cmd, body, self.profile.endpoint_for(cmd), seq, datagram, now,
                       (timeout_ms or self.profile.timeout_ms) / 1000.0, retries, tag)
-        q = self._queues.setdefault(ex.endpoint, deque())
-        if urgent:  # ahead of everything queued, but still paced: the controller drops what comes too fast
-            q.appendleft(ex)
-        else:
-            q.append(ex)
+        lane = self._urgent if urgent else self._queues
+        lane.setdefault(ex.endpoint, deque()).append(ex)
         self._pump(now)
         return ex
 
@@ -99,9 +102,10 @@ class Session:
         """Stop waiting for an exchange; a reply that still comes is reported as late."""
         if exchange.done:
             return
-        q = self._queues.get(exchange.endpoint)
-        if q is not None and exchange in q:
-            q.remove(exchange)
+        for lane in (self._queues, self._urgent):
+            q = lane.get(exchange.endpoint)
+            if q is not None and exchange in q:
+                q.remove(exchange)
         if self._in_flight.get(exchange.key) is exchange:
             del self._in_flight[exchange.key]
             self._deadlines.pop(exchange.id, None)
@@ -110,7 +114,7 @@ class Session:
         self._events.append(Cancelled(exchange))
 
     def cancel_all(self, now: float) -> None:
-        for q in list(self._queues.values()):
+        for q in [*self._urgent.values(), *self._queues.values()]:
             for ex in list(q):
                 self.cancel(ex, now)
         for ex in list(self._in_flight.values()):
@@ -119,7 +123,8 @@ class Session:
     @property
     def pending(self) -> int:
         """Exchanges queued or in flight."""
-        return sum(len(q) for q in self._queues.values()) + len(self._in_flight)
+        queued = sum(len(q) for q in self._queues.values()) + sum(len(q) for q in self._urgent.values())
+        return queued + len(self._in_flight)
 
     # ---------------------------------------------------------------------------------------
     # subscriptions
@@ -173,7 +178,9 @@ class Session:
 
     def get_timer(self) -> float | None:
         """The next time `handle_timer` has work to do, or None."""
-        times = [self._next_slot[ep] for ep, q in self._queues.items() if q]
+        times = [self._urgent_slot(ep) for ep, q in self._urgent.items() if q]
+        times.extend(self._next_slot[ep] for ep, q in self._queues.items()
+                     if q and not self._urgent.get(ep) and ep in self._next_slot)
         times.extend(self._deadlines.values())
         times.extend(s.renew_at for s in self._subs.values() if s.active)
         return min(times) if times else None
@@ -239,11 +246,21 @@ class Session:
     # ---------------------------------------------------------------------------------------
     # internals
 
+    def _urgent_slot(self, ep: Endpoint) -> float:
+        last = self._last_sent.get(ep)
+        return -float("inf") if last is None else last + MIN_PACING_MS / 1000.0
+
     def _pump(self, now: float) -> None:
         pacing = self.profile.pacing_ms / 1000.0
-        for ep, q in self._queues.items():
-            if q and now >= self._next_slot.get(ep, now):
+        for ep, q in self._urgent.items():
+            if q and now >= self._urgent_slot(ep):
                 self._transmit(q.popleft(), now)
+                self._last_sent[ep] = now
+                self._next_slot[ep] = now + pacing
+        for ep, q in self._queues.items():
+            if q and not self._urgent.get(ep) and now >= self._next_slot.get(ep, now):
+                self._transmit(q.popleft(), now)
+                self._last_sent[ep] = now
                 self._next_slot[ep] = now + pacing
 
     def _transmit(self, ex: Exchange, now: float) -> None:

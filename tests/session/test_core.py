@@ -142,6 +142,40 @@ def test_urgent_request_jumps_the_queue():
     assert p.decode(sent[0][0]).header["sequence"] == stop.sequence
 
 
+def test_urgent_lane_goes_first_in_order_at_the_minimum_interval():
+    """STOP's cancels: ahead of the queue, in the order asked, 50 ms apart even at 500 ms pacing."""
+    s = Session(profile(pacing_ms=500, timeout_ms=5000, read_retries=0))
+    polls = [s.request(0x17, now=0.0) for _ in range(3)]
+    s.datagrams_to_send(0.0)  # the first poll leaves at 0
+    urgent = [s.request(0x16, {"operation": 1}, now=0.003, urgent=True),
+              s.request(0xF0, {"control": 2}, now=0.003, urgent=True),
+              s.request(0xE1, {"control": 2}, now=0.003, urgent=True),
+              s.request(0xAF, now=0.003, urgent=True)]
+    sent = []
+    t = 0.003
+    while s.get_timer() is not None and t < 3.0:
+        t = max(t, min(s.get_timer(), 3.0))
+        s.handle_timer(t)
+        for data, _ in s.datagrams_to_send(t):
+            sent.append((round(t, 3), p.decode(data).header["sequence"]))
+        if len(sent) == 6:
+            break
+    seqs = [seq for _, seq in sent]
+    assert seqs[:4] == [ex.sequence for ex in urgent]
+    assert [when for when, _ in sent[:4]] == [0.05, 0.1, 0.15, 0.2]
+    assert seqs[4:] == [polls[1].sequence, polls[2].sequence]
+    assert sent[4][0] >= 0.2 + 0.5  # the queue resumes at the profile's pacing after the lane
+
+
+def test_cancelling_an_urgent_exchange_removes_it_from_the_lane():
+    s = Session(profile(pacing_ms=500))
+    s.request(0x17, now=0.0)
+    s.datagrams_to_send(0.0)
+    stop = s.request(0x16, {"operation": 1}, now=0.01, urgent=True)
+    s.cancel(stop, 0.02)
+    assert s.pending == 1 and stop.state is ExchangeState.CANCELLED
+
+
 def test_cancel_ends_an_exchange_once():
     s = Session(profile())
     a = s.request(0x17, now=0.0)
