@@ -18,6 +18,7 @@ late, duplicate, unsolicited and unmatched replies are reported as such, never m
 from __future__ import annotations
 
 import itertools
+import logging
 import uuid as uuidlib
 from collections import deque
 from typing import Any
@@ -30,6 +31,8 @@ from kctool.session.events import (
     LateReply, Pushed, ReplyReceived, Retrying, Subscription, SubscriptionChanged, TimedOut, UnmatchedReply,
 )
 from kctool.session.profile import MIN_PACING_MS, ConnectionProfile, Endpoint
+
+log = logging.getLogger("kctool.session")  # every exchange at DEBUG: the support log's record
 
 SUBSCRIBE = 0xB1
 #: how long answered/timed-out exchanges are remembered to recognise late and duplicate replies
@@ -273,6 +276,8 @@ class Session:
         self._deadlines[ex.id] = now + ex.timeout
         self._outbox.append((ex.datagram, ex.endpoint.addr))
         self._events.append(DatagramSent(ex.datagram, ex.endpoint.addr, now, ex, ex.attempts))
+        log.debug("sent %s seq=%d to %s attempt %d: %s", ex.command.hex, ex.sequence, ex.endpoint,
+                  ex.attempts, ex.datagram.hex(" ") if log.isEnabledFor(logging.DEBUG) else "")
 
     def _expire(self, ex_id: int, now: float) -> None:
         del self._deadlines[ex_id]
@@ -290,6 +295,8 @@ class Session:
         ex.state = ExchangeState.TIMED_OUT
         self._recent[ex.key] = (ex, now + HISTORY_S)
         self._events.append(TimedOut(ex))
+        log.debug("no reply to %s seq=%d from %s after %d attempt(s)", ex.command.hex, ex.sequence, ex.endpoint,
+                  ex.attempts)
         if isinstance(ex.tag, _SubscriptionTag):
             self._events.append(SubscriptionChanged(ex.tag.sub, "unanswered", "0xB1 got no reply"))
 
@@ -301,6 +308,10 @@ class Session:
         ex.rtt = now - (ex.last_sent if ex.last_sent is not None else now)
         self._recent[ex.key] = (ex, now + HISTORY_S)
         self._events.append(ReplyReceived(ex, packet, ex.rtt))
+        if log.isEnabledFor(logging.DEBUG):
+            log.debug("reply to %s seq=%d from %s: exec 0x%02X, %d diagnostic(s), rtt %.2f ms: %s", ex.command.hex,
+                      ex.sequence, ex.endpoint, packet.exec_code or 0, len(packet.diagnostics), ex.rtt * 1000,
+                      packet.raw.hex(" "))
         if isinstance(ex.tag, _SubscriptionTag) and ex.tag.sub.active:
             sub = ex.tag.sub
             ok = packet.exec_code == 0 and packet.body.get("errcode", 0) == 0

@@ -146,6 +146,7 @@ class Simulator:
         except KctoolError as exc:
             log.info("0x%02X seq=%d: %s", cmd.code, h["sequence"], exc)
             code, reply_body = FAILED, None
+        log.info("0x%02X seq=%d from %s: accepted, reply exec 0x%02X", cmd.code, h["sequence"], addr, code)
         if cmd.reply is None:
             reply_body = None
         elif reply_body is None and code == 0:
