@@ -14,12 +14,15 @@ from kctool.protocol.codec import (
 )
 from kctool.protocol.diagnostics import Diagnostic, Severity, Span
 from kctool.protocol.header import (
-    EXEC_CODES, HEADER_SIZE, MAX_DATA, REPLY, REQUEST, SPEC_AUTH_CODE, exec_meaning,
+    EXEC_CODES, HEADER_SIZE, MAX_DATA, REPLY, REQUEST, SERVICE_CODE, SPEC_AUTH_CODE, VERSION, ExecCode,
+    exec_meaning,
 )
-from kctool.protocol.registry import Command, Effect, ServiceGroup
+from kctool.protocol.meta import CodeTable
+from kctool.protocol.registry import Command, Effect, Limits, Navigation, NavKind, ServiceGroup
 
 __all__ = [
     "REGISTRY", "Packet", "build_datagram", "decode", "decode_header", "encode_body", "encode_reply",
     "encode_request", "resolve_command", "Diagnostic", "Severity", "Span", "EXEC_CODES", "HEADER_SIZE",
     "MAX_DATA", "REPLY", "REQUEST", "SPEC_AUTH_CODE", "exec_meaning", "Command", "Effect", "ServiceGroup",
+    "ExecCode", "SERVICE_CODE", "VERSION", "CodeTable", "Limits", "Navigation", "NavKind",
 ]

@@ -9,25 +9,37 @@ other type keeps its parameters as raw bytes.
 from __future__ import annotations
 
 from kctool.protocol import types as T
-from kctool.protocol.meta import choices
+from kctool.protocol.meta import CodeTable, choices
 
-PAUSE, RESUME, CANCEL, FORK_LIFT, TRAY_LIFT = 0x01, 0x02, 0x03, 0x12, 0x16
 
-ACTION_TYPES = choices({
-    PAUSE: ("暂停", "pause"),
-    RESUME: ("恢复", "resume"),
-    CANCEL: ("取消任务", "cancel task"),
-    FORK_LIFT: ("叉车升降", "fork lift"),
-    TRAY_LIFT: ("托盘升降", "tray lift"),
-})
+class ActionType(CodeTable):
+    """The action set's known types; other types carry raw parameter bytes."""
 
-EXEC_MODES = choices({
-    0x00: ("移动和动作间都可并行", "move and actions in parallel"),
-    0x01: ("动作间可以并行，不能移动", "actions in parallel, no movement"),
-    0x02: ("只能执行当前动作", "only this action"),
-})
+    PAUSE = 0x01, "暂停", "pause"
+    RESUME = 0x02, "恢复", "resume"
+    CANCEL = 0x03, "取消任务", "cancel task"
+    FORK_LIFT = 0x12, "叉车升降", "fork lift"
+    TRAY_LIFT = 0x16, "托盘升降", "tray lift"
 
-STOP_NOW = choices({0: ("到下一个点停止", "stop at the next point"), 1: ("立即平缓停止", "stop at once, gently")})
+
+class ExecMode(CodeTable):
+    PARALLEL = 0x00, "移动和动作间都可并行", "move and actions in parallel"
+    NO_MOVEMENT = 0x01, "动作间可以并行，不能移动", "actions in parallel, no movement"
+    EXCLUSIVE = 0x02, "只能执行当前动作", "only this action"
+
+
+class StopNow(CodeTable):
+    """PAUSE / CANCEL ``stop_now``."""
+
+    AT_NEXT_POINT = 0, "到下一个点停止", "stop at the next point"
+    AT_ONCE = 1, "立即平缓停止", "stop at once, gently"
+
+
+PAUSE, RESUME, CANCEL, FORK_LIFT, TRAY_LIFT = (ActionType.PAUSE, ActionType.RESUME, ActionType.CANCEL,
+                                               ActionType.FORK_LIFT, ActionType.TRAY_LIFT)
+ACTION_TYPES = choices(ActionType)
+EXEC_MODES = choices(ExecMode)
+STOP_NOW = choices(StopNow)
 MOVE_UP_DOWN = choices({1: ("上升", "up"), 2: ("下降", "down")})
 
 PauseParams = T.struct(
@@ -85,7 +97,7 @@ _param_size, _params = T.sized(
 Action = T.struct(
     "Action",
     T.u16("action_type", "动作类型", "action type", choices=ACTION_TYPES, open_choices=True, hex=True,
-          default=PAUSE, help_en="see the action set; other types carry raw parameter bytes"),
+          default=int(PAUSE), help_en="see the action set; other types carry raw parameter bytes"),
     T.u8("exec_mode", "执行动作并行方式", "execution mode", choices=EXEC_MODES),
     T.reserved(1),
     T.u32("action_id", "动作ID", "action id"),

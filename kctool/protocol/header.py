@@ -21,7 +21,7 @@ Little-endian throughout. The data area follows at 0x1C.
 from __future__ import annotations
 
 from kctool.protocol import types as T
-from kctool.protocol.meta import choices
+from kctool.protocol.meta import CodeTable, choices
 
 HEADER_SIZE = 28
 MAX_DATA = 512
@@ -32,23 +32,26 @@ REQUEST, REPLY = 0x00, 0x01
 #: The authorisation code used by every example in the spec; the simulator's default.
 SPEC_AUTH_CODE = bytes.fromhex("89dc0db105736d429c3261ddf54f066f")
 
-#: Execution codes (spec §3.3, plus 0x80 and 0xFF from the supplement).
-EXEC_CODES = choices({
-    0x00: ("成功执行", "success"),
-    0x01: ("执行失败，原因未知", "failed, reason unknown"),
-    0x02: ("服务码错误", "wrong service code"),
-    0x03: ("命令码错误", "wrong command code"),
-    0x04: ("报文头部错误", "bad header"),
-    0x05: ("报文长度错误", "bad length"),
-    0x80: ("与车辆当前导航状态冲突，无法执行", "conflicts with the vehicle's current navigation state"),
-    0x83: ("路径点数量超过限制", "too many path points"),
-    0x84: ("路径拼接偏移不匹配", "splice offset does not match"),
-    0x85: ("拼接路径序列号不匹配", "splice path sequence number does not match"),
-    0x86: ("拼接任务序列号不匹配", "splice task sequence number does not match"),
-    0x87: ("任务拼接超过最大任务数", "spliced task exceeds the maximum segment count"),
-    0xFF: ("协议授权码错误", "wrong protocol authorisation code"),
-})
-EXEC_SUCCESS = 0x00
+class ExecCode(CodeTable):
+    """Execution codes (spec §3.3, plus 0x80 and 0xFF from the supplement)."""
+
+    OK = 0x00, "成功执行", "success"
+    FAILED = 0x01, "执行失败，原因未知", "failed, reason unknown"
+    WRONG_SERVICE = 0x02, "服务码错误", "wrong service code"
+    WRONG_COMMAND = 0x03, "命令码错误", "wrong command code"
+    BAD_HEADER = 0x04, "报文头部错误", "bad header"
+    BAD_LENGTH = 0x05, "报文长度错误", "bad length"
+    CONFLICT = 0x80, "与车辆当前导航状态冲突，无法执行", "conflicts with the vehicle's current navigation state"
+    TOO_MANY_POINTS = 0x83, "路径点数量超过限制", "too many path points"
+    SPLICE_OFFSET_MISMATCH = 0x84, "路径拼接偏移不匹配", "splice offset does not match"
+    PATH_SEQUENCE_MISMATCH = 0x85, "拼接路径序列号不匹配", "splice path sequence number does not match"
+    TASK_SEQUENCE_MISMATCH = 0x86, "拼接任务序列号不匹配", "splice task sequence number does not match"
+    SPLICE_TOO_LONG = 0x87, "任务拼接超过最大任务数", "spliced task exceeds the maximum segment count"
+    AUTH = 0xFF, "协议授权码错误", "wrong protocol authorisation code"
+
+
+EXEC_CODES = choices(ExecCode)
+EXEC_SUCCESS = ExecCode.OK
 
 MESSAGE_TYPES = choices({REQUEST: ("请求报文", "request"), REPLY: ("应答报文", "reply")})
 

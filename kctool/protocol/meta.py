@@ -66,8 +66,46 @@ class FieldMeta:
         return frozenset(c.code for c in self.choices)
 
 
-def choices(table: dict[int, tuple[str, str]]) -> tuple[Choice, ...]:
-    """Build choices from ``{code: (zh, en)}``, the shape the spec's tables have."""
+class CodeTable(enum.IntEnum):
+    """A spec code table with names: each member is a code carrying its bilingual label.
+
+    ::
+
+        class QrControl(CodeTable):
+            PAUSE_AT_POINT = 0x00, "到点暂停任务", "pause at the next point"
+            CANCEL = 0x02, "取消任务", "cancel"
+
+    The enum *is* the table: ``choices(QrControl)`` gives the field's `Choice` tuple, so forms,
+    JSON labels and the codec's code checks see exactly the names code uses
+    (``QrControl.CANCEL`` instead of ``0x02``). Members are ints on the wire and in bodies.
+    """
+
+    zh: str
+    en: str
+
+    def __new__(cls, code: int, zh: str = "", en: str = "") -> "CodeTable":
+        obj = int.__new__(cls, code)
+        obj._value_ = code
+        obj.zh, obj.en = zh, en
+        return obj
+
+    def label(self, lang: str = "en") -> str:
+        return self.zh if lang == "zh" else self.en
+
+    @classmethod
+    def choices(cls, *members: "CodeTable") -> tuple[Choice, ...]:
+        """The table as choices; with `members`, only those (a command that accepts a subset)."""
+        return tuple(Choice(int(m), m.zh, m.en) for m in (members or tuple(cls)))
+
+    @classmethod
+    def codes(cls) -> frozenset[int]:
+        return frozenset(int(m) for m in cls)
+
+
+def choices(table: "dict[int, tuple[str, str]] | type[CodeTable]") -> tuple[Choice, ...]:
+    """Build choices from ``{code: (zh, en)}`` (the shape the spec's tables have) or a `CodeTable`."""
+    if isinstance(table, type) and issubclass(table, CodeTable):
+        return table.choices()
     return tuple(Choice(code, zh, en) for code, (zh, en) in table.items())
 
 

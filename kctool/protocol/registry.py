@@ -8,7 +8,7 @@ exporters) looks commands up here; nothing else declares a layout.
 from __future__ import annotations
 
 import enum
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -42,6 +42,55 @@ class Effect(enum.Enum):
     MOTION = "motion"  # can make the vehicle move (or stop moving)
 
 
+class NavKind(enum.StrEnum):
+    """The navigations a controller runs (one at a time); each has a cancel that STOP sends."""
+
+    LASER = "laser"  # 0x16
+    QR = "qr"  # 0xF0-0xF7
+    MAGNETIC = "magnetic"  # 0xE0/0xE1
+    ORDER = "order"  # 0xAE dispatch orders, cancelled by 0xB2
+
+
+@dataclass(frozen=True)
+class Navigation:
+    """What a MOTION command does to the vehicle's navigation, declared with the command.
+
+    - `code_field`: the request field whose code decides (0x16 ``operation``, 0xF0 ``control`` …);
+      None: every send starts a navigation of `kind` (task uploads, 0xAE orders).
+    - `starts` / `ends`: codes of `code_field` that start / end the navigation; other codes (pause,
+      clear fault) change nothing — unless `others_end`, for tables whose spec says any code
+      beyond the table cancels ("其他: 取消任务", §6.1).
+    - `cancel`: the request body that cancels the `kind` navigation; set on the one command that
+      is that navigation's STOP. For orders the navigation module adds the order and action ids.
+    - `order_id`: where the body names its order (0xAE ``order_id``, 0xB2 ``params.order_id``).
+
+    `kctool.protocol.navigation` derives motion effects and STOP's cancels from these.
+    """
+
+    kind: NavKind
+    code_field: str | None = None
+    starts: frozenset[int] = frozenset()
+    ends: frozenset[int] = frozenset()
+    others_end: bool = False
+    cancel: Mapping[str, Any] | None = field(default=None, compare=False)
+    order_id: str | None = None
+
+
+@dataclass(frozen=True)
+class Limits:
+    """Limits the spec states in prose rather than in a field's range.
+
+    - `segments`: most segments one task may have in all (0xF1 30, 0xF5/0xF6 2048, 0xF7 1392);
+    - `segments_per_packet`: most segments in one datagram (0xF5 30, 0xF6 20; 0xF7: as many as
+      fit in the data area);
+    - `slots`: fixed slots of a table (0xB1: 8 subscriptions).
+    """
+
+    segments: int | None = None
+    segments_per_packet: int | None = None
+    slots: int | None = None
+
+
 #: reply_hook(reply_body, request_body_or_None) -> (extra fields, diagnostics)
 ReplyHook = Callable[[dict, "dict | None"], tuple[dict[str, Any], list]]
 
@@ -62,6 +111,13 @@ class Command:
     reply_hook: ReplyHook | None = field(default=None, compare=False)
     #: the simulator may push this reply unasked (0xB1 subscriptions)
     pushable: bool = False
+    #: what this command does to navigation (MOTION commands), see `Navigation`
+    navigation: Navigation | None = field(default=None, compare=False)
+    limits: Limits = field(default_factory=lambda: Limits())
+    #: zero bytes real controllers append after the reply table (0x17: 188-byte table, 192 sent;
+    #: docs/protocol-notes.md finding 7). The encoder appends them; the decoder accepts the reply
+    #: with or without them, silently when they are zero (non-zero: `reserved-nonzero`).
+    reply_padding: int = 0
 
     @property
     def hex(self) -> str:

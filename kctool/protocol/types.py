@@ -18,7 +18,7 @@ from typing import Any
 
 import construct as cs
 
-from kctool.protocol.meta import Choice, FieldKind, FieldMeta
+from kctool.protocol.meta import Choice, CodeTable, FieldKind, FieldMeta
 
 # Wire types. Little-endian throughout (spec §2, §3.1).
 U8, U16, U32 = cs.Int8ul, cs.Int16ul, cs.Int32ul
@@ -360,7 +360,9 @@ def named(name: str, subcon: cs.Construct, meta: FieldMeta) -> cs.Renamed:
 
 def _meta(zh: str, en: str, kw: dict[str, Any]) -> FieldMeta:
     ch = kw.pop("choices", ())
-    if isinstance(ch, Mapping):
+    if isinstance(ch, type) and issubclass(ch, CodeTable):
+        ch = ch.choices()
+    elif isinstance(ch, Mapping):
         ch = tuple(Choice(code, z, e) for code, (z, e) in ch.items())
     return FieldMeta(zh=zh, en=en, choices=tuple(ch), **kw)
 
@@ -476,6 +478,16 @@ def struct(title: str, *fields: cs.Construct) -> cs.Struct:
     layout = cs.Struct(*out)
     layout.title = title
     return layout
+
+
+def offset_of(layout: cs.Struct, name: str) -> int:
+    """Byte offset of field `name` in `layout`; every field before it must have a fixed size."""
+    pos = 0
+    for sc in layout.subcons:
+        if getattr(sc, "name", None) == name:
+            return pos
+        pos += sc.sizeof()
+    raise KeyError(f"{getattr(layout, 'title', 'layout')} has no field {name!r}")
 
 
 def fields_of(layout: cs.Struct) -> list[cs.Renamed]:

@@ -4,15 +4,57 @@ later-edition fields."""
 from __future__ import annotations
 
 from kctool.protocol import types as T
-from kctool.protocol.actions import Action
+from kctool.protocol.actions import Action, ActionType, StopNow
 from kctool.protocol.events import EVENT_CODES, EVENT_LEVELS
-from kctool.protocol.meta import NO_YES, choices
-from kctool.protocol.registry import Command, Effect, ServiceGroup
+from kctool.protocol.meta import NO_YES, CodeTable, choices
+from kctool.protocol.registry import Command, Effect, Limits, Navigation, NavKind, ServiceGroup
 
 G = ServiceGroup.DISPATCH
 
-NAV_WAYS = choices({0: ("路径拼接", "path splicing"), 1: ("自由导航", "free navigation"),
-                    2: ("目标点导航", "target-point navigation")})
+
+class NavWay(CodeTable):
+    """0xAE ``navigation_mode``."""
+
+    SPLICE = 0, "路径拼接", "path splicing"
+    FREE = 1, "自由导航", "free navigation"
+    TARGET = 2, "目标点导航", "target-point navigation"
+
+
+class AgvState(CodeTable):
+    """0xAF ``running.agv_state``."""
+
+    IDLE = 0, "空闲", "idle"
+    RUNNING = 1, "运行", "running"
+    PAUSED = 2, "暂停", "paused"
+    INITIALISING = 3, "初始化中", "initialising (cannot run tasks)"
+    AWAITING_CONFIRMATION = 4, "人工确认", "awaiting confirmation"
+    NOT_INITIALISED = 5, "未初始化", "not initialised (ability set not configured)"
+    NAV_FAILED = 6, "导航失败", "navigation failed"
+
+
+class ActionState(CodeTable):
+    """0xAF ``actions[].state``."""
+
+    WAITING = 0, "等待", "waiting"
+    INITIALISING = 1, "初始化中", "initialising"
+    RUNNING = 2, "执行中", "running"
+    FINISHED = 3, "完成", "finished"
+    FAILED = 4, "失败", "failed"
+    CANCELLED = 5, "取消", "cancelled"
+    PAUSED = 6, "暂停", "paused"
+
+
+class SubscribeResult(CodeTable):
+    """0xB1 reply ``errcode``."""
+
+    OK = 0, "成功", "succeeded"
+    FAILED = 1, "失败", "failed"
+
+
+#: 0xB1 subscription slots
+SUBSCRIPTION_SLOTS = 8
+
+NAV_WAYS = choices(NavWay)
 
 # §8.1 ----------------------------------------------------------------------------------------
 _SEQ_HELP = "place in the whole order: points even (0, 2, 4 …), paths odd (1, 3, 5 …)"
@@ -83,7 +125,9 @@ OrderRequest = T.struct(
     T.u8("navigation_mode", "导航方式", "navigation mode", choices=NAV_WAYS,
          help_en="free navigation, where unsupported, must be answered 'target unreachable'"),
     T.reserved(1),
-    T.table("points", T.Variant("navigation_mode", {0: OrderPointById, 1: OrderPointFree, 2: OrderPointById}),
+    T.table("points", T.Variant("navigation_mode", {int(NavWay.SPLICE): OrderPointById,
+                                                int(NavWay.FREE): OrderPointFree,
+                                                int(NavWay.TARGET): OrderPointById}),
             "任务中点信息结构体", "points", count="point_count"),
     T.table("paths", OrderPath, "任务中段信息结构体", "paths", count="path_count"),
 )
@@ -109,11 +153,7 @@ RunningStatus = T.struct(
     T.u8("work_mode", "工作模式", "work mode", choices={
         0: ("待机", "standby"), 1: ("手动", "manual"), 2: ("半自动", "semi-automatic"), 3: ("自动", "automatic"),
         4: ("示教", "teaching"), 5: ("服务", "service (upgrading)"), 6: ("维修", "maintenance")}),
-    T.u8("agv_state", "AGV状态", "AGV state", choices={
-        0: ("空闲", "idle"), 1: ("运行", "running"), 2: ("暂停", "paused"),
-        3: ("初始化中", "initialising (cannot run tasks)"), 4: ("人工确认", "awaiting confirmation"),
-        5: ("未初始化", "not initialised (ability set not configured)"),
-        6: ("导航失败", "navigation failed")}),
+    T.u8("agv_state", "AGV状态", "AGV state", choices=AgvState),
     T.u8("ability_configured", "能力集已配置", "ability set configured", choices=NO_YES, later_edition=True),
     T.reserved(5),
 )
@@ -156,9 +196,7 @@ AbnormalEvent = T.struct(
 ActionStatus = T.struct(
     "ActionInfo",
     T.u32("action_id", "动作id", "action id", help_en="0: no data"),
-    T.u8("state", "动作状态", "state", choices={
-        0: ("等待", "waiting"), 1: ("初始化中", "initialising"), 2: ("执行中", "running"), 3: ("完成", "finished"),
-        4: ("失败", "failed"), 5: ("取消", "cancelled"), 6: ("暂停", "paused")}),
+    T.u8("state", "动作状态", "state", choices=ActionState),
     T.reserved(7),
 )
 
@@ -217,14 +255,14 @@ Subscription = T.struct(
 
 SubscribeRequest = T.struct(
     "SubscribeRequest",
-    T.table("subscriptions", Subscription, "订阅的信令信息结构体", "subscriptions", capacity=8),
+    T.table("subscriptions", Subscription, "订阅的信令信息结构体", "subscriptions", capacity=SUBSCRIPTION_SLOTS),
     T.ascii_text("uuid", 64, "uuid", "uuid", help_en="echoed in the reply"),
 )
 
 SubscribeReply = T.struct(
     "SubscribeReply",
     T.ascii_text("uuid", 64, "uuid", "uuid"),
-    T.u8("errcode", "errcode", "result", choices={0: ("成功", "succeeded"), 1: ("失败", "failed")}),
+    T.u8("errcode", "errcode", "result", choices=SubscribeResult),
 )
 
 # §8.6 / §8.7 ---------------------------------------------------------------------------------
@@ -258,14 +296,20 @@ NearbyVehiclesRequest = T.struct(
 )
 
 COMMANDS = [
-    Command(0xAE, "order", G, "路径拼接", "dispatch order", OrderRequest, None, Effect.MOTION, "8.1"),
+    Command(0xAE, "order", G, "路径拼接", "dispatch order", OrderRequest, None, Effect.MOTION, "8.1",
+            navigation=Navigation(NavKind.ORDER, order_id="order_id")),
     Command(0xAF, "agv_status", G, "查询AGV状态", "get AGV status", None, AgvStatusReply, Effect.READ, "8.2",
             pushable=True),
     Command(0xB0, "load_status", G, "查询载货状态", "get load status", None, LoadStatusReply, Effect.READ, "8.3",
             pushable=True),
     Command(0xB1, "subscribe", G, "下发订阅信令", "subscribe", SubscribeRequest, SubscribeReply, Effect.READ,
-            "8.4", help_en="the controller pushes 0xAF/0xB0 at the interval for the duration"),
-    Command(0xB2, "instant_action", G, "立即动作指令", "instant action", Action, None, Effect.MOTION, "8.5"),
+            "8.4", help_en="the controller pushes 0xAF/0xB0 at the interval for the duration",
+            limits=Limits(slots=SUBSCRIPTION_SLOTS)),
+    Command(0xB2, "instant_action", G, "立即动作指令", "instant action", Action, None, Effect.MOTION, "8.5",
+            navigation=Navigation(
+                NavKind.ORDER, "action_type", ends=frozenset({ActionType.CANCEL}), order_id="params.order_id",
+                cancel={"action_type": int(ActionType.CANCEL), "exec_mode": 0,
+                        "params": {"stop_now": int(StopNow.AT_ONCE)}})),
     Command(0xB7, "set_abilities", G, "设置能力集指令", "set abilities", AbilityRequest, None, Effect.WRITE, "8.6"),
     Command(0xB9, "nearby_vehicles", G, "避障车附近其他车辆信息下发", "nearby vehicles", NearbyVehiclesRequest,
             None, Effect.WRITE, "8.7"),

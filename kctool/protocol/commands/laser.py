@@ -3,27 +3,45 @@
 from __future__ import annotations
 
 from kctool.protocol import types as T
-from kctool.protocol.meta import NO_YES, choices
-from kctool.protocol.registry import Command, Effect, ServiceGroup
+from kctool.protocol.meta import NO_YES, CodeTable, choices
+from kctool.protocol.registry import Command, Effect, Navigation, NavKind, ServiceGroup
 
 G = ServiceGroup.LASER
 
-TASK_STATUS = choices({
-    0: ("无导航点任务", "no navigation task"),
-    1: ("等待", "waiting"),
-    2: ("正在前往导航点", "heading to the target"),
-    3: ("暂停", "paused"),
-    4: ("完成", "completed"),
-    5: ("失败", "failed"),
-    6: ("退出", "exited"),
-    7: ("等待开/关门", "waiting for a door"),
-})
+
+class TaskStatus(CodeTable):
+    """0x17 ``task_status`` / 0x1D ``status``."""
+
+    NONE = 0, "无导航点任务", "no navigation task"
+    WAITING = 1, "等待", "waiting"
+    HEADING = 2, "正在前往导航点", "heading to the target"
+    PAUSED = 3, "暂停", "paused"
+    COMPLETED = 4, "完成", "completed"
+    FAILED = 5, "失败", "failed"
+    EXITED = 6, "退出", "exited"
+    WAITING_DOOR = 7, "等待开/关门", "waiting for a door"
+
+
+TASK_STATUS = choices(TaskStatus)
+
+
+class Mode(CodeTable):
+    """0x11 ``mode`` (and 0x17's ``mode``)."""
+
+    MANUAL = 0, "切换至手动模式", "manual"
+    AUTO = 1, "切换至自动模式", "automatic"
+
+
+#: 0x17 ``map_name``: ASCII, zero-padded to this many bytes
+MAP_NAME_WIDTH = 64
+#: 0x1D passed / remaining point slots
+NAV_POINT_SLOTS = 126
 
 # §5.1 ----------------------------------------------------------------------------------------
 SwitchModeRequest = T.struct(
     "SwitchModeRequest",
-    T.u8("mode", "手自动切换", "mode", choices={0: ("切换至手动模式", "manual"), 1: ("切换至自动模式", "automatic")},
-         default=1, help_en="manual allows relocation (0x14); automatic allows navigation"),
+    T.u8("mode", "手自动切换", "mode", choices=Mode, default=int(Mode.AUTO),
+         help_en="manual allows relocation (0x14); automatic allows navigation"),
     T.reserved(3),
 )
 
@@ -61,21 +79,29 @@ PositionReply = T.struct(
 )
 
 # §5.4 ----------------------------------------------------------------------------------------
-NAV_OPERATIONS = choices({
-    0: ("开始导航", "start"),
-    1: ("取消导航", "cancel"),
-    2: ("暂停导航", "pause"),
-    3: ("继续导航", "resume"),
-    4: ("创建导航任务并暂停导航", "create paused"),
-    5: ("返航（未启用）", "return home (inactive)"),
-    6: ("从路径外导航到路径上", "from off-path onto the path"),
-    7: ("立即取消", "cancel at once"),
-})
-NAV_MODES = choices({
-    0: ("导航到路径点", "to a point"),
-    1: ("导航到路径上的点", "to a point on a path"),
-    2: ("自由导航到地图坐标", "free navigation to a map coordinate"),
-})
+class NavOperation(CodeTable):
+    """0x16 ``operation``."""
+
+    START = 0, "开始导航", "start"
+    CANCEL = 1, "取消导航", "cancel"
+    PAUSE = 2, "暂停导航", "pause"
+    RESUME = 3, "继续导航", "resume"
+    CREATE_PAUSED = 4, "创建导航任务并暂停导航", "create paused"
+    RETURN_HOME = 5, "返航（未启用）", "return home (inactive)"
+    ONTO_PATH = 6, "从路径外导航到路径上", "from off-path onto the path"
+    CANCEL_NOW = 7, "立即取消", "cancel at once"
+
+
+class NavMode(CodeTable):
+    """0x16 ``mode``."""
+
+    TO_POINT = 0, "导航到路径点", "to a point"
+    TO_PATH_POINT = 1, "导航到路径上的点", "to a point on a path"
+    FREE = 2, "自由导航到地图坐标", "free navigation to a map coordinate"
+
+
+NAV_OPERATIONS = choices(NavOperation)
+NAV_MODES = choices(NavMode)
 
 PathEnds = T.struct(
     "PathEnds",
@@ -149,7 +175,7 @@ RunStatusReply = T.struct(
          choices={0: ("未交通管制", "free"), 1: ("交通管制", "held")}),
     T.reserved(2),
     T.u32("map_count", "地图数量", "map count"),
-    T.ascii_text("map_name", 64, "当前地图名称", "current map name"),
+    T.ascii_text("map_name", MAP_NAME_WIDTH, "当前地图名称", "current map name"),
     T.f32("confidence", "置信度", "confidence", range=(0.0, 1.0)),
 )
 
@@ -160,9 +186,9 @@ NavStatusReply = T.struct(
     T.reserved(3),
     T.u16("target_id", "目标点ID", "target point id"),
     T.reserved(2),
-    T.table("passed_points", T.U16, "已经经过的路径点ID", "passed point ids", capacity=126,
+    T.table("passed_points", T.U16, "已经经过的路径点ID", "passed point ids", capacity=NAV_POINT_SLOTS,
             help_en="0 marks an unused slot"),
-    T.table("remaining_points", T.U16, "未经过的路径点ID", "remaining point ids", capacity=126,
+    T.table("remaining_points", T.U16, "未经过的路径点ID", "remaining point ids", capacity=NAV_POINT_SLOTS,
             help_en="0 marks an unused slot"),
 )
 
@@ -174,9 +200,18 @@ COMMANDS = [
     Command(0x15, "position", G, "获取机器人当前位置", "get position", None, PositionReply,
             Effect.READ, "5.3"),
     Command(0x16, "navigate", G, "导航控制", "navigation control", NavigateRequest, None,
-            Effect.MOTION, "5.4"),
+            Effect.MOTION, "5.4",
+            navigation=Navigation(
+                NavKind.LASER, "operation",
+                starts=frozenset({NavOperation.START, NavOperation.RESUME, NavOperation.CREATE_PAUSED,
+                                  NavOperation.ONTO_PATH}),
+                ends=frozenset({NavOperation.CANCEL, NavOperation.CANCEL_NOW}),
+                cancel={"operation": int(NavOperation.CANCEL)})),
     Command(0x17, "run_status", G, "查询机器人运行状态", "get run status", None, RunStatusReply,
-            Effect.READ, "5.5"),
+            Effect.READ, "5.5",
+            # the table ends at 0xBC (188); real controllers and the spec's example send 0xC0 (192):
+            # 4 zero bytes after the 0xB8 FLOAT32 (docs/protocol-notes.md finding 7)
+            reply_padding=4),
     Command(0x1D, "nav_status", G, "查询机器人导航状态", "get navigation status", None, NavStatusReply,
             Effect.READ, "5.6"),
     Command(0x1F, "confirm_position", G, "确认机器人位置", "confirm position", None, None,

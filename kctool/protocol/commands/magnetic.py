@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 from kctool.protocol import types as T
-from kctool.protocol.meta import DISABLE_ENABLE, choices
-from kctool.protocol.registry import Command, Effect, ServiceGroup
+from kctool.protocol.meta import DISABLE_ENABLE, CodeTable, choices
+from kctool.protocol.registry import Command, Effect, Navigation, NavKind, ServiceGroup
 
 G = ServiceGroup.MAGNETIC
 
@@ -24,6 +24,27 @@ MOTIONS = choices({
     0x0A: ("右横移", "crab right"),
     0x0B: ("左横移", "crab left"),
 })
+
+class MagneticControl(CodeTable):
+    """0xE1 ``control`` (0x04 and 0x05 are listed without meaning in the spec)."""
+
+    PAUSE = 0x00, "暂停任务", "pause"
+    CONTINUE = 0x01, "继续任务", "continue"
+    CANCEL = 0x02, "取消任务", "cancel"
+    START = 0x03, "启动任务", "start"
+    CLEAR_FAULT = 0x06, "清除故障", "clear fault"
+    CANCEL_AFTER_TURN = 0x07, "转弯结束后取消任务", "cancel after the turn"
+
+
+class MagneticNavStatus(CodeTable):
+    """0xE2 ``nav_status``."""
+
+    IDLE = 0x00, "空闲", "idle"
+    PAUSED = 0x01, "导航任务被暂停", "paused"
+    RUNNING = 0x02, "正在执行导航任务", "running"
+    CANCELLED = 0x03, "导航任务被取消", "cancelled"
+    DONE = 0x04, "完成导航任务", "completed"
+
 
 # §7.1 ----------------------------------------------------------------------------------------
 MagneticLandmark = T.struct(
@@ -63,11 +84,8 @@ MagneticTaskRequest = T.struct(
 # §7.2 ----------------------------------------------------------------------------------------
 MagneticControlRequest = T.struct(
     "MagneticControlRequest",
-    T.u8("control", "控制指令", "control", choices={
-        0x00: ("暂停任务", "pause"), 0x01: ("继续任务", "continue"), 0x02: ("取消任务", "cancel"),
-        0x03: ("启动任务", "start"), 0x06: ("清除故障", "clear fault"),
-        0x07: ("转弯结束后取消任务", "cancel after the turn")},
-        help_en="0x04 and 0x05 are listed without meaning in the spec"),
+    T.u8("control", "控制指令", "control", choices=MagneticControl,
+         help_en="0x04 and 0x05 are listed without meaning in the spec"),
     T.u8("traffic_control", "是否启用交通管理", "traffic management", choices=DISABLE_ENABLE),
     T.reserved(2),
 )
@@ -80,9 +98,7 @@ MagneticStatusReply = T.struct(
         0x05: ("弧线转弯故障", "arc turn fault"), 0x06: ("直角转弯故障", "right-angle turn fault"),
         0xFF: ("未知故障", "unknown fault")}),
     T.reserved(1),
-    T.u8("nav_status", "导航状态", "navigation status", choices={
-        0x00: ("空闲", "idle"), 0x01: ("导航任务被暂停", "paused"), 0x02: ("正在执行导航任务", "running"),
-        0x03: ("导航任务被取消", "cancelled"), 0x04: ("完成导航任务", "completed")}),
+    T.u8("nav_status", "导航状态", "navigation status", choices=MagneticNavStatus),
     T.u8("tag_detected", "路标检测状态", "tag detected", choices={0: ("未检测到路标", "no"), 1: ("检测到路标", "yes")}),
     T.u16("segment_id", "所在路段ID", "current segment id"),
     T.u8("nav_blocked", "是否允许导航", "navigation allowed",
@@ -118,9 +134,14 @@ MagneticRelocateReply = T.struct(
 
 COMMANDS = [
     Command(0xE0, "magnetic_task", G, "任务信息下发", "magnetic task", MagneticTaskRequest, None,
-            Effect.MOTION, "7.1"),
+            Effect.MOTION, "7.1", navigation=Navigation(NavKind.MAGNETIC)),
     Command(0xE1, "magnetic_control", G, "任务控制命令下发", "magnetic task control", MagneticControlRequest,
-            None, Effect.MOTION, "7.2"),
+            None, Effect.MOTION, "7.2",
+            navigation=Navigation(
+                NavKind.MAGNETIC, "control",
+                starts=frozenset({MagneticControl.CONTINUE, MagneticControl.START}),
+                ends=frozenset({MagneticControl.CANCEL, MagneticControl.CANCEL_AFTER_TURN}),
+                cancel={"control": int(MagneticControl.CANCEL)})),
     Command(0xE2, "magnetic_status", G, "运行状态获取", "get magnetic status", None, MagneticStatusReply,
             Effect.READ, "7.3"),
     Command(0xE3, "magnetic_relocate", G, "车辆重定位", "magnetic relocation", MagneticRelocateRequest,

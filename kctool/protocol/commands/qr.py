@@ -4,23 +4,57 @@ from __future__ import annotations
 
 from kctool.protocol import types as T
 from kctool.protocol.actions import Action
-from kctool.protocol.meta import DISABLE_ENABLE, NO_YES, choices
-from kctool.protocol.registry import Command, Effect, ServiceGroup
+from kctool.protocol.meta import DISABLE_ENABLE, NO_YES, CodeTable, choices
+from kctool.protocol.registry import Command, Effect, Limits, Navigation, NavKind, ServiceGroup
 
 G = ServiceGroup.QR
 
-QR_CONTROL = choices({
-    0x00: ("到点暂停任务", "pause at the next point"),
-    0x01: ("继续任务", "continue"),
-    0x02: ("取消任务", "cancel"),
-    0x03: ("启动任务", "start"),
-    0x04: ("允许通过交通管制路段", "pass the traffic-controlled section"),
-    0x06: ("清除故障", "clear fault"),
-    0x07: ("延时取消任务，到下一个二维码点取消任务", "cancel at the next QR point"),
-    0x08: ("立即暂停任务", "pause at once"),
-    0x09: ("启动任务到点不调整", "start, no adjustment at points"),
-    0x0A: ("柔性到点", "flexible arrival"),
-})
+class QrControl(CodeTable):
+    """0xF0 ``control`` (0xF7's is a subset, `SPLICE_CONTROL`); any other code cancels (§6.1)."""
+
+    PAUSE_AT_POINT = 0x00, "到点暂停任务", "pause at the next point"
+    CONTINUE = 0x01, "继续任务", "continue"
+    CANCEL = 0x02, "取消任务", "cancel"
+    START = 0x03, "启动任务", "start"
+    PASS_TRAFFIC = 0x04, "允许通过交通管制路段", "pass the traffic-controlled section"
+    CLEAR_FAULT = 0x06, "清除故障", "clear fault"
+    CANCEL_AT_POINT = 0x07, "延时取消任务，到下一个二维码点取消任务", "cancel at the next QR point"
+    PAUSE_NOW = 0x08, "立即暂停任务", "pause at once"
+    START_NO_ADJUST = 0x09, "启动任务到点不调整", "start, no adjustment at points"
+    FLEXIBLE = 0x0A, "柔性到点", "flexible arrival"
+
+
+QR_CONTROL = choices(QrControl)
+
+# Segment limits (spec §6.2, §6.4-§6.6).
+#: 0xF1: one packet of at most 30 segments
+QR_TASK_SEGMENTS = 30
+#: 0xF5 / 0xF6: at most 2048 segments in all
+LONG_TASK_SEGMENTS = 2048
+#: 0xF5: 30 segments a packet
+LONG_PACKET_SEGMENTS = 30
+#: 0xF6: 20 segments a packet (and they must fit the data area with their actions)
+ACTION_PACKET_SEGMENTS = 20
+#: 0xF7: at most 1392 segments spliced
+SPLICE_SEGMENTS = 1392
+
+
+class QrRunStatus(CodeTable):
+    """0xF2 / 0xF8 ``run_status`` (each reply adds codes of its own, see the layouts)."""
+
+    DONE = 0x00, "空闲/完成导航任务", "idle / task completed"
+    RUNNING = 0x01, "正在执行导航任务", "running"
+    PAUSED = 0x02, "导航任务被暂停", "paused"
+    TOO_MANY = 0x03, "任务段个数超限", "too many segments"
+    OFF_TAG = 0x04, "需要小车停在正确的二维码标签上", "vehicle must stand on the right QR tag"
+    DOWNLOAD_FAILED = 0x05, "任务下发失败", "task download failed"
+    WRONG_TAG = 0x06, "当前检测标签ID错误", "wrong tag id detected"
+    LOST_WHILE_LOCALISING = 0x07, "定位时脱离二维码", "lost the QR code while localising"
+    LEFT_TRACK = 0x08, "运行时脱离二维码轨道", "left the QR track while running"
+    BAD_TASK = 0x09, "当前执行的任务信息出错", "current task data wrong"
+    IDLE = 0x0A, "空闲", "idle"
+
+
 ROTATION_LIMIT = choices({0: ("双向", "both ways"), 1: ("顺时针", "clockwise"), 2: ("逆时针", "counter-clockwise")})
 STOP_FLAG = choices({0: ("不必中止", "no stop"), 1: ("需要中止", "stop")})
 LASER_MASK = choices({0: ("不屏蔽", "not masked"), 1: ("屏蔽", "masked")})
@@ -30,19 +64,7 @@ TURNTABLE_ACTIONS = choices({
     0x0002: ("转盘动作-位置式", "turntable, position mode"),
     0x0003: ("转盘动作-速度式", "turntable, speed mode"),
 })
-QR_RUN_STATUS = {
-    0x00: ("空闲/完成导航任务", "idle / task completed"),
-    0x01: ("正在执行导航任务", "running"),
-    0x02: ("导航任务被暂停", "paused"),
-    0x03: ("任务段个数超限", "too many segments"),
-    0x04: ("需要小车停在正确的二维码标签上", "vehicle must stand on the right QR tag"),
-    0x05: ("任务下发失败", "task download failed"),
-    0x06: ("当前检测标签ID错误", "wrong tag id detected"),
-    0x07: ("定位时脱离二维码", "lost the QR code while localising"),
-    0x08: ("运行时脱离二维码轨道", "left the QR track while running"),
-    0x09: ("当前执行的任务信息出错", "current task data wrong"),
-    0x0A: ("空闲", "idle"),
-}
+QR_RUN_STATUS = {int(m): (m.zh, m.en) for m in QrRunStatus}
 
 
 def _angle_limit_fields():
@@ -92,7 +114,7 @@ QrLandmark = T.struct(
 
 QrTaskRequest = T.struct(
     "QrTaskRequest",
-    T.count("segment_count", T.U16, "segments", "任务段数量", "segment count", range=(1, 30)),
+    T.count("segment_count", T.U16, "segments", "任务段数量", "segment count", range=(1, QR_TASK_SEGMENTS)),
     *_angle_limit_fields(),
     T.reserved(2),
     T.reserved(2),
@@ -115,7 +137,7 @@ QrStatusReply = T.struct(
 
 # §6.4 ----------------------------------------------------------------------------------------
 _TASK_INFO = (
-    T.u16("total_segments", "总任务段数量", "total segment count", range=(1, 2048), default=1),
+    T.u16("total_segments", "总任务段数量", "total segment count", range=(1, LONG_TASK_SEGMENTS), default=1),
     *_angle_limit_fields(),
     T.reserved(8),
 )
@@ -124,7 +146,8 @@ LongQrTaskRequest = T.struct(
     "LongQrTaskRequest",
     *_TASK_INFO,
     T.u16("segment_offset", "本次任务段偏移", "offset of this packet", help_en="0, 30, 60, …"),
-    T.count("segment_count", T.U16, "segments", "本次任务段数量", "segments in this packet", range=(1, 30)),
+    T.count("segment_count", T.U16, "segments", "本次任务段数量", "segments in this packet",
+            range=(1, LONG_PACKET_SEGMENTS)),
     T.table("segments", QrLandmark, "任务段信息", "segments", count="segment_count"),
 )
 
@@ -165,21 +188,16 @@ LongQrActionTaskRequest = T.struct(
     "LongQrActionTaskRequest",
     *_TASK_INFO,
     T.u16("segment_offset", "本次任务段偏移", "offset of this packet", help_en="0, 20, 40, …"),
-    T.count("segment_count", T.U16, "segments", "本次任务段数量", "segments in this packet", range=(1, 20),
+    T.count("segment_count", T.U16, "segments", "本次任务段数量", "segments in this packet",
+            range=(1, ACTION_PACKET_SEGMENTS),
             help_en="as many as fit in 512 bytes with their actions"),
     T.table("segments", QrActionLandmark, "任务段信息", "segments", count="segment_count"),
 )
 
 # §6.6 ----------------------------------------------------------------------------------------
-SPLICE_CONTROL = choices({
-    0x00: ("到点暂停任务", "pause at the next point"),
-    0x01: ("继续任务", "continue"),
-    0x02: ("取消任务", "cancel"),
-    0x03: ("启动任务", "start"),
-    0x06: ("清除故障", "clear fault"),
-    0x07: ("延时取消任务，到下一个二维码点取消任务", "cancel at the next QR point"),
-    0x08: ("立即暂停任务", "pause at once"),
-})
+SPLICE_CONTROL = QrControl.choices(
+    QrControl.PAUSE_AT_POINT, QrControl.CONTINUE, QrControl.CANCEL, QrControl.START, QrControl.CLEAR_FAULT,
+    QrControl.CANCEL_AT_POINT, QrControl.PAUSE_NOW)
 
 SpliceLandmark = T.struct(
     "SpliceLandmark",
@@ -237,19 +255,32 @@ QrSegmentStatusReply = T.struct(
     T.reserved(7),
 )
 
+#: a task upload: loading a QR task starts the QR navigation (as far as STOP is concerned)
+_QR_UPLOAD = Navigation(NavKind.QR)
+
 COMMANDS = [
     Command(0xF0, "qr_control", G, "二维码导航任务控制", "QR task control", QrControlRequest, None,
-            Effect.MOTION, "6.1"),
+            Effect.MOTION, "6.1",
+            navigation=Navigation(
+                NavKind.QR, "control",
+                starts=frozenset({QrControl.CONTINUE, QrControl.START, QrControl.PASS_TRAFFIC,
+                                  QrControl.START_NO_ADJUST, QrControl.FLEXIBLE}),
+                ends=frozenset({QrControl.CANCEL, QrControl.CANCEL_AT_POINT}), others_end=True,
+                cancel={"control": int(QrControl.CANCEL)})),
     Command(0xF1, "qr_task", G, "下发二维码导航任务", "QR task (≤30 segments)", QrTaskRequest, None,
-            Effect.MOTION, "6.2"),
+            Effect.MOTION, "6.2", navigation=_QR_UPLOAD,
+            limits=Limits(segments=QR_TASK_SEGMENTS, segments_per_packet=QR_TASK_SEGMENTS)),
     Command(0xF2, "qr_status", G, "获取二维码导航状态", "get QR status", None, QrStatusReply,
             Effect.READ, "6.3"),
     Command(0xF5, "long_qr_task", G, "下发长路径二维码任务", "long QR task (≤2048 segments)",
-            LongQrTaskRequest, LongQrTaskReply, Effect.MOTION, "6.4"),
+            LongQrTaskRequest, LongQrTaskReply, Effect.MOTION, "6.4", navigation=_QR_UPLOAD,
+            limits=Limits(segments=LONG_TASK_SEGMENTS, segments_per_packet=LONG_PACKET_SEGMENTS)),
     Command(0xF6, "long_qr_action_task", G, "下发长路径带动作二维码任务", "long QR task with actions",
-            LongQrActionTaskRequest, LongQrTaskReply, Effect.MOTION, "6.5"),
+            LongQrActionTaskRequest, LongQrTaskReply, Effect.MOTION, "6.5", navigation=_QR_UPLOAD,
+            limits=Limits(segments=LONG_TASK_SEGMENTS, segments_per_packet=ACTION_PACKET_SEGMENTS)),
     Command(0xF7, "splice_qr_task", G, "下发可拼接的带动作二维码任务", "spliceable QR task with actions",
-            SpliceQrTaskRequest, SpliceQrTaskReply, Effect.MOTION, "6.6"),
+            SpliceQrTaskRequest, SpliceQrTaskReply, Effect.MOTION, "6.6", navigation=_QR_UPLOAD,
+            limits=Limits(segments=SPLICE_SEGMENTS)),
     Command(0xF8, "qr_segment_status", G, "获取带任务段二维码导航状态", "get QR segment status", None,
             QrSegmentStatusReply, Effect.READ, "6.7"),
 ]

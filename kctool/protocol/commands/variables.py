@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from kctool.protocol import types as T
+from kctool.protocol.header import HEADER_SIZE
 from kctool.protocol.registry import Command, Effect, ServiceGroup
 
 G = ServiceGroup.VARIABLES
@@ -64,6 +65,14 @@ ReadVariablesReply = T.struct(
 )
 
 
+#: where a 0x02 reply's values start in the datagram (header + value_id, total_length, reserved)
+VALUES_AT = HEADER_SIZE + T.offset_of(ReadVariablesReply, "values")
+#: where a 0x02 reply's value_id sits in the datagram
+VALUE_ID_AT = HEADER_SIZE + T.offset_of(ReadVariablesReply, "value_id")
+#: a value member occupies its length rounded up to this many bytes
+VALUE_ALIGN = 4
+
+
 def split_read_values(reply: dict, request: dict | None) -> tuple[dict, list]:
     """Split a 0x02 reply's values by the request's member list (or into raw 4-byte words)."""
     from kctool.protocol.diagnostics import Diagnostic, Severity
@@ -71,12 +80,12 @@ def split_read_values(reply: dict, request: dict | None) -> tuple[dict, list]:
     values: bytes = reply.get("values", b"")
     diags: list = []
     if request is None:
-        words = [values[i:i + 4] for i in range(0, len(values), 4)]
+        words = [values[i:i + VALUE_ALIGN] for i in range(0, len(values), VALUE_ALIGN)]
         return {"words": words}, diags
     if request.get("value_id") != reply.get("value_id"):
         diags.append(Diagnostic(Severity.WARNING, "value-id-mismatch",
                                 f"reply value_id {reply.get('value_id')} does not match the request's "
-                                f"{request.get('value_id')}", 0x1C, "value_id"))
+                                f"{request.get('value_id')}", VALUE_ID_AT, "value_id"))
     out, pos = [], 0
     for var in request.get("variables", []):
         for m in var.get("members", []):
@@ -86,7 +95,7 @@ def split_read_values(reply: dict, request: dict | None) -> tuple[dict, list]:
             if pos + width > len(values):
                 diags.append(Diagnostic(Severity.ERROR, "truncated",
                                         f"values end before member {var.get('name')}@{m.get('offset')} "
-                                        f"({length} byte(s))", 0x1C + 8 + pos, "values"))
+                                        f"({length} byte(s))", VALUES_AT + pos, "values"))
                 return {"members": out}, diags
             out.append({"name": var.get("name", ""), "offset": m.get("offset", 0), "length": length,
                         "raw": raw, "value": int.from_bytes(raw, "little")})
@@ -94,7 +103,7 @@ def split_read_values(reply: dict, request: dict | None) -> tuple[dict, list]:
     if pos < len(values):
         diags.append(Diagnostic(Severity.WARNING, "trailing-bytes",
                                 f"{len(values) - pos} value byte(s) beyond the requested members",
-                                0x1C + 8 + pos, "values"))
+                                VALUES_AT + pos, "values"))
     return {"members": out}, diags
 
 
