@@ -42,7 +42,6 @@ Signals:
 
 from __future__ import annotations
 
-import itertools
 import time
 from dataclasses import dataclass, field
 from typing import Any
@@ -50,9 +49,10 @@ from typing import Any
 from PySide6.QtCore import QObject, QTimer, Signal
 from PySide6.QtWidgets import QApplication
 
-from kctool.errors import LocalProtocolError
+from kctool.errors import KctoolError, LocalProtocolError
 from kctool.protocol import REGISTRY
-from kctool.protocol import actions as A
+from kctool.protocol import navigation as N
+from kctool.protocol.commands.dispatch import AgvState
 from kctool.protocol.codec import Packet
 from kctool.protocol.registry import Command, Effect
 from kctool.session.events import Exchange, ExchangeState
@@ -68,109 +68,11 @@ from kctool.ui.simcontrol import SimulatorControl, SimulatorMenu
 #: what arming gates
 GATED_EFFECTS = frozenset({Effect.MOTION, Effect.WRITE})
 
-LASER, QR, MAGNETIC, ORDER = "laser", "qr", "magnetic", "order"
-QR_TASKS = (0xF1, 0xF5, 0xF6, 0xF7)
-#: 0x16 operations: start, resume, create paused, from off-path onto the path / cancel, cancel at once
-NAV_STARTS, NAV_ENDS = {0, 3, 4, 6}, {1, 7}
-#: 0xF0 controls: continue, start, pass traffic section, start without adjustment, flexible arrival /
-#: cancel, cancel at the next point; any code not in the spec's table also cancels (spec §6.1)
-QR_STARTS, QR_ENDS, QR_KNOWN = {1, 3, 4, 9, 10}, {2, 7}, {0, 1, 2, 3, 4, 6, 7, 8, 9, 10}
-#: 0xE1 controls: continue, start / cancel, cancel after the turn
-MAG_STARTS, MAG_ENDS = {1, 3}, {2, 7}
-#: action ids of the STOP's 0xB2 cancels (far from the small ids orders use)
-STOP_ACTION_BASE = 0xFFFF0000
-
-
-def motion_effect(code: int, body: dict) -> tuple[str, str] | None:
-    """What a command does to the vehicle's navigation: (kind, "start" | "end"), or None."""
-    if code == 0x16:
-        op = body.get("operation", 0)
-        return (LASER, "start") if op in NAV_STARTS else (LASER, "end") if op in NAV_ENDS else None
-    if code == 0xF0:
-        c = body.get("control", 0)
-        if c in QR_STARTS:
-            return QR, "start"
-        return (QR, "end") if c in QR_ENDS or c not in QR_KNOWN else None
-    if code in QR_TASKS:
-        return QR, "start"
-    if code == 0xE0:
-        return MAGNETIC, "start"
-    if code == 0xE1:
-        c = body.get("control", 0)
-        return (MAGNETIC, "start") if c in MAG_STARTS else (MAGNETIC, "end") if c in MAG_ENDS else None
-    if code == 0xAE:
-        return ORDER, "start"
-    if code == 0xB2 and body.get("action_type") == A.CANCEL:
-        return ORDER, "end"
-    return None
-
-
-class MotionTracker:
-    """Which navigation the vehicle may be running, from what the session sent and how it ended.
-
-    Rules:
-    - a start (0x16 start/resume, 0xF0 start/continue, 0xF1/F5/F6/F7, 0xE0, 0xE1 start/continue,
-      0xAE) answered exec 0 makes its kind the active one (a controller runs one navigation);
-    - a start that timed out may have arrived: its kind is added, the known one stays;
-    - a cancel answered exec 0 ends its kind; exec-code failures change nothing;
-    - STOP sends the cancel of every active kind: 0x16 operation 1; 0xF0 control 0x02;
-      0xE1 control 0x02; 0xB2 action 0x03 (cancel) for the order id, stop_now 1.
-    - nothing known (fresh session, or after a successful cancel): STOP sends the three cancels
-      that need no id (0x16, 0xF0, 0xE1), plus 0xB2 for the last order id this session sent,
-      if any; the controller also asks 0xAF and cancels the order the vehicle reports running.
-    """
-
-    def __init__(self) -> None:
-        self.active: dict[str, dict] = {}
-        self.last_order_id: int | None = None
-        self._action_ids = itertools.count(1)
-
-    def observe(self, command: Command, body: dict, outcome: str) -> None:
-        """`outcome`: "ok" (exec 0), "failed" (another exec code) or "timeout"."""
-        if command.code == 0xAE:
-            self.last_order_id = body.get("order_id", 0)
-        eff = motion_effect(command.code, body)
-        if eff is None or outcome == "failed":
-            return
-        kind, verb = eff
-        info = {"order_id": body.get("order_id", 0)} if kind == ORDER else {}
-        if verb == "start":
-            if outcome == "ok":
-                self.active = {kind: info}
-            else:
-                self.active.pop(kind, None)
-                self.active[kind] = info
-        elif outcome == "ok":
-            if kind == ORDER:
-                oid = (body.get("params") or {}).get("order_id", 0)
-                cur = self.active.get(ORDER, {}).get("order_id")
-                if oid not in (0, cur):
-                    return
-            self.active.pop(kind, None)
-
-    @property
-    def known(self) -> bool:
-        return bool(self.active)
-
-    def cancel_for(self, kind: str, order_id: int | None = None) -> tuple[int, dict]:
-        if kind == LASER:
-            return 0x16, {"operation": 1}
-        if kind == QR:
-            return 0xF0, {"control": 0x02}
-        if kind == MAGNETIC:
-            return 0xE1, {"control": 0x02}
-        return 0xB2, {"action_type": A.CANCEL, "exec_mode": 0,
-                      "action_id": STOP_ACTION_BASE + next(self._action_ids),
-                      "params": {"order_id": order_id or 0, "stop_now": 1}}
-
-    def cancels(self) -> list[tuple[int, dict]]:
-        """The STOP requests, most recent navigation first."""
-        if self.active:
-            return [self.cancel_for(k, info.get("order_id")) for k, info in reversed(self.active.items())]
-        out = [self.cancel_for(LASER), self.cancel_for(QR), self.cancel_for(MAGNETIC)]
-        if self.last_order_id:
-            out.append(self.cancel_for(ORDER, self.last_order_id))
-        return out
+#: the navigation rules (what starts / ends which navigation, STOP's cancels) are declared with
+#: the commands and derived, Qt-free, in kctool.protocol.navigation
+LASER, QR, MAGNETIC, ORDER = N.LASER, N.QR, N.MAGNETIC, N.ORDER
+STOP_ACTION_BASE = N.STOP_ACTION_BASE
+motion_effect, is_cancel, MotionTracker = N.motion_effect, N.is_cancel, N.MotionTracker
 
 
 class _Tag:
@@ -208,6 +110,7 @@ class AppController(QObject):
         self.motion = MotionTracker()
         self._profile: ConnectionProfile = self.profiles.current()
         self.bridge = SessionBridge(self._profile, self)
+        self.bridge.set_gate(self.arming_refusal)  # the one place arming is enforced (every sender)
         self._window_tag, self._stop_tag, self._query_tag = _Tag("window"), _Tag("stop"), _Tag("stop-query")
         self._armed = False
         self._shown: Exchange | None = None  # the exchange the reply panel is about
@@ -286,25 +189,30 @@ class AppController(QObject):
         return self._profile
 
     # sending ----------------------------------------------------------------------------------
-    def gate_reason(self, command: Command) -> str:
+    def arming_refusal(self, command: Command, body: dict) -> str:
+        """The bridge's gate: Effect.MOTION and Effect.WRITE need arming off the simulator; cancels
+        (what STOP sends) always pass. "" lets the request through."""
+        if command.effect not in GATED_EFFECTS or self.profiles.is_simulator() or self._armed:
+            return ""
+        return "" if is_cancel(command.code, body) else self._disarmed_reason()
+
+    def gate_reason(self, command: Command, body: dict | None = None) -> str:
         """Why `command` may not be sent now ("" if it may)."""
         if not self.connected()[0]:
             return self.connected()[1]
-        if command.effect in GATED_EFFECTS and not self.profiles.is_simulator() and not self._armed:
-            return self._disarmed_reason()
-        return ""
+        return self.arming_refusal(command, dict(body or {}))
 
     def send(self, command: Command | int, body: dict | None = None) -> Exchange | None:
         """Send as the window does: shown in the reply panel. None if refused (shown why)."""
         cmd = REGISTRY.get(command) if isinstance(command, int) else command
         body = dict(body or {})
-        reason = self.gate_reason(cmd)
+        reason = self.gate_reason(cmd, body)
         if reason:
             self.window.show_failure(cmd, reason)
             return None
         try:
             ex = self.bridge.request(cmd, body, tag=self._window_tag)
-        except LocalProtocolError as exc:
+        except KctoolError as exc:  # LocalProtocolError, or the gate's SendRefused
             self.window.show_failure(cmd, str(exc))
             return None
         self._shown = self._last_window = ex
@@ -348,7 +256,7 @@ class AppController(QObject):
     def _stop_request(self, code: int, body: dict) -> Exchange | None:
         try:
             return self.bridge.request(code, body, tag=self._stop_tag, urgent=True)
-        except LocalProtocolError as exc:  # cannot happen for our own bodies; say so rather than crash
+        except KctoolError as exc:  # cannot happen for our own bodies (cancels pass the gate); say so rather than crash
             self.window.show_failure(REGISTRY.get(code), str(exc))
             return None
 
@@ -557,9 +465,10 @@ class AppController(QObject):
         body: Any = packet.body or {}
         task, running = body.get("task") or {}, body.get("running") or {}
         oid = task.get("order_id", 0)
-        if rnd is None or not oid or running.get("agv_state") not in (1, 2):
+        if rnd is None or not oid or running.get("agv_state") not in (AgvState.RUNNING, AgvState.PAUSED):
             return
-        if any(ex.command.code == 0xB2 and ex.body.get("params", {}).get("order_id") == oid for ex in rnd.exchanges):
+        if any(N.motion_effect(ex.command, ex.body) == (ORDER, N.END) and ex.body.get("params", {}).get("order_id") == oid
+               for ex in rnd.exchanges):
             return
         code, body = self.motion.cancel_for(ORDER, oid)
         ex = self._stop_request(code, body)

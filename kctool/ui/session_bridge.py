@@ -15,17 +15,25 @@ Signals:
     anomaly(object)                      LateReply, DuplicateReply, UnmatchedReply, BadDatagram
     subscription_changed(SubscriptionChanged)
     socket_error(str)
+    refused(Command, str)                a request the gate refused (nothing was sent)
+
+The gate (`set_gate`) is the one place arming is enforced: every GUI sender (the window's Send and
+Repeat, the task editors' upload and Start, the order builder, STOP) goes through `request`, and
+a request the gate refuses raises `SendRefused` before anything is queued.
 """
 
 from __future__ import annotations
 
 import ipaddress
 import time
+from collections.abc import Callable
 from typing import Any
 
 from PySide6.QtCore import QObject, QTimer, Signal
 from PySide6.QtNetwork import QAbstractSocket, QHostAddress, QUdpSocket
 
+from kctool.errors import KctoolError
+from kctool import protocol as p
 from kctool.session.core import Session
 from kctool.session.events import (
     BadDatagram, Cancelled, DatagramReceived, DatagramSent, DuplicateReply, Exchange, LateReply, Pushed,
@@ -44,6 +52,18 @@ def _needs_dns(profile: ConnectionProfile) -> bool:
     return False
 
 
+class SendRefused(KctoolError):
+    """The gate refused a request (e.g. disarmed); nothing was queued or sent."""
+
+    def __init__(self, message: str, command=None) -> None:
+        super().__init__(message)
+        self.command = command
+
+
+#: gate(command, body) -> "" to let it through, else the reason it is refused
+Gate = Callable[[Any, dict], str]
+
+
 class SessionBridge(QObject):
     reply_received = Signal(object, object, float)
     timed_out = Signal(object)
@@ -55,6 +75,7 @@ class SessionBridge(QObject):
     anomaly = Signal(object)
     subscription_changed = Signal(object)
     socket_error = Signal(str)
+    refused = Signal(object, str)
 
     def __init__(self, profile: ConnectionProfile, parent: QObject | None = None) -> None:
         super().__init__(parent)
@@ -62,6 +83,7 @@ class SessionBridge(QObject):
         self._timer.setSingleShot(True)
         self._timer.timeout.connect(self.on_timer)
         self._socket: QUdpSocket | None = None
+        self._gate: Gate | None = None
         self.session: Session
         self.profile: ConnectionProfile
         self._install(profile, first_sequence=1)
@@ -77,8 +99,26 @@ class SessionBridge(QObject):
         self._service()
         self._install(profile, first_sequence=self.session.next_sequence())
 
+    def set_gate(self, gate: Gate | None) -> None:
+        """Install the check every request passes (the controller's arming rule)."""
+        self._gate = gate
+
+    def refusal(self, command, body: Any = None) -> str:
+        """Why the gate would refuse `command` with `body` now ("" if it would pass)."""
+        if self._gate is None:
+            return ""
+        return self._gate(p.resolve_command(command), dict(body or {}))
+
     def request(self, command, body: Any = None, **kw: Any) -> Exchange:
-        """Queue a request (raises LocalProtocolError for values the protocol refuses)."""
+        """Queue a request. Raises `SendRefused` when the gate refuses it, LocalProtocolError for
+        values the protocol refuses; in both cases nothing is queued."""
+        if self._gate is not None:
+            cmd = p.resolve_command(command)
+            reason = self._gate(cmd, dict(body or {}))
+            if reason:
+                self.refused.emit(cmd, reason)
+                raise SendRefused(reason, cmd)
+            command = cmd
         ex = self.session.request(command, body, now=self.now(), **kw)
         self._service()
         return ex

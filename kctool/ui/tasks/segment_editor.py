@@ -310,6 +310,10 @@ class TaskEditor(QWidget):
             return False
         try:
             packets = split_task(None, self.task)
+            refused = self.bridge.refusal(int(self.kind), packets[0]) if packets else ""
+            if refused:  # the bridge's gate (arming) would refuse the first packet: say so up front
+                self.show_problem(tr("Send task"), refused)
+                return False
             self.upload = BridgeUpload(self.bridge, packets, kind=self.kind, faults=faults,
                                        timeout_ms=timeout_ms, parent=self)
         except KctoolError as e:

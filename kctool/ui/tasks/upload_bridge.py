@@ -22,7 +22,11 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from dataclasses import replace
+
 from PySide6.QtCore import QObject, Signal
+
+from kctool.errors import KctoolError
 
 from kctool.session.events import Cancelled, ReplyReceived, TimedOut
 from kctool.tasks import PacketAcked, PacketSent, Uploader, UploadFinished
@@ -113,7 +117,13 @@ class BridgeUpload(QObject):
     def _run(self, step) -> None:
         self._busy = True
         try:
-            out = list(step())
+            try:
+                out = list(step())
+            except KctoolError as e:  # the bridge's gate refused a packet (disarmed mid-upload)
+                out = list(self.uploader.cancel(self.bridge.now()))
+                if self.uploader.result is not None:
+                    self.uploader.result = replace(self.uploader.result, message=str(e))
+                    out = [self.uploader.result]
             while self._pending:  # events the bridge emitted while the uploader was inside `step`
                 ev = self._pending.pop(0)
                 out.extend(self.uploader.handle(ev, self.bridge.now()))
