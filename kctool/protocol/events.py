@@ -79,6 +79,8 @@ POINT_SEQUENCE_ERROR = 0x3006
 PATH_SEQUENCE_ERROR = 0x3007
 TASK_POINT_UNREACHABLE = 0x4001
 WRONG_TASK = 0x3001
+#: events that mean the vehicle is held by an emergency stop (the status strip's "E-STOP")
+EMERGENCY_STOP_EVENTS = frozenset({0x2004, 0x200A, 0x200C})
 
 
 def describe_event(code: int, lang: str = "en") -> str:

@@ -1,17 +1,21 @@
 """The reply panel: what came back for the last request, already decoded by the protocol core.
 
 States: empty → sending → reply (exec code green for success, red otherwise) or timed out.
-The panel only displays a `Packet`; it never decodes bytes itself.
+The panel displays the `Packet` the session decoded (with its request, so a 0x02 reply shows
+the members the request named); only the field spans for the tree and the hex view are added to
+that packet, lazily, when it is first shown (`spans_of`). A numeric field's context menu offers
+"Plot this field" (`plot_requested`).
 """
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QPoint, Qt, Signal
 from PySide6.QtGui import QBrush, QColor, QFont, QIcon
 from PySide6.QtWidgets import (
-    QHeaderView, QLabel, QStyle, QTabWidget, QTreeWidget, QTreeWidgetItem, QVBoxLayout, QWidget,
+    QHeaderView, QLabel, QMenu, QStyle, QTabWidget, QTreeWidget, QTreeWidgetItem, QVBoxLayout, QWidget,
 )
 
+from kctool.live.fields import plottable
 from kctool.protocol.codec import Packet
 from kctool.protocol.diagnostics import Severity
 from kctool.protocol.explain import value_text
@@ -22,6 +26,16 @@ from kctool.ui.hexview.panel import HexPanel
 
 PATH_ROLE = Qt.ItemDataRole.UserRole + 1
 _DIM = QBrush(QColor("#7a7f87"))
+
+
+def spans_of(packet: Packet) -> list:
+    """The field spans of `packet`, computed from its bytes on first use and kept on it. Spans
+    depend on the layout only, so the body, derived values and diagnostics stay the session's."""
+    if packet.spans is None:
+        from kctool.protocol import decode
+
+        packet.spans = decode(packet.raw, explain=True).spans or []
+    return packet.spans
 
 
 def _parent_path(path: str) -> str:
@@ -39,9 +53,11 @@ def _last_name(path: str) -> str:
 class ReplyPanel(QWidget):
     """Signals:
         field_clicked(str): a field of the reply was clicked (its span path).
+        plot_requested(int, str): "Plot this field" on a numeric field: (command code, path).
     """
 
     field_clicked = Signal(str)
+    plot_requested = Signal(int, str)
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -64,6 +80,8 @@ class ReplyPanel(QWidget):
         self.tree.header().setSectionResizeMode(2, QHeaderView.ResizeMode.ResizeToContents)
         self.tree.itemClicked.connect(self.on_tree_itemClicked)
         self.tree.currentItemChanged.connect(self.on_tree_currentItemChanged)
+        self.tree.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
+        self.tree.customContextMenuRequested.connect(self.on_tree_customContextMenuRequested)
 
         self.raw = HexPanel()
         self.raw.field_clicked.connect(self.on_raw_field_clicked)
@@ -99,12 +117,8 @@ class ReplyPanel(QWidget):
         self._render(("sending", command, sequence))
 
     def show_reply(self, packet: Packet, rtt_ms: float | None = None) -> None:
-        """Show a decoded reply (`packet` from ``p.decode(data, explain=True)``; without spans the
-        tree is built from a re-decode of ``packet.raw``). `rtt_ms`: round-trip time."""
-        if packet.spans is None:
-            from kctool.protocol import decode
-
-            packet = decode(packet.raw, explain=True)
+        """Show a decoded reply: the session's packet as it is (decoded with its request); spans
+        are added lazily (`spans_of`), never a second decode of the values. `rtt_ms`: round-trip time."""
         self._render(("reply", packet, rtt_ms))
 
     def show_timeout(self, command: Command, after_ms: float, attempts: int = 1) -> None:
@@ -204,6 +218,7 @@ class ReplyPanel(QWidget):
             parts.append("<span style='color:#8d5b00'>" + self.tr("{n} warning(s)").format(n=warnings) + "</span>")
         self._set_banner("ok" if ok and not errors else "bad", " · ".join(parts))
 
+        spans_of(packet)
         self.raw.set_packet(packet.raw, packet)
         self._fill_tree(packet, lang)
         self._fill_diagnostics(packet)
@@ -254,7 +269,7 @@ class ReplyPanel(QWidget):
         if packet.derived:
             d = QTreeWidgetItem([self.tr("derived"), "", ""])
             for k, v in packet.derived.items():
-                d.addChild(QTreeWidgetItem([k, str(v), ""]))
+                d.addChild(_derived_item(k, v))
             self.tree.addTopLevelItem(d)
         self.tree.expandAll()
         header_root.setExpanded(False)
@@ -300,6 +315,29 @@ class ReplyPanel(QWidget):
         if isinstance(off, int):
             self.raw.hex.set_selection(off, 1)
 
+    def on_tree_customContextMenuRequested(self, pos: QPoint) -> None:
+        item = self.tree.itemAt(pos)
+        menu = self.plot_menu(item)
+        if menu is not None:
+            menu.exec(self.tree.viewport().mapToGlobal(pos))
+
+    def plot_menu(self, item: QTreeWidgetItem | None) -> QMenu | None:
+        """The context menu of a tree row: "Plot this field" where the field is a number of the
+        shown reply or push (None elsewhere). Tests trigger its action."""
+        packet = self.packet()
+        path = item.data(0, PATH_ROLE) if item is not None else None
+        if packet is None or packet.command is None or not isinstance(path, str) or not packet.is_reply:
+            return None
+        ref = plottable(packet.command, path)
+        if ref is None:
+            return None
+        menu = QMenu(self.tree)
+        action = menu.addAction(self.tr("Plot this field"))
+        action.setObjectName("plotFieldAction")
+        action.setToolTip(ref.key)
+        action.triggered.connect(lambda _=False, c=packet.command.code, p=ref.path: self.plot_requested.emit(c, p))
+        return menu
+
     def _iter_items(self):
         stack = [self.tree.topLevelItem(i) for i in range(self.tree.topLevelItemCount())]
         while stack:
@@ -310,6 +348,25 @@ class ReplyPanel(QWidget):
     def find_item(self, path: str) -> QTreeWidgetItem | None:
         """The tree row of span `path` ("body.x"), for tests and linking."""
         return next((it for it in self._iter_items() if it.data(0, PATH_ROLE) == path), None)
+
+
+def _derived_item(name: str, value) -> QTreeWidgetItem:
+    """A derived value as a tree row: lists of members (0x02) by name, one row each."""
+    if isinstance(value, list):
+        item = QTreeWidgetItem([name, f"{len(value)}", ""])
+        for i, v in enumerate(value):
+            if isinstance(v, dict) and "name" in v:
+                label = f"{v.get('name')}@{v.get('offset', 0)}"
+                shown = v.get("value", "")
+                child = QTreeWidgetItem([label, str(shown), f"{v.get('length', '')} B" if "length" in v else ""])
+                raw = v.get("raw")
+                if isinstance(raw, (bytes, bytearray)):
+                    child.setToolTip(1, raw.hex(" "))
+            else:
+                child = QTreeWidgetItem([f"#{i}", v.hex(" ") if isinstance(v, (bytes, bytearray)) else str(v), ""])
+            item.addChild(child)
+        return item
+    return QTreeWidgetItem([name, str(value), ""])
 
 
 def _esc(text: str) -> str:
