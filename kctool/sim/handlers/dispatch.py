@@ -11,6 +11,7 @@ import logging
 
 from kctool.protocol import actions as A
 from kctool.protocol import events as E
+from kctool.protocol.header import ExecCode
 from kctool.sim.handlers.context import Reply, Request
 from kctool.sim.tasks.base import FAILED, PAUSED
 from kctool.sim.tasks.order import OrderRejected, OrderTask, check_order
@@ -18,8 +19,8 @@ from kctool.sim.vehicle import AUTO, LOC_LOCATING, NEARBY_TTL, Vehicle
 
 log = logging.getLogger(__name__)
 
-CONFLICT = 0x80
-FAILED_CODE = 0x01
+CONFLICT = ExecCode.CONFLICT
+FAILED_CODE = ExecCode.FAILED
 EVENT_HOLD = 30.0
 RESUME_SEQUENCE_ERROR = 0x3008
 # 0xAF table caps, so that the reply stays within 512 bytes

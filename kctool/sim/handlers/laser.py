@@ -10,28 +10,31 @@ from __future__ import annotations
 import math
 
 from kctool.maps import Pose, RouteError
+from kctool.protocol.commands.laser import MAP_NAME_WIDTH, NAV_POINT_SLOTS, NavMode, NavOperation, TaskStatus
+from kctool.protocol.header import ExecCode
 from kctool.sim.handlers.context import Reply, Request
 from kctool.sim.motion import CurveLeg, Leg, line_leg
 from kctool.sim.tasks.base import CANCELLED, COMPLETED, FAILED, PAUSED, RUNNING, curve_legs, partial_curve_leg
 from kctool.sim.tasks.laser import FailedNav, LaserNav
 from kctool.sim.vehicle import AUTO, LOC_LOCATING, MANUAL, Vehicle
 
-CONFLICT = 0x80
-FAILED_CODE = 0x01
-START, CANCEL, PAUSE, RESUME, CREATE_PAUSED, RETURN_HOME, ONTO_PATH, CANCEL_NOW = range(8)
-TO_POINT, TO_PATH_POINT, FREE = 0, 1, 2
+CONFLICT = ExecCode.CONFLICT
+FAILED_CODE = ExecCode.FAILED
+START, CANCEL, PAUSE, RESUME, CREATE_PAUSED, RETURN_HOME, ONTO_PATH, CANCEL_NOW = NavOperation
+TO_POINT, TO_PATH_POINT, FREE = NavMode
 
 
 def task_status(v: Vehicle) -> int:
     """0x17 / 0x1D task status for whatever task the vehicle has."""
     t = v.task
     if t is None:
-        return 0
+        return TaskStatus.NONE
     if isinstance(t, (LaserNav, FailedNav)):
         return t.status_code
     if getattr(t, "started", True) is False:
-        return 0
-    return {RUNNING: 2, PAUSED: 3, COMPLETED: 4, FAILED: 5, CANCELLED: 0}.get(t.state, 0)
+        return TaskStatus.NONE
+    return {RUNNING: TaskStatus.HEADING, PAUSED: TaskStatus.PAUSED, COMPLETED: TaskStatus.COMPLETED,
+            FAILED: TaskStatus.FAILED, CANCELLED: TaskStatus.NONE}.get(t.state, TaskStatus.NONE)
 
 
 def target_id(v: Vehicle) -> int:
@@ -212,7 +215,7 @@ def run_status(req: Request, body: dict) -> Reply:
         "mileage": v.mileage, "run_time": v.time * 1000.0, "total_run_time": v.total_run_ms,
         "localisation_state": v.localisation,
         "traffic_controlled": 1 if v.traffic.waiting else 0,
-        "map_count": 1, "map_name": v.site.name.encode("ascii", "replace").decode()[:64],
+        "map_count": 1, "map_name": v.site.name.encode("ascii", "replace").decode()[:MAP_NAME_WIDTH],
         "confidence": 0.0 if v.localisation == LOC_LOCATING else 0.98,
     }
 
@@ -223,8 +226,8 @@ def nav_status(req: Request, body: dict) -> Reply:
     passed = t.passed_ids() if t is not None else []
     remaining = t.remaining_ids() if t is not None and t.active else []
     return 0, {"status": task_status(v), "target_id": target_id(v) & 0xFFFF,
-               "passed_points": [p & 0xFFFF for p in passed][-126:],
-               "remaining_points": [p & 0xFFFF for p in remaining][:126]}
+               "passed_points": [p & 0xFFFF for p in passed][-NAV_POINT_SLOTS:],
+               "remaining_points": [p & 0xFFFF for p in remaining][:NAV_POINT_SLOTS]}
 
 
 HANDLERS = {0x11: switch_mode, 0x14: relocate, 0x15: position, 0x16: navigate, 0x17: run_status,

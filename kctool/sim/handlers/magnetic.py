@@ -5,15 +5,19 @@ from __future__ import annotations
 import math
 
 from kctool.maps import Pose
+from kctool.protocol.commands.magnetic import MagneticControl
+from kctool.protocol.header import ExecCode
 from kctool.sim.handlers.context import Reply, Request
 from kctool.sim.motion import wrap
 from kctool.sim.tasks.base import RUNNING
 from kctool.sim.tasks.magnetic import MagneticTask, segment_tags
 from kctool.sim.vehicle import LOC_LOCATING
 
-CONFLICT = 0x80
-FAILED = 0x01
-PAUSE, CONTINUE, CANCEL, START, CLEAR_FAULT, CANCEL_AFTER_TURN = 0x00, 0x01, 0x02, 0x03, 0x06, 0x07
+CONFLICT = ExecCode.CONFLICT
+FAILED = ExecCode.FAILED
+PAUSE, CONTINUE, CANCEL, START = (MagneticControl.PAUSE, MagneticControl.CONTINUE, MagneticControl.CANCEL,
+                                 MagneticControl.START)
+CLEAR_FAULT, CANCEL_AFTER_TURN = MagneticControl.CLEAR_FAULT, MagneticControl.CANCEL_AFTER_TURN
 
 
 def _task(req: Request) -> MagneticTask | None:

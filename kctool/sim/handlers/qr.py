@@ -10,17 +10,21 @@ from __future__ import annotations
 
 import math
 
+from kctool.protocol.commands.qr import QrControl
+from kctool.protocol.header import ExecCode
 from kctool.sim.handlers.context import Reply, Request
 from kctool.sim.tasks import qr_upload as U
 from kctool.sim.tasks.base import PAUSED, RUNNING
 from kctool.sim.tasks.qr import QR_IDLE, QR_OFF_TAG, QrTask
 from kctool.sim.vehicle import Vehicle
 
-CONFLICT = 0x80
-FAILED = 0x01
+CONFLICT = ExecCode.CONFLICT
+FAILED = ExecCode.FAILED
 
-PAUSE_AT_POINT, CONTINUE, CANCEL, START, PASS_TRAFFIC, CLEAR_FAULT = 0x00, 0x01, 0x02, 0x03, 0x04, 0x06
-CANCEL_AT_POINT, PAUSE_NOW, START_NO_ADJUST, FLEXIBLE = 0x07, 0x08, 0x09, 0x0A
+C = QrControl
+PAUSE_AT_POINT, CONTINUE, CANCEL, START, PASS_TRAFFIC, CLEAR_FAULT = (C.PAUSE_AT_POINT, C.CONTINUE, C.CANCEL, C.START,
+                                                                     C.PASS_TRAFFIC, C.CLEAR_FAULT)
+CANCEL_AT_POINT, PAUSE_NOW, START_NO_ADJUST, FLEXIBLE = C.CANCEL_AT_POINT, C.PAUSE_NOW, C.START_NO_ADJUST, C.FLEXIBLE
 
 
 def _qr_task(v: Vehicle) -> QrTask | None:

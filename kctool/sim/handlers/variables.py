@@ -3,11 +3,12 @@ variable, is answered with exec code 0x01; nothing is written then."""
 
 from __future__ import annotations
 
+from kctool.protocol.header import ExecCode
 from kctool.protocol.types import align4
 from kctool.sim.handlers.context import Reply, Request
 from kctool.sim.variables import UnknownVariable
 
-FAILED = 0x01
+FAILED = ExecCode.FAILED
 
 
 def write_variable(req: Request, body: dict) -> Reply:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from kctool.protocol.commands.laser import TaskStatus
 from kctool.sim.motion import Leg
 from kctool.sim.tasks.base import CANCELLED, COMPLETED, FAILED, PAUSED, DriveTask
 
@@ -12,7 +13,7 @@ if TYPE_CHECKING:
     from kctool.sim.vehicle import Vehicle
 
 # 0x17 / 0x1D task status
-NONE, WAITING, HEADING, PAUSED_CODE, DONE, FAILED_CODE, EXITED = 0, 1, 2, 3, 4, 5, 6
+NONE, WAITING, HEADING, PAUSED_CODE, DONE, FAILED_CODE, EXITED = tuple(TaskStatus)[:7]
 
 
 class LaserNav(DriveTask):

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
+from kctool.protocol.commands.magnetic import MagneticNavStatus
 from kctool.sim.motion import Leg, line_leg, wrap
 from kctool.sim.tasks.base import CANCELLED, COMPLETED, PAUSED, RUNNING, DriveTask, curve_legs
 
@@ -17,7 +18,7 @@ if TYPE_CHECKING:
     from kctool.sim.vehicle import Vehicle
 
 # 0xE2 navigation status
-IDLE, PAUSED_CODE, RUNNING_CODE, CANCELLED_CODE, DONE = 0, 1, 2, 3, 4
+IDLE, PAUSED_CODE, RUNNING_CODE, CANCELLED_CODE, DONE = MagneticNavStatus
 
 _TURN_AFTER = {0x01: math.pi / 2, 0x02: -math.pi / 2, 0x04: math.pi / 2, 0x05: -math.pi / 2}
 _TURN_BEFORE = {0x06: math.pi / 2, 0x07: -math.pi / 2, 0x08: math.pi / 2, 0x09: -math.pi / 2}

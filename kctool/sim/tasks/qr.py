@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from typing import TYPE_CHECKING
 
+from kctool.protocol.commands.qr import QrRunStatus
 from kctool.sim.motion import Leg, line_leg, wrap
 from kctool.sim.tasks.base import CANCELLED, COMPLETED, FAILED, PAUSED, RUNNING, DriveTask
 
@@ -18,8 +19,9 @@ if TYPE_CHECKING:
     from kctool.sim.vehicle import Vehicle
 
 # 0xF2 / 0xF8 run status
-QR_DONE, QR_RUNNING, QR_PAUSED, QR_TOO_MANY, QR_OFF_TAG, QR_DOWNLOAD_FAILED = 0x00, 0x01, 0x02, 0x03, 0x04, 0x05
-QR_BAD_TASK, QR_IDLE = 0x09, 0x0A
+S = QrRunStatus
+QR_DONE, QR_RUNNING, QR_PAUSED, QR_TOO_MANY, QR_OFF_TAG = S.DONE, S.RUNNING, S.PAUSED, S.TOO_MANY, S.OFF_TAG
+QR_DOWNLOAD_FAILED, QR_BAD_TASK, QR_IDLE = S.DOWNLOAD_FAILED, S.BAD_TASK, S.IDLE
 
 
 class QrTask(DriveTask):
