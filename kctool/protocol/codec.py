@@ -106,6 +106,8 @@ def encode_body(command: Command | int | str, message_type: int, body: Any = Non
                                      f"{'reply' if message_type else 'request'}; got fields {sorted(body)}")
         return b""
     data = encode_area(compile_layout(layout), body, keep_counts=keep_counts, unchecked=unchecked)
+    if message_type == REPLY and cmd.reply_padding:
+        data += bytes(cmd.reply_padding)  # what real controllers send (Command.reply_padding)
     if len(data) > MAX_DATA and not unchecked:
         raise LocalProtocolError(f"{cmd.hex} {cmd.en}: the data area would be {len(data)} bytes; the "
                                  f"protocol allows at most {MAX_DATA} (header field data_length, spec §3.1)")
@@ -267,6 +269,8 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
             diags.extend(bdiags)
             if spans is not None:
                 spans.extend(bspans)
+            if consumed < len(area) and mtype == REPLY and cmd.reply_padding:
+                consumed = _padding(diags, cmd, area, consumed)
             if consumed < len(area):
                 _note(diags, Severity.WARNING, "trailing-bytes",
                       f"{len(area) - consumed} byte(s) after the end of the {plan.title} layout "
@@ -282,6 +286,19 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
         _note(diags, Severity.WARNING, "trailing-bytes",
               f"{actual - area_len} byte(s) beyond data_length", HEADER_SIZE + area_len)
     return _finish(packet, strict)
+
+
+def _padding(diags: list, cmd: Command, area: bytes, consumed: int) -> int:
+    """Consume the reply padding a command declares (`Command.reply_padding`): zero bytes pass
+    silently, non-zero ones are reported. Returns the new consumed count."""
+    pad = area[consumed:consumed + cmd.reply_padding]
+    if len(pad) < cmd.reply_padding:
+        return consumed  # not the padded form: the bytes are reported as trailing
+    if pad.count(0) != len(pad):
+        _note(diags, Severity.WARNING, "reserved-nonzero",
+              f"the {len(pad)} padding byte(s) after the {cmd.hex} reply table are {pad.hex(' ')}, should be 0",
+              HEADER_SIZE + consumed, "body.padding")
+    return consumed + len(pad)
 
 
 def _trailing_hint(plan, body: dict, extra: int) -> str:

@@ -59,7 +59,9 @@ def test_round_trip_and_construct_agree(command, mtype):
             [str(d) for d in packet.diagnostics]
         assert strip_derived(info, packet.body) == value
         # construct, from the same declaration, builds the same bytes and parses the same value
-        assert layout.build(packet.body) == data
+        # (a reply's declared padding, Command.reply_padding, follows the table as zero bytes)
+        padding = bytes(command.reply_padding if mtype else 0)
+        assert layout.build(packet.body) + padding == data
         assert _to_plain(layout.parse(data)) == _to_plain(packet.body)
 
     check()

@@ -255,15 +255,14 @@ ROWS = [
         encode="fixed", fixed=edit(printed("5.4-request"), (0x42, b"\0\0")),
         deviations={"count-mismatch": "count-mismatch", "inconsistent-flags": None}),
     Row("5.5-reply", "5.5-reply", printed("5.5-reply"),
-        header(0x17, 1, 0xC000), {**_BODY_0x17, "trailing": bytes(4)},   # data+0xBC..0xBF beyond the table
+        header(0x17, 1, 0xC000), _BODY_0x17,   # data+0xBC..0xBF: the declared zero padding (finding 7)
         {(W, "big-endian-length", 0x18),
          (W, "reserved-nonzero", 0x1C + 0x72),
-         (W, "enum-unknown", 0x1C + 0x51),            # positioning mode 0 is not in the table (1..6)
-         (W, "trailing-bytes", 0x1C + 0xBC)},
-        # corrected: little-endian length of 188, reserved 0x72 zeroed, 4 trailing bytes dropped
+         (W, "enum-unknown", 0x1C + 0x51)},           # positioning mode 0 is not in the table (1..6)
+        # corrected: little-endian length of 192 (the padded form real controllers send), reserved 0x72 zeroed
         encode="fixed",
-        fixed=edit(printed("5.5-reply")[:-4], (0x18, (188).to_bytes(2, "little")), (0x1C + 0x72, b"\0\0")),
-        deviations={"big-endian-length": "big-endian-length", "trailing-bytes": "trailing-bytes",
+        fixed=edit(printed("5.5-reply"), (0x18, (192).to_bytes(2, "little")), (0x1C + 0x72, b"\0\0")),
+        deviations={"big-endian-length": "big-endian-length", "trailing-bytes": None,
                     "reserved-nonzero": "reserved-nonzero", "enum-unknown": "enum-unknown",
                     "parse-listing-misaligned": None}),
     Row("5.6-reply", "5.6-reply", printed("5.6-reply"),

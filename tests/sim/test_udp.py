@@ -69,7 +69,8 @@ def test_spec_only_client_reads_run_status(server, udp):
     st = spec_parse_run_status(data)
     assert st["auth"] == SPEC_AUTH and st["version"] == 1 and st["type"] == 1 and st["service"] == 0x10
     assert (st["seq"], st["command"], st["exec"]) == (4711, 0x17, 0)
-    assert st["length"] == 0xBC
+    assert st["length"] == 0xC0  # 192: the table's 188 + 4 zero bytes, as real controllers send
+    assert data[28 + 0xBC:] == bytes(4)
     assert (st["x"], st["y"]) == (5.0, 0.0) and 0 < st["battery"] <= 1
     assert st["mode"] == 1 and st["map_state"] == 0 and st["loc_state"] in (1, 3)
     assert st["map_name"] == "demo-warehouse" and 0 < st["confidence"] <= 1
