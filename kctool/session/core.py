@@ -25,6 +25,7 @@ from typing import Any
 
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
+from kctool.protocol.commands.dispatch import SubscribeResult
 from kctool.protocol.registry import Command, Effect
 from kctool.session.events import (
     BadDatagram, Cancelled, DatagramReceived, DatagramSent, DuplicateReply, Event, Exchange, ExchangeState,
@@ -135,8 +136,9 @@ class Session:
     def subscribe(self, items: list[tuple[int, int, int]], *, now: float, uuid: str | None = None,
                   tag: Any = None) -> Subscription:
         """Subscribe to pushed replies: items of (command 0xAF/0xB0, interval ms, duration ms)."""
-        if not items or len(items) > 8:
-            raise LocalProtocolError("a subscription takes 1 to 8 items (0xB1 has 8 slots)")
+        slots = p.REGISTRY.get(SUBSCRIBE).limits.slots or 0
+        if not items or len(items) > slots:
+            raise LocalProtocolError(f"a subscription takes 1 to {slots} items (0xB1 has {slots} slots)")
         for code, interval, duration in items:
             cmd = p.REGISTRY.get(code)
             if cmd is None or not cmd.pushable:
@@ -314,7 +316,7 @@ class Session:
                       packet.raw.hex(" "))
         if isinstance(ex.tag, _SubscriptionTag) and ex.tag.sub.active:
             sub = ex.tag.sub
-            ok = packet.exec_code == 0 and packet.body.get("errcode", 0) == 0
+            ok = packet.exec_code == p.ExecCode.OK and packet.body.get("errcode", 0) == SubscribeResult.OK
             if ok:
                 sub.confirmed = True
                 sub.expires_at = (ex.last_sent if ex.last_sent is not None else now) + sub.duration

@@ -12,8 +12,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from kctool.protocol import actions as A
+from kctool.protocol.commands.dispatch import ActionState
 
-WAITING, INITIALISING, RUNNING, FINISHED, FAILED, CANCELLED, PAUSED = range(7)
+WAITING, INITIALISING, RUNNING, FINISHED, FAILED, CANCELLED, PAUSED = ActionState
 #: How many action states 0xAF reports (most recent last).
 REPORTED = 16
 FORK_SPEED = 0.2  # m/s

@@ -8,9 +8,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from kctool.protocol.commands.dispatch import SUBSCRIPTION_SLOTS
+
 PUSHABLE = (0xAF, 0xB0)
 MIN_INTERVAL = 0.02  # s: faster requests are served at this rate
-MAX_PER_CLIENT = 8
+MAX_PER_CLIENT = SUBSCRIPTION_SLOTS
 
 
 @dataclass

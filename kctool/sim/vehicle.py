@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 
 from kctool.maps import Pose
 from kctool.protocol import actions as A
+from kctool.protocol.commands.laser import LocalisationState, Mode
 from kctool.sim.actions import ActionRunner, action_duration
 from kctool.sim.battery import Battery
 from kctool.sim.sitemap import SiteView
@@ -24,8 +25,8 @@ NEARBY_MARGIN = 0.5  # m: an outline this close to the path ahead blocks the veh
 LOOKAHEAD = 2.0  # m
 
 # localisation states (0x17 0x70)
-LOC_FAILED, LOC_OK, LOC_LOCATING, LOC_DONE = 0, 1, 2, 3
-MANUAL, AUTO = 0, 1
+LOC_FAILED, LOC_OK, LOC_LOCATING, LOC_DONE = LocalisationState
+MANUAL, AUTO = Mode
 
 EVENT_BLOCKED = 0x200D  # non-contact safety: mid-field stop
 EVENT_OBSTACLE = 0x011F  # slowing for an obstacle

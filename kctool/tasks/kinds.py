@@ -18,7 +18,8 @@ import construct as cs
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
 from kctool.protocol.commands.magnetic import MagneticLandmark, Tagmark
-from kctool.protocol.commands.qr import QrActionLandmark, QrLandmark, SpliceLandmark
+from kctool.protocol import types as T
+from kctool.protocol.commands.qr import QrActionLandmark, QrControl, QrLandmark, SpliceLandmark
 from kctool.protocol.header import MAX_DATA
 from kctool.protocol.registry import Command
 from kctool.protocol.schema import StructInfo, schema_of
@@ -87,21 +88,31 @@ class KindSpec:
 PACKET_LIMIT = MAX_DATA
 
 _ANGLE = ("angle_limit_enabled", "angle_limit")
+_ANGLE_DEFAULTS = {"angle_limit_enabled": None, "angle_limit": 0}
+#: 0xE0 counts its landmarks in a U16; in practice the 512-byte packet is the limit (about 40
+#: segments with their tags)
+_U16_MAX = T.INT_LIMITS["H"][1]
+
+
+def _spec(kind: TaskKind, layout: cs.Struct, table: str, tags: cs.Struct | None, params: tuple[str, ...],
+          derived: tuple[str, ...], defaults: dict[str, Any]) -> KindSpec:
+    """A kind's spec with the segment limits its command declares (`protocol.Limits`)."""
+    limits = kind.command.limits
+    return KindSpec(kind, layout, table, tags, limits.segments or _U16_MAX, limits.segments_per_packet,
+                    params, derived, defaults)
+
+
 _SPECS = {
-    TaskKind.QR: KindSpec(TaskKind.QR, QrLandmark, "segments", None, 30, 30, _ANGLE, (),
-                          {"angle_limit_enabled": None, "angle_limit": 0}),
-    TaskKind.LONG_QR: KindSpec(TaskKind.LONG_QR, QrLandmark, "segments", None, 2048, 30, _ANGLE,
-                               ("total_segments", "segment_offset"),
-                               {"angle_limit_enabled": None, "angle_limit": 0}),
-    TaskKind.LONG_QR_ACTIONS: KindSpec(TaskKind.LONG_QR_ACTIONS, QrActionLandmark, "segments", None, 2048, 20,
-                                       _ANGLE, ("total_segments", "segment_offset"),
-                                       {"angle_limit_enabled": None, "angle_limit": 0}),
-    TaskKind.SPLICE_QR: KindSpec(TaskKind.SPLICE_QR, SpliceLandmark, "segments", None, 1392, None,
-                                 ("control", "task_sequence"), ("end_tag_id", "path_sequence"),
-                                 {"control": 0x03, "task_sequence": 1}),
-    # U16 counts; in practice the 512-byte packet is the limit (about 40 segments with their tags)
-    TaskKind.MAGNETIC: KindSpec(TaskKind.MAGNETIC, MagneticLandmark, "landmarks", Tagmark, 0xFFFF, None,
-                                ("stop_distance",), (), {"stop_distance": 0.0}),
+    TaskKind.QR: _spec(TaskKind.QR, QrLandmark, "segments", None, _ANGLE, (), _ANGLE_DEFAULTS),
+    TaskKind.LONG_QR: _spec(TaskKind.LONG_QR, QrLandmark, "segments", None, _ANGLE,
+                            ("total_segments", "segment_offset"), _ANGLE_DEFAULTS),
+    TaskKind.LONG_QR_ACTIONS: _spec(TaskKind.LONG_QR_ACTIONS, QrActionLandmark, "segments", None, _ANGLE,
+                                    ("total_segments", "segment_offset"), _ANGLE_DEFAULTS),
+    TaskKind.SPLICE_QR: _spec(TaskKind.SPLICE_QR, SpliceLandmark, "segments", None,
+                              ("control", "task_sequence"), ("end_tag_id", "path_sequence"),
+                              {"control": int(QrControl.START), "task_sequence": 1}),
+    TaskKind.MAGNETIC: _spec(TaskKind.MAGNETIC, MagneticLandmark, "landmarks", Tagmark,
+                             ("stop_distance",), (), {"stop_distance": 0.0}),
 }
 
 

@@ -177,7 +177,7 @@ class Uploader:
         if isinstance(event, ReplyReceived):
             st.rtt = event.rtt
             st.exec_code = event.packet.exec_code
-            if st.exec_code == 0:
+            if st.exec_code == p.ExecCode.OK:
                 st.state = PacketState.ACKED
                 out: list[UploadEvent] = [PacketAcked(st.index, event.rtt, self.progress)]
                 if st.index + 1 < len(self.packets):

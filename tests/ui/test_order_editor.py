@@ -12,7 +12,7 @@ from kctool.session.profile import ConnectionProfile
 from kctool.sim import SimConfig, SimServer
 from kctool.ui.session_bridge import SessionBridge
 from kctool.ui.tasks.order_editor import OrderEditor, parse_ids
-from kctool.ui.tasks.order_progress import read_progress
+from kctool.tasks.order_progress import read_progress
 
 WAREHOUSE = resource_path("maps", "demo-warehouse.xmap")
 

@@ -20,6 +20,15 @@ class NavWay(CodeTable):
     TARGET = 2, "目标点导航", "target-point navigation"
 
 
+class Posture(CodeTable):
+    """0xAE ``paths[].posture``."""
+
+    FORWARD = 0, "正走", "forward"
+    BACKWARD = 1, "倒走", "backward"
+    CRAB_LEFT = 2, "左横移", "crab left"
+    CRAB_RIGHT = 3, "右横移", "crab right"
+
+
 class AgvState(CodeTable):
     """0xAF ``running.agv_state``."""
 
@@ -103,9 +112,7 @@ OrderPath = T.struct(
     T.u8("fix_angle_mode", "是否固定角度", "fixed heading mode",
          choices={0: ("不使用", "off"), 1: ("固定地图角度", "fixed map angle"),
                   2: ("固定路径角度", "fixed angle to the path (not for laser navigation)")}),
-    T.u8("posture", "行驶姿态", "driving posture",
-         choices={0: ("正走", "forward"), 1: ("倒走", "backward"), 2: ("左横移", "crab left"),
-                  3: ("右横移", "crab right")}),
+    T.u8("posture", "行驶姿态", "driving posture", choices=Posture),
     T.count("action_count", T.U8, "actions", "动作结构体数组结构体个数", "action count"),
     T.reserved(1),
     T.f32("max_speed", "指定的目标最大速度", "maximum speed", unit="m/s", help_en="0: map default"),

@@ -32,6 +32,15 @@ class Mode(CodeTable):
     AUTO = 1, "切换至自动模式", "automatic"
 
 
+class LocalisationState(CodeTable):
+    """0x17 ``localisation_state``."""
+
+    FAILED = 0, "失败", "failed"
+    OK = 1, "成功", "succeeded"
+    LOCATING = 2, "定位中", "locating"
+    DONE = 3, "定位完成", "done"
+
+
 #: 0x17 ``map_name``: ASCII, zero-padded to this many bytes
 MAP_NAME_WIDTH = 64
 #: 0x1D passed / remaining point slots
@@ -168,9 +177,7 @@ RunStatusReply = T.struct(
     T.f64("mileage", "累计行驶里程", "total mileage", unit="m"),
     T.f64("run_time", "本次运行时间", "time since power-on", unit="ms"),
     T.f64("total_run_time", "累计运行时间", "total running time", unit="ms"),
-    T.u8("localisation_state", "机器人定位状态", "localisation state",
-         choices={0: ("失败", "failed"), 1: ("成功", "succeeded"), 2: ("定位中", "locating"),
-                  3: ("定位完成", "done")}),
+    T.u8("localisation_state", "机器人定位状态", "localisation state", choices=LocalisationState),
     T.u8("traffic_controlled", "交通管制", "traffic control",
          choices={0: ("未交通管制", "free"), 1: ("交通管制", "held")}),
     T.reserved(2),

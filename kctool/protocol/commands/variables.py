@@ -66,7 +66,8 @@ ReadVariablesReply = T.struct(
 
 
 #: where a 0x02 reply's values start in the datagram (header + value_id, total_length, reserved)
-VALUES_AT = HEADER_SIZE + T.offset_of(ReadVariablesReply, "values")
+VALUES_OFFSET = T.offset_of(ReadVariablesReply, "values")
+VALUES_AT = HEADER_SIZE + VALUES_OFFSET
 #: where a 0x02 reply's value_id sits in the datagram
 VALUE_ID_AT = HEADER_SIZE + T.offset_of(ReadVariablesReply, "value_id")
 #: a value member occupies its length rounded up to this many bytes

@@ -3,6 +3,7 @@ variable, is answered with exec code 0x01; nothing is written then."""
 
 from __future__ import annotations
 
+from kctool.protocol.commands.variables import VALUES_OFFSET
 from kctool.protocol.header import ExecCode
 from kctool.protocol.types import align4
 from kctool.sim.handlers.context import Reply, Request
@@ -42,7 +43,7 @@ def read_variables(req: Request, body: dict) -> Reply:
             if length <= 0 or off + length > size:
                 return FAILED, {"value_id": value_id, "total_length": 0}
             values += table.read_member(name, off, length).ljust(align4(length), b"\0")
-    return 0, {"value_id": value_id, "total_length": 8 + len(values), "values": bytes(values)}
+    return 0, {"value_id": value_id, "total_length": VALUES_OFFSET + len(values), "values": bytes(values)}
 
 
 def write_variables(req: Request, body: dict) -> Reply:

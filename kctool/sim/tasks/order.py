@@ -22,13 +22,14 @@ from typing import TYPE_CHECKING
 
 from kctool.maps import RouteError
 from kctool.protocol import events as E
+from kctool.protocol.commands.dispatch import NavWay
 from kctool.sim.motion import CurveLeg, Leg
 from kctool.sim.tasks.base import COMPLETED, PAUSED, RUNNING, DriveTask, curve_legs
 
 if TYPE_CHECKING:
     from kctool.sim.vehicle import Vehicle
 
-SPLICE, FREE, TARGET = 0, 1, 2
+SPLICE, FREE, TARGET = NavWay
 POSTURES = {0: None, 1: "backward", 2: "leftward", 3: "rightward"}
 
 

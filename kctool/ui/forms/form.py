@@ -38,7 +38,7 @@ from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case
 from kctool.ui import i18n
 from kctool.ui.forms import editors as E
 from kctool.ui.forms.rows_model import RowsModel
-from kctool.ui.forms.schema_values import carry_over, element_default, field_default
+from kctool.protocol.defaults import carry_over, element_default, field_default
 
 LEAF_SHAPES = ("number", "text", "bytes", "list", "bits")
 ScopeFn = Callable[[], "tuple | None"]

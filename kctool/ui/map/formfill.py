@@ -16,7 +16,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from kctool.maps import SiteMap
-from kctool.ui.map import targets
+from kctool.tasks import targets
 
 #: 0x16 fields carried over from the form when a pick replaces the destination: how to drive,
 #: not where to.

@@ -42,7 +42,8 @@ from PySide6.QtCore import QObject, QTimer, Signal
 from PySide6.QtWidgets import QDockWidget, QWidget
 
 from kctool.maps import RouteError, SiteMap
-from kctool.ui.map import formfill, targets
+from kctool.tasks import targets
+from kctool.ui.map import formfill
 from kctool.ui.map.dock import MapDock
 from kctool.ui.map.status import AGV_STATUS, NAVIGATE_STATUS, RUN_STATUS, STATUS_COMMANDS, read_status
 from kctool.ui.map.view import MapView

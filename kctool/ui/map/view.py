@@ -2,7 +2,7 @@
 
 It draws a `kctool.maps.SiteMap`, live vehicles, and lets the user pick targets, paths, poses
 and points on paths. It never sends anything: picks leave as signals, and the bodies for the
-requests are built by the Qt-free `kctool.ui.map.targets`.
+requests are built by the Qt-free `kctool.tasks.targets`.
 
 Mouse: wheel zooms, left-drag pans (except with the Pose tool, where it sets the pose; the
 middle button still pans), right-drag zooms, right-click opens a small menu. Esc clears picks.
@@ -26,7 +26,8 @@ from PySide6.QtWidgets import QMenu, QWidget
 
 from kctool.maps import MapFileError, Point, RouteError, SiteMap, geometry_of, load_map
 from kctool.maps.model import AREA_CLASSES
-from kctool.ui.map import style, targets
+from kctool.tasks import targets
+from kctool.ui.map import style
 from kctool.ui.map.layers import AreaLayer, ArrowLayer, CurveLayer, LabelLayer, PointLayer, colour
 from kctool.ui.map.overlays import PickOverlay, RouteItem, TrailItem, VehicleItem, route_polyline
 from kctool.ui.map.status import read_status, task_status_text
@@ -44,6 +45,8 @@ class Tool(str, enum.Enum):
 
 #: Layer keys for `MapView.set_layer_visible`; a group key ("points", "curves", "areas")
 #: hides its members too.
+#: the canvas key that clears targets, path, pose and spot (Esc is STOP everywhere)
+CLEAR_KEY, CLEAR_KEY_TEXT = Qt.Key.Key_Backspace, "Backspace"
 POINT_LAYERS = tuple(f"point:{c}" for c in style.POINT_CLASS_ORDER)
 AREA_LAYERS = tuple(f"area:{k}" for k in style.AREA_ORDER)
 LAYER_GROUPS: dict[str, tuple[str, ...]] = {
@@ -613,7 +616,7 @@ class MapView(pg.PlotWidget):
         ev.accept()
 
     def keyPressEvent(self, ev: QKeyEvent) -> None:  # noqa: N802 - Qt override
-        if ev.key() == Qt.Key.Key_Escape:
+        if ev.key() == CLEAR_KEY:  # Esc is STOP everywhere (kctool.ui.stopkeys)
             self.clear_picks()
             ev.accept()
             return

@@ -53,7 +53,7 @@ from kctool.tasks.jsonfile import load_order, order_from_dict, order_to_dict, sa
 from kctool.tasks.orders import INSTANT_ACTION, ORDER, OrderBuilder, OrderKey
 from kctool.ui import i18n
 from kctool.ui.forms.form import FormContext, StructForm
-from kctool.ui.tasks.order_progress import ACTION_STATES, AGV_STATES, Progress, label, read_progress
+from kctool.tasks.order_progress import ACTION_STATES, AGV_STATES, Progress, label, read_progress
 
 AGV_STATUS, SUBSCRIBE = 0xAF, 0xB1
 FOLLOW_INTERVAL_MS = 200

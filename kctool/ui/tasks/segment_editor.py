@@ -30,6 +30,8 @@ from PySide6.QtWidgets import (
 
 from kctool import protocol as p
 from kctool.errors import KctoolError
+from kctool.protocol.commands.magnetic import MagneticControl
+from kctool.protocol.commands.qr import QrControl
 from kctool.protocol.diagnostics import Severity
 from kctool.tasks import (
     Finding, Task, TaskError, TaskFileError, TaskKind, UploadFinished, UploadState, check_task, load_task,
@@ -479,7 +481,7 @@ class QrTaskEditor(TaskEditor):
 
     @property
     def start_request(self):  # 0xF7 packets carry their own control field
-        return None if self.task.kind is TaskKind.SPLICE_QR else (0xF0, {"control": 3})
+        return None if self.task.kind is TaskKind.SPLICE_QR else (0xF0, {"control": int(QrControl.START)})
 
     def __init__(self, bridge=None, map_view=None, parent: QWidget | None = None, *,
                  kind: TaskKind | int = TaskKind.LONG_QR) -> None:
@@ -586,7 +588,7 @@ class MagneticTaskEditor(TaskEditor):
     """0xE0: landmarks (segments) and tagmarks, one packet."""
 
     kinds = (TaskKind.MAGNETIC,)
-    start_request = (0xE1, {"control": 3})
+    start_request = (0xE1, {"control": int(MagneticControl.START)})
 
     def __init__(self, bridge=None, parent: QWidget | None = None) -> None:
         super().__init__(Task.new(TaskKind.MAGNETIC), bridge, parent)

@@ -19,7 +19,8 @@ from kctool.maps import RouteError, load_map
 from kctool.session.events import Subscription, SubscriptionChanged
 from kctool.session.profile import ConnectionProfile, Endpoint
 from kctool.sim import SimConfig, SimServer
-from kctool.ui.map import formfill, integration, targets
+from kctool.tasks import targets
+from kctool.ui.map import formfill, integration
 from kctool.ui.map.integration import LIVE_OFF, LIVE_POLLING, LIVE_SUBSCRIPTION, attach_map
 from kctool.ui.map.view import Tool
 from kctool.ui.session_bridge import SessionBridge

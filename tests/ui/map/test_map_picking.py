@@ -9,7 +9,7 @@ from mapcanvas_helpers import viewport_pos
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtTest import QTest
 
-from kctool.ui.map import targets
+from kctool.tasks import targets
 from kctool.ui.map.view import Tool
 
 
@@ -60,7 +60,7 @@ def test_path_tool_routes_between_clicked_points(warehouse_view, qtbot) -> None:
         v.set_tool(Tool.TARGET)
         click(v, c.x, c.y, Qt.KeyboardModifier.ShiftModifier)
     assert sig.args[0][-1] == 136 and sig.args[0][:4] == [1, 2, 3, 4]
-    QTest.keyClick(v, Qt.Key.Key_Escape)
+    QTest.keyClick(v, Qt.Key.Key_Backspace)  # the clear key (Esc is STOP everywhere)
     assert v.path_waypoints == [] and len(v.picks.path_xy) == 0
 
 

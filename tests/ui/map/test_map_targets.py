@@ -13,7 +13,7 @@ from kctool import protocol as p
 from kctool.errors import LocalProtocolError
 from kctool.maps import RouteError, load_map
 from kctool.resources import resource_path
-from kctool.ui.map import targets
+from kctool.tasks import targets
 from kctool.ui.map.status import read_status, task_status_text
 from kctool.ui.map.trail import Trail
 
@@ -28,7 +28,7 @@ def roundtrip(code: int, body: dict) -> dict:
 
 
 def test_the_pure_modules_import_no_qt() -> None:
-    code = ("import sys, kctool.ui.map.targets, kctool.ui.map.status, kctool.ui.map.trail, "
+    code = ("import sys, kctool.tasks.targets, kctool.ui.map.status, kctool.ui.map.trail, "
             "kctool.ui.map.style; "
             "bad = [m for m in sys.modules if m.split('.')[0] in ('PySide6', 'pyqtgraph', 'shiboken6')]; "
             "assert not bad, bad")

@@ -10,11 +10,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from kctool.protocol.commands.dispatch import ActionStatus, RunningStatus
+from kctool.protocol.commands.dispatch import ActionState, ActionStatus, AgvState, RunningStatus
 from kctool.protocol.events import describe_event
 from kctool.protocol.schema import schema_of
 
-AGV_IDLE = 0
+AGV_IDLE = AgvState.IDLE
 
 
 def _label_table(layout, name: str) -> dict[int, tuple[str, str]]:
@@ -25,7 +25,7 @@ def _label_table(layout, name: str) -> dict[int, tuple[str, str]]:
 
 AGV_STATES = _label_table(RunningStatus, "agv_state")
 ACTION_STATES = _label_table(ActionStatus, "state")
-ACTION_FINISHED, ACTION_FAILED, ACTION_CANCELLED = 3, 4, 5
+ACTION_FINISHED, ACTION_FAILED, ACTION_CANCELLED = ActionState.FINISHED, ActionState.FAILED, ActionState.CANCELLED
 
 
 def label(table: dict[int, tuple[str, str]], code: int, lang: str = "en") -> str:

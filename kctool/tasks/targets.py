@@ -1,4 +1,4 @@
-"""Request bodies built from what was picked on the map. Qt-free: imports only kctool.maps.
+"""Request bodies built from what was picked on the map. Qt-free: kctool.maps and the protocol.
 
 Each function returns the plain ``dict`` that ``kctool.protocol.encode_request`` takes for one
 command; counts (``point_count``, ``path_count``, ``path_point_count``) are left out because
@@ -23,12 +23,14 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from kctool.maps import Curve, RouteError, RouteGraph, SiteMap, geometry_of, nearest_curve
+from kctool.protocol.commands.dispatch import Posture
+from kctool.protocol.commands.laser import NavOperation
 
 #: Curve.direction (driving posture) → OrderRequest path ``posture`` code (spec §8.1).
-POSTURE_CODES = {"forward": 0, "backward": 1, "leftward": 2, "rightward": 3}
+POSTURE_CODES = {"forward": Posture.FORWARD, "backward": Posture.BACKWARD, "leftward": Posture.CRAB_LEFT,
+                 "rightward": Posture.CRAB_RIGHT}
 
-# 0x16 operations (spec §5.4)
-START = 0
+START = int(NavOperation.START)
 
 
 def _graph(site: SiteMap, graph: RouteGraph | None) -> RouteGraph:
@@ -140,7 +142,7 @@ def order_from_points(site: SiteMap, point_ids: Sequence[int], *, order_id: int 
     paths = []
     for i, c in enumerate(routed.curves):
         path = {"sequence": 2 * i + 1, "path_id": c.id,
-                "posture": POSTURE_CODES.get(c.direction.lower(), 0)}
+                "posture": int(POSTURE_CODES.get(c.direction.lower(), Posture.FORWARD))}
         if c.is_navi_fix_angle in (1, 2):
             path["fix_angle_mode"] = c.is_navi_fix_angle
             path["fixed_angle"] = math.remainder(c.nav_fix_angle, 2 * math.pi)
