@@ -1,0 +1,35 @@
+"""Saved tasks and orders as the packets a `task` or task-preset step uploads."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+from kctool.errors import InputFileError
+from kctool.protocol import REGISTRY
+from kctool.protocol.registry import Command
+
+ORDER_CODE = 0xAE
+
+
+def task_packets(doc: dict[str, Any], *, path: str | None = None) -> tuple[Command, list[dict[str, Any]]]:
+    """(upload command, request bodies) for a task dict (kctool-task or kctool-order)."""
+    from kctool.tasks import split_task, task_from_dict
+    from kctool.tasks.jsonfile import ORDER_FORMAT, order_from_dict
+
+    if isinstance(doc, dict) and doc.get("format") == ORDER_FORMAT:
+        key = order_from_dict(doc, path=path)
+        return REGISTRY.get(ORDER_CODE), [key.body()]
+    task = task_from_dict(doc, path=path)
+    return REGISTRY.get(task.kind.value), split_task(task.kind, task)
+
+
+def load_task_packets(path: Path) -> tuple[Command, list[dict[str, Any]]]:
+    try:
+        doc = json.loads(path.read_text(encoding="utf-8-sig"))
+    except OSError as exc:
+        raise InputFileError(f"cannot read it: {exc.strerror or exc}", path=str(path)) from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise InputFileError(f"not JSON: {exc}", path=str(path)) from None
+    return task_packets(doc, path=str(path))

@@ -1,0 +1,179 @@
+"""`kctool run` against the simulator over loopback UDP: examples pass, failures say expected/got."""
+
+from __future__ import annotations
+
+import socket
+import threading
+import time
+import xml.etree.ElementTree as ET
+
+import pytest
+
+from kctool.checklists import Answer, ChecklistRun, StepState, load_checklist, loads_checklist
+from kctool.checklists.blocking import BlockingRunner, gate_reason, is_loopback_target
+from kctool.cli import main
+from kctool.protocol import REGISTRY, decode
+from kctool.session.events import DatagramSent
+from kctool.session.profile import ConnectionProfile
+from kctool.transport.blocking import BlockingClient
+
+
+def run_cli(server, *args):
+    host, port = server.addresses[0]
+    return main(["run", *map(str, args), "--host", host, "--port", str(port), "--non-interactive"])
+
+
+@pytest.mark.parametrize("name", ["first-drive.yaml", "variables-check.yaml", "qr-task.yaml"])
+def test_each_example_passes_against_the_simulator(sim_server, examples, tmp_path, capsys, name):
+    junit, html = tmp_path / "out.xml", tmp_path / "out.html"
+    assert run_cli(sim_server, examples / name, "--junit", junit, "--report", html) == 0
+    out = capsys.readouterr().out
+    steps = load_checklist(examples / name).steps
+    assert out.count(" PASS ") == len(steps) and " FAIL " not in out
+    suite = ET.parse(junit).getroot()
+    assert suite.get("tests") == str(len(steps)) and suite.get("failures") == "0"
+    assert all(tc.find("failure") is None for tc in suite.iter("testcase"))
+    page = html.read_text(encoding="utf-8")
+    assert "PASSED" in page and "89 dc 0d b1" in page  # the packets' hex (auth code first)
+
+
+def test_first_drive_moves_the_simulated_vehicle_to_the_target(sim_server, examples, capsys):
+    assert run_cli(sim_server, examples / "first-drive.yaml") == 0
+    with sim_server.locked() as sim:
+        v = sim.vehicles[0] if hasattr(sim, "vehicles") else sim.vehicle
+        assert v.point_id == 2 and v.confirmed
+    assert "saved final_x=10.0" in capsys.readouterr().out
+
+
+def test_an_expectation_that_cannot_hold_fails_with_expected_and_got(sim_server, write, tmp_path, capsys):
+    path = write("bad.yaml", "checklist: bad\nsteps:\n  - send: run_status\n    expect:\n"
+                             "      battery: {gt: 1.5}\n      x: {approx: 99.0, tol: 0.05}\n  - wait: 0\n")
+    junit = tmp_path / "bad.xml"
+    assert run_cli(sim_server, path, "--junit", junit) == 1
+    out = capsys.readouterr().out
+    assert "1 FAIL" in out.replace("    ", " ") or " FAIL " in out
+    assert "expected battery > 1.5, got 0.9" in out
+    assert "expected x ≈ 99.0 ± 0.05, got 5" in out
+    assert "FAILED: 1 passed, 1 failed" in out
+    failure = ET.parse(junit).getroot().find("testcase/failure")
+    assert failure is not None and "expected battery > 1.5" in failure.text
+
+
+def test_a_poll_that_never_meets_until_times_out_cleanly(sim_server, write, capsys):
+    path = write("poll.yaml", "checklist: p\nsteps:\n  - poll: run_status\n    every: 0.1\n    timeout: 0.6\n"
+                              "    until: {task_status: 4}\n  - send: position\n")
+    t0 = time.monotonic()
+    assert run_cli(sim_server, path) == 1
+    assert time.monotonic() - t0 < 3.0
+    out = capsys.readouterr().out
+    assert "timed out after 0.6 s" in out and "expected task_status == 4, got 0" in out
+    assert out.count(" PASS ") == 1  # the step after the poll still ran
+
+
+def test_an_invalid_file_exits_2_with_a_line_numbered_error(sim_server, write, capsys):
+    path = write("typo.yaml", "checklist: t\nsteps:\n  - send: run_status\n    expct: {exec: 0}\n")
+    assert run_cli(sim_server, path) == 2
+    err = capsys.readouterr().err
+    assert f"{path}:4: step 1: unknown key 'expct'; did you mean 'expect'?" in err
+    assert "Traceback" not in err
+
+
+def test_dry_run_prints_the_packets_and_sends_nothing(write, capsys):
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as listener:
+        listener.bind(("127.0.0.1", 0))
+        listener.settimeout(0.3)
+        path = write("d.yaml", "checklist: d\nsteps:\n  - send: switch_mode\n    set: {mode: manual}\n")
+        assert main(["run", str(path), "--dry-run", "--port", str(listener.getsockname()[1])]) == 0
+        with pytest.raises(socket.timeout):
+            listener.recvfrom(2048)
+    out = capsys.readouterr().out
+    assert "0x11" in out and "10 11 00 00 04 00 00 00 00 00 00 00" in out  # header tail + mode 0
+
+
+def test_prompts_fail_under_non_interactive_and_ask_on_the_terminal(sim_server, write, monkeypatch, capsys):
+    path = write("q.yaml", "checklist: q\nsteps:\n  - prompt: Did the fork move up?\n")
+    assert run_cli(sim_server, path) == 1
+    assert "not answered: --non-interactive" in capsys.readouterr().out
+    answers = iter(["p", "the fork moved up"])
+    monkeypatch.setattr("builtins.input", lambda _prompt="": next(answers))
+    host, port = sim_server.addresses[0]
+    assert main(["run", str(path), "--host", host, "--port", str(port)]) == 0
+
+
+def test_variables_from_the_command_line_and_a_site_profile(sim_server, write, examples, capsys):
+    profile = write("site.yaml", "name: AGV-07\nsite: Hall 3\nvariables: {target: '3'}\n")
+    assert run_cli(sim_server, examples / "first-drive.yaml", "--profile", profile) == 0
+    with sim_server.locked() as sim:
+        v = sim.vehicles[0] if hasattr(sim, "vehicles") else sim.vehicle
+        assert v.point_id == 3
+    capsys.readouterr()
+    assert run_cli(sim_server, examples / "first-drive.yaml", "--profile", profile, "--var", "target=2") == 0
+    with sim_server.locked() as sim:  # --var beats the profile
+        v = sim.vehicles[0] if hasattr(sim, "vehicles") else sim.vehicle
+        assert v.point_id == 2
+
+
+# -- arming and STOP -------------------------------------------------------------------------
+def test_the_cli_arming_rule():
+    nav = REGISTRY.get(0x16)
+    assert is_loopback_target(ConnectionProfile.single("127.0.0.1"))
+    assert not is_loopback_target(ConnectionProfile.single("192.168.100.178"))
+    far = "192.168.100.178:17800"
+    assert "needs --arm" in gate_reason(nav, {"operation": 0}, armed=False, exempt=False, target=far)
+    assert gate_reason(nav, {"operation": 0}, armed=True, exempt=False, target=far) == ""
+    assert gate_reason(nav, {"operation": 1}, armed=False, exempt=False, target=far) == ""  # a cancel
+    assert gate_reason(REGISTRY.get(0x17), {}, armed=False, exempt=False, target=far) == ""
+
+
+def test_an_unarmed_motion_step_on_a_non_simulator_target_is_refused_without_a_datagram(write):
+    """A plain UDP listener (not the simulator) stands for a real vehicle: nothing reaches it."""
+    cl = loads_checklist("checklist: m\nsteps:\n  - send: navigate\n    set: {operation: 0, point_id: '2'}\n"
+                         "  - send: switch_mode\n    set: {mode: 1}\n")
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as listener:
+        listener.bind(("127.0.0.1", 0))
+        listener.settimeout(0.5)
+        with BlockingClient(ConnectionProfile.single(*listener.getsockname(), timeout_ms=200)) as client:
+            run = ChecklistRun(cl)
+            report = BlockingRunner(client, run, ask=lambda op: Answer(False), exempt=False).execute()
+            assert client.session.pending == 0
+        with pytest.raises(socket.timeout):
+            listener.recvfrom(2048)
+    assert [r.state for r in report.results] == [StepState.FAILED, StepState.FAILED]
+    assert report.results[0].message.startswith("refused: disarmed: 0x16 navigation control moves the vehicle")
+    assert "writes the vehicle's state" in report.results[1].message
+    assert report.results[0].packets == []
+
+
+def test_stop_during_a_running_drive_aborts_within_one_pacing_interval(write):
+    from kctool.sim import SimConfig, SimServer
+
+    text = ("checklist: long drive\nsteps:\n  - send: navigate\n    set: {operation: 0, point_id: '11'}\n"
+            "  - poll: nav_status\n    every: 0.5\n    timeout: 60\n    until: {status: 4}\n  - send: position\n")
+    with SimServer(SimConfig(ready=True, seed=1), ports=[0]) as server:  # real time: 50 m at 0.5 m/s
+        profile = ConnectionProfile.single(*server.addresses[0], pacing_ms=100)
+        sent: list[tuple[float, bytes]] = []
+        with BlockingClient(profile) as client:
+            client.on_event = lambda ev: sent.append((client.clock(), ev.data)) if isinstance(ev, DatagramSent) else None
+            polling = threading.Event()
+            run = ChecklistRun(loads_checklist(text),
+                               listener=lambda i, r: polling.set() if i == 1 and r.state is StepState.RUNNING else None)
+            runner = BlockingRunner(client, run, ask=lambda op: Answer(False))
+            done: list = []
+            worker = threading.Thread(target=lambda: done.append(runner.execute()), daemon=True)
+            worker.start()
+            assert polling.wait(5.0)
+            time.sleep(0.7)  # between two polls: the vehicle is driving
+            runner.stop("STOP pressed")
+            worker.join(5.0)
+            assert done, "the run ended"
+        report = done[0]
+        cancels = [(t, d) for t, d in sent if decode(d).header["command"] == 0x16 and decode(d).body["operation"] == 1]
+        assert cancels, "STOP sent the laser cancel (0x16 operation 1)"
+        assert cancels[0][0] - runner.stop_requested_at <= profile.pacing_ms / 1000.0
+        assert [r.state for r in report.results] == [StepState.PASSED, StepState.FAILED, StepState.SKIPPED]
+        assert report.results[1].message == "aborted: STOP pressed"
+        assert report.info.aborted == "STOP pressed" and report.info.stop_packets
+        assert runner.stop_exchanges[0].reply.exec_code == 0
+        with server.locked() as sim:
+            v = sim.vehicles[0] if hasattr(sim, "vehicles") else sim.vehicle
+            assert v.point_id != 11
