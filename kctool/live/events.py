@@ -15,6 +15,7 @@ from typing import Any
 
 from kctool.protocol import REGISTRY
 from kctool.protocol.events import EVENT_LEVELS, describe_event
+from kctool.protocol.header import ExecCode
 
 _AGV = REGISTRY.lookup("agv_status").code
 _ERROR = next(c.code for c in EVENT_LEVELS if c.en == "error")
@@ -68,7 +69,7 @@ class EventLog:
     def feed(self, packet: Any, now: float, wall: float) -> bool:
         """Take a decoded 0xAF; True if anything appeared or cleared."""
         cmd = packet.command
-        if cmd is None or cmd.code != _AGV or packet.exec_code not in (0, None) or not packet.is_reply:
+        if cmd is None or cmd.code != _AGV or packet.exec_code not in (ExecCode.OK, None) or not packet.is_reply:
             return False
         body = packet.body if isinstance(packet.body, dict) else {}
         events = body.get("abnormal_events")

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 from kctool.live.fields import FieldRef, field_of, read
 from kctool.live.ring import RingBuffer
 from kctool.protocol.fieldpath import parse_path
+from kctool.protocol.header import ExecCode
 
 #: default bound of every series: one hour at 20 Hz
 DEFAULT_SECONDS = 3600
@@ -88,7 +89,7 @@ class SeriesStore:
         """Sample `packet` (a decoded reply or push) at monotonic time `now`; returns how many
         series took a value. Failed replies (exec code ≠ 0) carry no values and are skipped."""
         cmd = packet.command
-        if cmd is None or packet.exec_code not in (0, None):
+        if cmd is None or packet.exec_code not in (ExecCode.OK, None):
             return 0
         targets = self._by_code.get(cmd.code)
         if not targets:

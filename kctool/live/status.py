@@ -15,6 +15,7 @@ from kctool.live.fields import read
 from kctool.protocol import REGISTRY
 from kctool.protocol.events import EMERGENCY_STOP_EVENTS, EVENT_LEVELS
 from kctool.protocol.fieldpath import parse_path
+from kctool.protocol.header import ExecCode
 from kctool.protocol.meta import FieldMeta
 
 #: stale after this many seconds without a new value (the strip greys it)
@@ -95,7 +96,7 @@ class VehicleStatus:
     def apply(self, packet: Any, now: float) -> bool:
         """Take what `packet` carries; True if it carried anything for the strip."""
         cmd = packet.command
-        if cmd is None or packet.exec_code not in (0, None) or not packet.is_reply:
+        if cmd is None or packet.exec_code not in (ExecCode.OK, None) or not packet.is_reply:
             return False
         sources = _TABLE.get(cmd.code)
         if sources is None:

@@ -21,6 +21,7 @@ obstacle on|off             obstacle in the field: drives at 30 %, event 0x011F
 battery LEVEL               battery level, 0..1 or percent
 event CODE [LEVEL]          raise an 0xAF abnormal event (hex or decimal)
 clear-events                drop every abnormal event
+clear-event CODE            drop one abnormal event
 load on|off                 put a load on the vehicle / take it off
 var NAME VALUE              set a variable (JSON value: 1, 0.5, [1,2], "text")
 traffic auto|ask            grant traffic resources automatically / wait for 0x71
@@ -94,6 +95,16 @@ def execute(sim: Simulator, line: str) -> str:
             raise LocalProtocolError("event: CODE [LEVEL], e.g. event 0x2004 2") from None
         sim.raise_event(code, level)
         return f"event 0x{code:04X} level {level} raised"
+    if cmd == "clear-event":
+        need(1)
+        try:
+            code = int(args[0], 0)
+        except ValueError:
+            raise LocalProtocolError(f"clear-event: {args[0]!r} is not an event code") from None
+        if code not in sim.vehicle.events:
+            return f"event 0x{code:04X} was not active"
+        sim.vehicle.clear_event(code)
+        return f"event 0x{code:04X} cleared"
     if cmd == "clear-events":
         sim.vehicle.events.clear()
         return "events cleared"

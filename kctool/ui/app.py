@@ -101,6 +101,9 @@ def attach_docks(window, controller, settings: Settings) -> None:
     window.tabifyDockWidget(window.docks["traffic_log"], dock)
     if not getattr(window, "_layout_restored", True):  # first start: room for the segment editors
         QTimer.singleShot(0, lambda: window.resizeDocks([dock], [300], Qt.Orientation.Vertical))
+    from kctool.ui.plots.attach import attach_live  # plots, events, status strip (issue 15)
+
+    controller.live = attach_live(window, controller, settings)
     window.docks["traffic_log"].raise_()
 
 

@@ -53,6 +53,11 @@ _DECLARED = [
     Setting("simulator/time_scale", float, 1.0, "simulated seconds per real second (0.1..100)"),
     Setting("simulator/standard_ports", bool, False,
             "listen on 17800/17804 instead of free ports (to reach it from other tools)"),
+    Setting("plots/buffer_samples", int, 72000, "samples kept per plotted series (default 1 h at 20 Hz)"),
+    Setting("plots/setup", str, "", "the plot dock's series, window and mode (kctool.live.setup, JSON)"),
+    Setting("plots/presets", str, "", "named plot setups, JSON object name → setup"),
+    Setting("plots/publish_port", int, 0, "UDP JSON publish to 127.0.0.1 (PlotJuggler); 0: off"),
+    Setting("status/poll", bool, False, "the status strip polls 0x17 once a second (else it only listens)"),
 ]
 SETTINGS: dict[str, Setting] = {s.key: s for s in _DECLARED}
 

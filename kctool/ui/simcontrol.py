@@ -19,7 +19,7 @@ from pathlib import Path
 from PySide6.QtCore import QObject, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
-    QCheckBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout,
+    QCheckBox, QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout,
     QLabel, QLineEdit, QMenu, QPushButton, QSpinBox, QToolButton, QVBoxLayout, QWidget,
 )
 
@@ -122,6 +122,18 @@ class SimulatorControl(QObject):
         for server in self._fleet:
             server.control(f"time-scale {factor:g}")
 
+    def raise_event(self, code: int, level: int) -> str:
+        """Raise a 0xAF abnormal event on every running vehicle (the events dock and the status
+        strip show it); returns the simulator's answer ("" when stopped)."""
+        answers = [server.control(f"event 0x{code:04X} {level}") for server in self._fleet]
+        return answers[0] if answers else ""
+
+    def clear_event(self, code: int | None = None) -> str:
+        """Clear one event (`code`) or all of them."""
+        line = "clear-events" if code is None else f"clear-event 0x{code:04X}"
+        answers = [server.control(line) for server in self._fleet]
+        return answers[0] if answers else ""
+
     def make_ready(self) -> None:
         answers = [server.control("ready") for server in self._fleet]
         if answers:
@@ -184,6 +196,7 @@ class SimulatorDialog(QDialog):
         ff.addRow(self.tr("Delay replies"), self.delay_spin)
         ff.addRow(self.tr("Duplicate replies"), self.duplicate_spin)
 
+        events = self._events_group()
         self.state_label = QLabel()
         self.state_label.setObjectName("dimLabel")
         self.state_label.setWordWrap(True)
@@ -198,10 +211,39 @@ class SimulatorDialog(QDialog):
         lay = QVBoxLayout(self)
         lay.addLayout(form)
         lay.addWidget(faults)
+        lay.addWidget(events)
         lay.addWidget(self.state_label)
         lay.addWidget(buttons)
         control.changed.connect(self.on_control_changed)
         self.on_control_changed(control.server)
+
+    def _events_group(self) -> QGroupBox:
+        """Raise / clear a 0xAF abnormal event (codes and levels from the registry)."""
+        from kctool.protocol.events import EVENT_CODES, EVENT_LEVELS
+        from kctool.ui import i18n
+
+        lang = i18n.lang()
+        self.event_combo = QComboBox()
+        self.event_combo.setObjectName("simEventCode")
+        for c in EVENT_CODES:
+            if c.code:
+                self.event_combo.addItem(f"0x{c.code:04X} {c.zh if lang == 'zh' else c.en}", c.code)
+        self.level_combo = QComboBox()
+        for c in EVENT_LEVELS:
+            self.level_combo.addItem(c.zh if lang == "zh" else c.en, c.code)
+        self.level_combo.setCurrentIndex(self.level_combo.count() - 1)
+        self.raise_event_button = QPushButton(self.tr("Raise"))
+        self.raise_event_button.clicked.connect(lambda: self.control.raise_event(
+            self.event_combo.currentData(), self.level_combo.currentData()))
+        self.clear_event_button = QPushButton(self.tr("Clear all"))
+        self.clear_event_button.clicked.connect(lambda: self.control.clear_event())
+        box = QGroupBox(self.tr("Events (0xAF)"))
+        row = QHBoxLayout(box)
+        row.addWidget(self.event_combo, 1)
+        row.addWidget(self.level_combo)
+        row.addWidget(self.raise_event_button)
+        row.addWidget(self.clear_event_button)
+        return box
 
     @staticmethod
     def _percent(value: float) -> QDoubleSpinBox:

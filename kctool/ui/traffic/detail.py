@@ -6,7 +6,7 @@ the reply panel's Fields / Raw / Diagnostics tabs, reused as they are.
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt
+from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QLabel, QStackedWidget, QVBoxLayout, QWidget
 
 from kctool.protocol.codec import Packet
@@ -20,7 +20,11 @@ def _esc(text: str) -> str:
 
 
 class PacketDetail(QWidget):
-    """Shows the row selected in the log (`show_row`) or a hint (`clear`)."""
+    """Shows the row selected in the log (`show_row`) or a hint (`clear`).
+
+    Signals: plot_requested(int, str): "Plot this field" in the decoded tree (command code, path)."""
+
+    plot_requested = Signal(int, str)
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -59,6 +63,7 @@ class PacketDetail(QWidget):
         self.banner.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         self.panel = ReplyPanel()
         self.panel.title.hide()  # our banner says more than "Reply" (requests and anomalies too)
+        self.panel.plot_requested.connect(self.plot_requested)
         self.panel.banner.hide()
         page = QWidget()
         lay = QVBoxLayout(page)

@@ -1,0 +1,67 @@
+"""Live values in the main window: the hub on the controller's bridge, the plot and events docks
+(tabbed with the traffic log), the status strip under the connection bar, and every "Plot this
+field" (reply panel, traffic log detail, status strip) wired to the plot dock."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtWidgets import QToolBar
+
+from kctool.ui.events.dock import EventsDock
+from kctool.ui.plots.dock import PlotDock
+from kctool.ui.plots.live import LiveValues
+from kctool.ui.status.strip import StatusStrip
+
+
+@dataclass
+class LiveParts:
+    live: LiveValues
+    plots: PlotDock
+    events: EventsDock
+    strip: StatusStrip
+    strip_bar: QToolBar
+
+
+def _title(text: str):
+    return lambda: QCoreApplication.translate("MainWindow", text)
+
+
+def attach_live(window: Any, controller: Any, settings: Any) -> LiveParts:
+    live = LiveValues(settings.get("plots/buffer_samples"), window)
+    live.attach(controller.bridge)
+    plots = PlotDock(live, settings)
+    events = EventsDock(live)
+    bottom = Qt.DockWidgetArea.BottomDockWidgetArea
+    QCoreApplication.translate("MainWindow", "Plots")  # for lupdate: the titles below
+    QCoreApplication.translate("MainWindow", "Events")
+    plot_dock = window.add_dock("plots", _title("Plots"), plots, bottom)
+    events_dock = window.add_dock("events", _title("Events"), events, bottom)
+    anchor = window.docks.get("traffic_log")
+    for dock in (plot_dock, events_dock):
+        if anchor is not None:
+            window.tabifyDockWidget(anchor, dock)
+        window.restoreDockWidget(dock)  # its place from the saved layout, when there is one
+
+    strip = StatusStrip(live, settings)
+    strip.set_bridge(controller.bridge, lambda: controller.connected()[0])
+    bar = QToolBar()
+    bar.setObjectName("statusStripBar")
+    bar.setMovable(False)
+    bar.setFloatable(False)
+    bar.toggleViewAction().setVisible(False)
+    bar.setContextMenuPolicy(Qt.ContextMenuPolicy.PreventContextMenu)
+    bar.addWidget(strip)
+    window.addToolBarBreak(Qt.ToolBarArea.TopToolBarArea)
+    window.addToolBar(Qt.ToolBarArea.TopToolBarArea, bar)
+
+    window.workbench.reply_panel.plot_requested.connect(plots.plot_field)
+    strip.plot_requested.connect(plots.plot_field)
+    log = getattr(controller, "traffic_log", None)
+    if log is not None:
+        log.detail.plot_requested.connect(plots.plot_field)
+    plots.message.connect(lambda text: window.statusBar().showMessage(text, 8000))
+    controller.on_shutdown(live.detach)
+    return LiveParts(live, plots, events, strip, bar)

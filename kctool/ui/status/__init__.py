@@ -1,0 +1,1 @@
+"""The vehicle status strip under the connection bar."""
