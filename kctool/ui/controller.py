@@ -64,6 +64,7 @@ from kctool.ui.connection.network import local_ipv4
 from kctool.ui.session_bridge import SessionBridge
 from kctool.ui.settings import Settings
 from kctool.ui.simcontrol import SimulatorControl, SimulatorMenu
+from kctool.ui.stop_outcome import NOTHING_TO_CANCEL, StopOutcome
 
 #: what arming gates
 GATED_EFFECTS = frozenset({Effect.MOTION, Effect.WRITE})
@@ -117,6 +118,7 @@ class AppController(QObject):
         self._last_window: Exchange | None = None
         self._window_pending: list[Exchange] = []
         self._stop: StopRound | None = None
+        self._stop_outcome: StopOutcome | None = None
         self._socket_problem = ""
         self._repeating = False
         self.repeat_skipped = 0
@@ -135,6 +137,7 @@ class AppController(QObject):
         window.send_requested.connect(self.on_window_send_requested)
         window.repeat_changed.connect(self.on_window_repeat_changed)
         window.stop_requested.connect(self.on_window_stop_requested)
+        i18n.language().changed.connect(self._show_stop_outcome)
         b = self.bridge
         b.reply_received.connect(self.on_bridge_reply_received)
         b.timed_out.connect(self.on_bridge_timed_out)
@@ -216,6 +219,7 @@ class AppController(QObject):
             self.window.show_failure(cmd, str(exc))
             return None
         self._shown = self._last_window = ex
+        self._stop_outcome = None  # the next action: STOP's summary gives way
         self._window_pending = [e for e in self._window_pending if not e.done] + [ex]
         if not ex.done:
             self.window.show_sending(cmd, ex.sequence)
@@ -247,9 +251,10 @@ class AppController(QObject):
             if not first.done:
                 self.window.show_sending(first.command, first.sequence)
         names = ", ".join(f"{ex.command.hex}" for ex in rnd.exchanges)
-        self.window.statusBar().showMessage(
+        self._stop_outcome = None
+        self.window.statusBar().showMessage(  # stays until the outcome replaces it
             self.tr("STOP: sent {names}{more}").format(
-                names=names or "—", more=self.tr(" (navigation unknown: every cancel)") if unknown else ""), 10000)
+                names=names or "—", more=self.tr(" (navigation unknown: every cancel)") if unknown else ""))
         self._update_preview()
         return rnd
 
@@ -335,7 +340,10 @@ class AppController(QObject):
         when = time.strftime("%H:%M:%S")
         name = f"{ex.command.hex} {ex.command.name(i18n.lang())}"
         code = packet.exec_code
-        if code not in (0, None):
+        if ex.tag is self._stop_tag and code == NOTHING_TO_CANCEL:  # a cancel with nothing to cancel: calm
+            self.bar.set_status(GOOD, self.tr("{cmd}: nothing to stop at {when}").format(cmd=name, when=when),
+                                self.tr("nothing to stop"))
+        elif code not in (0, None):
             self.bar.set_status(AMBER, self.tr("{cmd}: answered exec 0x{code:02X} ({meaning}) at {when}").format(
                 cmd=name, code=code, meaning=packet.exec_meaning(i18n.lang()), when=when), f"exec 0x{code:02X}")
         elif ex.attempts > 1:
@@ -377,7 +385,7 @@ class AppController(QObject):
         self._light_for_reply(ex, packet, rtt)
         if ex.tag is self._query_tag:
             self._cancel_reported_order(packet)
-        if ex is self._shown or (ex.tag is self._stop_tag and self._stop is not None and ex in self._stop.exchanges):
+        if ex is self._shown and ex.tag is not self._stop_tag:  # STOP's replies: one summary at the end
             self.window.show_reply(packet, rtt * 1000.0)
         self._check_stop_done()
 
@@ -386,7 +394,7 @@ class AppController(QObject):
         self.bar.set_status(RED, self.tr("{cmd}: no reply from {ep} within {ms} ms ({n} attempt(s)) at {when}").format(
             cmd=f"{ex.command.hex} {ex.command.name(i18n.lang())}", ep=ex.endpoint, ms=int(ex.timeout * 1000),
             n=ex.attempts, when=time.strftime("%H:%M:%S")), self.tr("no reply"))
-        if ex is self._shown or (ex.tag is self._stop_tag and self._stop is not None and ex in self._stop.exchanges):
+        if ex is self._shown and ex.tag is not self._stop_tag:
             self.window.show_timeout(ex.command, ex.timeout * 1000.0, ex.attempts)
         self._check_stop_done()
 
@@ -480,15 +488,15 @@ class AppController(QObject):
         if rnd is None or not rnd.done:
             return
         self._stop = None
-        parts = []
-        for ex in rnd.exchanges:
-            if ex.reply is not None:
-                code = ex.reply.exec_code or 0
-                parts.append(f"{ex.command.hex} " + ("✓" if code == 0 else f"✗ exec 0x{code:02X} "
-                                                     + ex.reply.exec_meaning(i18n.lang())))
-            elif ex.state is ExchangeState.TIMED_OUT:
-                parts.append(f"{ex.command.hex} " + self.tr("✗ no reply"))
-            else:
-                parts.append(f"{ex.command.hex} " + self.tr("cancelled"))
-        self.window.statusBar().showMessage(self.tr("STOP: {results}").format(results=" · ".join(parts)), 15000)
+        self._stop_outcome = StopOutcome.of(rnd.exchanges)
+        self._show_stop_outcome()
         self.stop_finished.emit(rnd.exchanges)
+
+    def _show_stop_outcome(self, *_args) -> None:
+        """What the STOP round did: in the reply panel and the status bar until the next action
+        (again after a language change)."""
+        out = self._stop_outcome
+        if out is None or self._shown is not None and self._shown.tag is not self._stop_tag:
+            return
+        self.window.workbench.reply_panel.show_note(out.html(), out.kind)
+        self.window.statusBar().showMessage(out.plain())

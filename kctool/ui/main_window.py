@@ -39,10 +39,12 @@ from kctool.ui import i18n
 from kctool.ui.commands.view import CommandTree
 from kctool.ui.presets.dock import PresetsPanel
 from kctool.ui.settings import LAYOUT_VERSION, Settings
+from kctool.ui.stopkeys import StopKeyFilter
 from kctool.ui.workbench import Workbench
 
 STATE_KEY = f"window/state_v{LAYOUT_VERSION}"
-#: STOP: Esc is the reflex; F12 is never taken by an input widget (Esc also closes an open popup first)
+#: STOP: Esc is the reflex, F12 is never taken by an input widget; both work in every window and
+#: dialog (kctool.ui.stopkeys)
 STOP_SHORTCUTS = ("Esc", "F12")
 PLACEHOLDER_DOCKS = ("traffic_log", "map")
 
@@ -174,12 +176,8 @@ class MainWindow(QMainWindow):
         self.help_menu.addAction(self.about_action)
 
     def _build_shortcuts(self) -> None:
-        self.stop_shortcuts = []
-        for key in STOP_SHORTCUTS:
-            sc = QShortcut(QKeySequence(key), self)
-            sc.setContext(Qt.ShortcutContext.ApplicationShortcut)
-            sc.activated.connect(self.on_stop_button_clicked)
-            self.stop_shortcuts.append(sc)
+        # STOP keys: an application-wide filter, so they work in every window and modal dialog
+        self.stop_keys = StopKeyFilter(self.on_stop_button_clicked, self)
         self.send_shortcuts = []
         for key in ("Ctrl+Return", "Ctrl+Enter"):
             sc = QShortcut(QKeySequence(key), self)
@@ -395,8 +393,8 @@ class MainWindow(QMainWindow):
 
     def on_stop_button_clicked(self) -> None:
         self.workbench.stop_repeat()
+        self.statusBar().showMessage(self.tr("STOP requested"))  # before: what was sent replaces it
         self.stop_requested.emit()
-        self.statusBar().showMessage(self.tr("STOP requested"), 5000)
 
     def on_find_shortcut_activated(self) -> None:
         self.docks["commands"].show()
@@ -404,9 +402,10 @@ class MainWindow(QMainWindow):
         self.command_tree.filter_edit.selectAll()
 
     def on_about_action_triggered(self) -> None:
-        QMessageBox.about(self, self.tr("About kctool"),
-                          self.tr("kctool — test and commissioning tool for Kecong MRC vehicle "
-                                  "controllers (UDP 2.0 protocol)."))
+        from kctool.ui.support.about import AboutDialog  # version, build, Qt/Python, licences
+
+        self.about_dialog = AboutDialog(self)
+        self.about_dialog.open()
 
 
 def _esc(text: str) -> str:

@@ -176,8 +176,9 @@ def test_stop_after_0x16_sends_the_laser_cancel(qtbot, demo):
     assert [(c, b["operation"]) for c, b in sent] == [(0x16, 1)]
     assert exchanges[0].reply.exec_code == 0
     panel = window.workbench.reply_panel
-    assert panel.state() == "reply" and panel.packet().command.code == 0x16
-    assert "STOP: 0x16 ✓" in window.statusBar().currentMessage()
+    assert panel.state() == "note" and panel.banner.property("state") == "ok"
+    assert "stopped laser navigation" in panel.banner.text()
+    assert "0x16: cancelled (laser navigation)" in window.statusBar().currentMessage()
     with controller.server.locked() as sim:
         assert not sim.vehicle.task.active
 
@@ -206,6 +207,22 @@ def test_stop_with_nothing_known_sends_every_cancel_and_asks_0xaf(qtbot, demo):
     assert sorted(c for c, _ in sent) == [0x16, 0xAF, 0xE1, 0xF0]
     assert {ex.command.code for ex in exchanges} == {0x16, 0xF0, 0xE1}
     assert all(ex.reply is not None for ex in exchanges)
+
+
+def test_stop_with_nothing_running_answers_calmly_and_stays_until_the_next_action(qtbot, demo):
+    window, controller = demo
+    panel = window.workbench.reply_panel
+    _sent, exchanges = stop_and_collect(qtbot, window, controller)
+    assert {ex.reply.exec_code for ex in exchanges} == {p.ExecCode.CONFLICT}  # nothing to cancel anywhere
+    assert panel.state() == "note" and panel.banner.property("state") == "ok"  # green, not the red alarm
+    assert "Nothing to stop: no navigation task was running" in panel.banner.text()
+    assert "0x16: nothing to stop (no laser navigation)" in panel.banner.text()
+    assert controller.bar.status()[0] == GOOD
+    qtbot.wait(200)  # the map's polls and pushes go on: the outcome stays
+    assert "Nothing to stop" in window.statusBar().currentMessage()
+    assert panel.state() == "note"
+    send_and_wait(qtbot, controller, 0x17)  # the next action replaces it
+    assert panel.state() == "reply"
 
 
 def test_stop_works_disarmed_and_without_a_valid_form(qtbot, demo):

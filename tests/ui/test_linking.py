@@ -87,9 +87,10 @@ def test_stop_button_and_shortcuts(qtbot, window):
         qtbot.mouseClick(window.stop_button, Qt.MouseButton.LeftButton)
     window.workbench.repeat_check.setChecked(True)
     with qtbot.waitSignal(window.stop_requested):
-        window.stop_shortcuts[1].activated.emit()  # F12
+        qtbot.keyClick(window.command_tree.filter_edit, Qt.Key.Key_F12)
     assert not window.workbench.repeat_check.isChecked()
-    assert [sc.key().toString() for sc in window.stop_shortcuts] == ["Esc", "F12"]
+    with qtbot.waitSignal(window.stop_requested):
+        qtbot.keyClick(window.command_tree.filter_edit, Qt.Key.Key_Escape)
 
 
 class FakeResponder:

@@ -374,7 +374,10 @@ class ConnectionBar(QWidget):
         tip = why or self.tr("Idle: nothing sent yet")
         self.status_light.setToolTip(tip)
         self.status_text.setToolTip(tip)
-        self.status_text.setText(self._short or (self.tr("idle") if state == IDLE else ""))
+        text = self._short or (self.tr("idle") if state == IDLE else "")
+        self.status_text.setText(text)
+        # never cut mid-word ("exec 0x8…"): the label is at least as wide as its text
+        self.status_text.setMinimumWidth(max(56, self.status_text.fontMetrics().horizontalAdvance(text) + 6))
 
     @staticmethod
     def _repolish(w: QWidget) -> None:

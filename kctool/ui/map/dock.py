@@ -28,7 +28,7 @@ from kctool.ui.map.models import (
     LayerModel, PointSearchModel, arrow_icon, flag_icon, path_icon, pose_icon, select_icon, spot_icon,
 )
 from kctool.ui.map.recent import RecentMaps
-from kctool.ui.map.view import MapView, Tool, point_class_key
+from kctool.ui.map.view import CLEAR_KEY_TEXT, MapView, Tool, point_class_key
 
 _TOOL_ICONS = {
     Tool.SELECT: lambda: select_icon("#e8eaed"),
@@ -210,7 +210,8 @@ class MapPanel(QWidget):
             self.tool_actions[tool].setText(text)
             self.tool_actions[tool].setToolTip(f"<b>{text}</b><br>{tip}")
         self.act_clear.setText(self.tr("Clear"))
-        self.act_clear.setToolTip(self.tr("Clear targets, path, pose and spot (Esc)"))
+        self.act_clear.setToolTip(self.tr("Clear targets, path, pose and spot ({key}; Esc is STOP)").format(
+            key=CLEAR_KEY_TEXT))
         self.vehicles_button.setText(self.tr("Vehicles"))
         self.vehicles_button.setToolTip(self.tr("Watch other vehicles on the map (status only)"))
         self.search.setPlaceholderText(self.tr("Find point: id or name"))

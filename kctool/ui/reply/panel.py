@@ -129,6 +129,11 @@ class ReplyPanel(QWidget):
         """Sending failed locally (socket error, no route); `message` is for the user."""
         self._render(("failure", command, message))
 
+    def show_note(self, html: str, kind: str = "ok") -> None:
+        """A summary instead of one reply (STOP's outcome); `kind` is the banner colour ("ok",
+        "bad", "timeout"). Stays until the next show_* call."""
+        self._render(("note", html, kind))
+
     def state(self) -> str:
         return self._state[0]
 
@@ -177,6 +182,10 @@ class ReplyPanel(QWidget):
             self._set_banner("timeout", f"<b>{cmd.hex} {cmd.name(lang)}</b> · <b>"
                              + self.tr("timed out") + "</b> · "
                              + self.tr("no reply within {ms} ms").format(ms=f"{after:g}") + tries)
+            return
+        if kind == "note":
+            self.raw.clear()
+            self._set_banner(state[2], state[1])
             return
         if kind == "failure":
             cmd, message = state[1], state[2]
