@@ -127,6 +127,8 @@ def _step_html(r: StepResult) -> str:
             f"<td class={'ok' if c.ok else 'bad'}>{'✓' if c.ok else '✗'}</td></tr>" for c in r.checks) + "</table>")
     if r.saved:
         parts.append("<p>saved: " + ", ".join(f"<b>{_e(k)}</b> = {_e(_value(v))}" for k, v in r.saved.items()) + "</p>")
+    if s.kind == "prompt":
+        parts.append(f"<p>question: {_e(s.text)}</p>")
     if r.answer is not None:
         parts.append(f"<p>answer: <b class={'ok' if r.answer.passed else 'bad'}>"
                      f"{'pass' if r.answer.passed else 'fail'}</b>"
@@ -179,6 +181,8 @@ def render_markdown(rep: RunReport) -> str:
             out += [f"| {_md(c.expected)} | {_md(c.got_text)} | {'✓' if c.ok else '✗'} |" for c in r.checks]
         if r.saved:
             out += ["", "Saved: " + ", ".join(f"`{k}` = {_value(v)}" for k, v in r.saved.items())]
+        if s.kind == "prompt":
+            out += ["", f"Question: {s.text}"]
         if r.answer is not None:
             out += ["", f"Answer: **{'pass' if r.answer.passed else 'fail'}**"
                     + (f" — “{r.answer.comment}”" if r.answer.comment else "")]
