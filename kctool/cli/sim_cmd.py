@@ -23,8 +23,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
                    help="UDP port; repeat for several (default 17800 and 17804; 0 = any free port)")
     p.add_argument("--auth", metavar="HEX", help="16-byte authorisation code as 32 hex digits "
                                                  "(default: the spec's example code)")
+    p.add_argument("--accept-any-auth", action="store_true",
+                   help="answer requests whatever authorisation code they carry (replies repeat it); "
+                        "the codes seen are reported by 'status' and logged")
     p.add_argument("--map", metavar="FILE", help="site map .xmap (default: the bundled demo warehouse)")
-    p.add_argument("--variables", metavar="FILE", help="variable table JSON (default: the bundled kctool/resources/sim/variables.json)")
+    p.add_argument("--variables", metavar="FILE",
+                   help="variable table, JSON or CSV (name,type,size,value; see docs/simulator.md and the "
+                        "sample kctool/resources/sim/field-variables.csv; default: the bundled variables.json)")
     p.add_argument("--time-scale", type=float, default=1.0, metavar="F",
                    help="simulated seconds per real second (motion, battery, actions)")
     p.add_argument("--robots", type=int, default=1, metavar="N",
@@ -72,7 +77,8 @@ def _config(args: argparse.Namespace):
         raise LocalProtocolError("--robots must be 1..100")
     faults = FaultConfig(drop=args.drop, delay_ms=args.delay, jitter_ms=args.jitter, duplicate=args.duplicate,
                          reorder=args.reorder, corrupt=args.corrupt, big_endian_length=args.big_endian_length)
-    return SimConfig(auth_code=parse_auth(args.auth), map_path=args.map, variables_path=args.variables,
+    return SimConfig(auth_code=parse_auth(args.auth), accept_any_auth=args.accept_any_auth,
+                     map_path=args.map, variables_path=args.variables,
                      start_point=args.start, time_scale=args.time_scale, ready=args.ready, battery=args.battery,
                      faults=faults, seed=args.seed)
 
@@ -81,10 +87,11 @@ def _banner(server) -> str:
     sim = server.sim
     where = ", ".join(f"{h}:{p}" for h, p in server.addresses)
     v = sim.vehicle
-    state = "automatic, confirmed" if sim.vehicle.confirmed else "manual, position not confirmed"
+    state = "relocated, confirmed, automatic" if sim.vehicle.confirmed else "manual, position not confirmed"
     return (f"{sim.config.name}: UDP 2.0 simulator on {where} — every command on every port; "
             f"map {sim.site.name!r} ({len(sim.site.site.points)} points), start point {v.point_id or '-'} "
-            f"({v.pose.x:.2f}, {v.pose.y:.2f}), {state}; auth {sim.config.auth_code.hex()}; "
+            f"({v.pose.x:.2f}, {v.pose.y:.2f}), {state}; "
+            f"auth {'any (--accept-any-auth)' if sim.config.accept_any_auth else sim.config.auth_code.hex()}; "
             f"time scale {sim.config.time_scale:g}; faults {sim.faults.config.describe()}")
 
 

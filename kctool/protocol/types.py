@@ -142,7 +142,8 @@ class PaddedBytes(cs.Construct):
         self.size = size
 
     def _parse(self, stream, context, path):
-        return cs.stream_read(stream, self.size, path).rstrip(b"\0")
+        raw = cs.stream_read(stream, self.size, path)
+        return raw.rstrip(b"\0") or raw[:1]  # an all-zero value is the zero byte, never empty
 
     def _build(self, obj, stream, context, path):
         data = bytes(obj)

@@ -14,9 +14,13 @@ class SimConfig:
     """`map_path` None: the bundled demo warehouse. `start_point` None: the map's first
     landmark. `ready`: start in automatic mode with the position confirmed (a real vehicle
     starts manual and unconfirmed). `time_scale` speeds up simulated time (motion, battery,
-    actions, relocation), not network timing (subscription intervals, fault delays)."""
+    actions, relocation), not network timing (subscription intervals, fault delays).
+    `accept_any_auth`: answer requests whatever authorisation code they carry (each reply
+    repeats the request's code) and report the codes seen in `status()` and the log; else a
+    code other than `auth_code` is answered 0xFF."""
 
     auth_code: bytes = SPEC_AUTH_CODE
+    accept_any_auth: bool = False
     map_path: str | Path | None = None
     variables_path: str | Path | None = None
     start_point: int | None = None

@@ -14,7 +14,7 @@ from kctool.sim.vehicle import Load
 
 HELP = """\
 status                      one-line state of the vehicle
-ready                       automatic mode, localised, position confirmed
+ready                       relocated, confirmed, automatic (as after 0x14, 0x1F, 0x11)
 place POINT                 put the vehicle on a map point
 block on|off                injected block: the vehicle stops, 0x17 blocked=1
 obstacle on|off             obstacle in the field: drives at 30 %, event 0x011F
@@ -66,7 +66,7 @@ def execute(sim: Simulator, line: str) -> str:
         return " ".join(f"{k}={v}" for k, v in sim.status().items())
     if cmd == "ready":
         sim.make_ready()
-        return "ready: automatic, localised, position confirmed"
+        return "ready: relocated, confirmed, automatic (0x17 localisation state 3, mode 1)"
     if cmd == "place":
         need(1)
         try:

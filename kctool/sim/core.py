@@ -19,18 +19,20 @@ from typing import Any
 from kctool import protocol as p
 from kctool.errors import KctoolError
 from kctool.maps import Pose
+from kctool.protocol.header import ExecCode
 from kctool.sim.config import SimConfig
 from kctool.sim.faults import FaultConfig, FaultInjector
 from kctool.sim.handlers import HANDLERS, Controller, Request
-from kctool.sim.header_check import BAD_LENGTH, check_header
+from kctool.sim.guard import changes_state, report_problem, request_problem, restore, snapshot
+from kctool.sim.header_check import BAD_LENGTH, WRONG_AUTH, check_header
 from kctool.sim.outgoing import Outgoing
 from kctool.sim.sitemap import SiteView
 from kctool.sim.variables import VariableTable
-from kctool.sim.vehicle import AUTO, Vehicle
+from kctool.sim.vehicle import AUTO, LOC_DONE, Vehicle
 
 log = logging.getLogger("kctool.sim")
 
-FAILED = 0x01
+FAILED = ExecCode.FAILED
 #: real seconds between motion updates while something moves (for next_timer)
 TICK = 0.05
 #: at most this much simulated time per update (a paused debugger must not run a marathon)
@@ -56,6 +58,10 @@ class Simulator:
         self.received = 0
         self.answered = 0
         self.ignored = 0
+        #: authorisation codes seen in requests (code -> count), and the last one
+        self.auth_seen: dict[bytes, int] = {}
+        self.last_auth: bytes | None = None
+        self._logged: set[str] = set()
 
     def _start_pose(self, point_id: int | None) -> Pose:
         if point_id is not None:
@@ -90,13 +96,30 @@ class Simulator:
         return v.busy or v.actions.busy or v.localisation == 2 or v.battery.charging
 
     def handle_timer(self, now: float) -> list[Outgoing]:
-        """Advance the vehicle to `now`, push due subscriptions, release delayed output."""
-        self._advance(now)
+        """Advance the vehicle to `now`, push due subscriptions, release delayed output. Every
+        step is isolated: a failure is logged and the rest goes on."""
+        try:
+            self._advance(now)
+        except Exception:  # noqa: BLE001 - the loop must survive anything
+            self._last = now  # do not retry the same step forever
+            self._log_once("advance", "simulator: the vehicle update failed")
         pushes = []
         for sub in self.controller.subscriptions.due(now):
-            pushes.append(Outgoing(self._encode(sub.command, 0, 0, self._query(sub.command, sub.addr, sub.via, now)),
-                                   sub.addr, sub.via))
+            try:
+                data = self._encode(sub.command, 0, 0, self._query(sub.command, sub.addr, sub.via, now))
+            except Exception:  # noqa: BLE001
+                self._log_once(f"push-{sub.command}", f"simulator: the 0x{sub.command:02X} push failed; skipped")
+                continue
+            pushes.append(Outgoing(data, sub.addr, sub.via))
         return self.faults.process(pushes, now)
+
+    def _log_once(self, key: str, message: str) -> None:
+        """log.exception the first time per key (then at debug): a broken timer must not flood."""
+        if key in self._logged:
+            log.debug(message, exc_info=True)
+        else:
+            self._logged.add(key)
+            log.exception(message)
 
     def _query(self, command: int, addr: Any, via: Any, now: float) -> dict | None:
         req = Request(self.controller, addr, via, now, 0)
@@ -107,14 +130,19 @@ class Simulator:
         """Handle one datagram from `addr` (arrived on local endpoint `via`); returns what to
         send now (delayed fault output comes from later `handle_timer` calls)."""
         self.received += 1
-        self._advance(now)
+        data = bytes(data)
         try:
-            reply = self._answer(bytes(data), addr, via, now)
+            self._advance(now)
+        except Exception:  # noqa: BLE001
+            self._last = now
+            self._log_once("advance", "simulator: the vehicle update failed")
+        try:
+            reply = self._answer(data, addr, via, now)
         except Exception:  # noqa: BLE001 - the loop must survive anything
             log.exception("simulator: unexpected error on a %d-byte datagram from %s", len(data), addr)
             reply = None
-            h = p.decode_header(bytes(data))
-            if h is not None:
+            h = p.decode_header(data)
+            if h is not None and h["message_type"] == p.REQUEST:
                 reply = self._error(h, FAILED)
         if reply is None:
             self.ignored += 1
@@ -122,12 +150,26 @@ class Simulator:
         self.answered += 1
         return self.faults.process([Outgoing(reply, addr, via)], now)
 
+    def _see_auth(self, h: dict, addr: Any) -> None:
+        code = h["auth_code"]
+        n = self.auth_seen.get(code)
+        self.auth_seen[code] = 1 if n is None else n + 1
+        self.last_auth = code
+        if n is None:
+            ok = self.config.accept_any_auth or code == self.config.auth_code
+            log.warning("auth code %s first seen from %s: %s", code.hex(), addr,
+                        "accepted (--accept-any-auth)" if self.config.accept_any_auth
+                        else ("accepted" if ok else f"refused with exec 0x{WRONG_AUTH:02X} "
+                              f"(the simulator's code is {self.config.auth_code.hex()})"))
+
     def _answer(self, data: bytes, addr: Any, via: Any, now: float) -> bytes | None:
-        verdict = check_header(data, self.config.auth_code)
+        any_auth = self.config.accept_any_auth
+        verdict = check_header(data, None if any_auth else self.config.auth_code)
         h = verdict.header
         if h is None:
             log.debug("ignored a %d-byte datagram from %s", len(data), addr)
             return None
+        self._see_auth(h, addr)
         if verdict.exec_code is not None:
             log.info("0x%02X seq=%d from %s: header refused, exec 0x%02X", h["command"], h["sequence"], addr,
                      verdict.exec_code)
@@ -139,36 +181,74 @@ class Simulator:
             return self._error(h, BAD_LENGTH)
         cmd = packet.command
         assert cmd is not None
+        problem = request_problem(packet)
+        if problem is not None:
+            log.info("0x%02X seq=%d from %s: refused, exec 0x%02X: %s", cmd.code, h["sequence"], addr, FAILED,
+                     problem)
+            return self._error(h, FAILED)
+        body = packet.body
+        if "trailing" in body:
+            body = {k: v for k, v in body.items() if k != "trailing"}
+        code, reply = self._run(cmd, h, body, addr, via, now)
+        log.info("0x%02X seq=%d from %s: accepted, reply exec 0x%02X", cmd.code, h["sequence"], addr, code)
+        return reply
+
+    def _run(self, cmd: p.Command, h: dict, body: dict, addr: Any, via: Any, now: float) -> tuple[int, bytes]:
+        """Run the handler; state-changing commands on a snapshot that is restored when the
+        handler fails, its reply cannot be encoded or the new state breaks a status reply."""
+        snap = snapshot(self.controller) if changes_state(cmd) else None
         req = Request(self.controller, addr, via, now, h["sequence"])
-        body = {k: v for k, v in packet.body.items() if k != "trailing"}
+        why = None
         try:
             code, reply_body = HANDLERS[cmd.code](req, body)
         except KctoolError as exc:
-            log.info("0x%02X seq=%d: %s", cmd.code, h["sequence"], exc)
-            code, reply_body = FAILED, None
-        log.info("0x%02X seq=%d from %s: accepted, reply exec 0x%02X", cmd.code, h["sequence"], addr, code)
+            code, reply_body, why = FAILED, None, str(exc)
+        except Exception as exc:  # noqa: BLE001 - a handler bug: refuse, log, go on
+            log.exception("0x%02X seq=%d: handler error; answering 0x%02X", cmd.code, h["sequence"], FAILED)
+            code, reply_body, why = FAILED, None, f"{type(exc).__name__}: {exc}"
         if cmd.reply is None:
             reply_body = None
         elif reply_body is None and code == 0:
             reply_body = {}
+        auth = h["auth_code"] if self.config.accept_any_auth else None
         try:
-            return self._encode(cmd.code, h["sequence"], code, reply_body)
+            out = self._encode(cmd.code, h["sequence"], code, reply_body, auth)
         except KctoolError as exc:
-            if code != 0:  # an error reply echoing out-of-range request values: send the code alone
-                return self._error(h, code)
-            log.error("0x%02X: reply not encodable (%s); answering 0x01", cmd.code, exc)  # our bug
-            return self._error(h, FAILED)
+            if code != 0 and why is None:  # a refusal whose echo of request values cannot be encoded
+                return code, self._error(h, code)
+            why = why or f"reply not encodable: {exc}"
+            code, out = FAILED, b""
+        if snap is not None and why is None and code == 0:
+            why = report_problem(lambda c: self._query(c, addr, via, now))
+            if why is not None:
+                code = FAILED
+        if code == FAILED and why is not None:
+            if snap is not None:
+                restore(self.controller, snap)
+            log.info("0x%02X seq=%d from %s: refused with exec 0x%02X, nothing changed: %s", cmd.code,
+                     h["sequence"], addr, FAILED, why)
+            return FAILED, self._error(h, FAILED)
+        return code, out
 
-    def _encode(self, command: int, sequence: int, exec_code: int, body: dict | None) -> bytes:
+    def _encode(self, command: int, sequence: int, exec_code: int, body: dict | None,
+                auth: bytes | None = None) -> bytes:
+        """A reply datagram. `auth` None: the simulator's code (with accept_any_auth: the code
+        last seen, so pushes reach a client with the code it uses)."""
+        if auth is None:
+            auth = (self.last_auth or self.config.auth_code) if self.config.accept_any_auth else self.config.auth_code
         cmd = p.REGISTRY.get(command)
+        big = self.faults.config.big_endian_length
         if body is None or cmd is None or cmd.reply is None:
-            return p.build_datagram(command, p.REPLY, b"", sequence=sequence, auth_code=self.config.auth_code,
-                                    exec_code=exec_code, big_endian_length=self.faults.config.big_endian_length)
-        return p.encode_reply(cmd, body, sequence=sequence, auth_code=self.config.auth_code, exec_code=exec_code,
-                              big_endian_length=self.faults.config.big_endian_length)
+            return p.build_datagram(command, p.REPLY, b"", sequence=sequence, auth_code=auth,
+                                    exec_code=exec_code, big_endian_length=big)
+        return p.encode_reply(cmd, body, sequence=sequence, auth_code=auth, exec_code=exec_code,
+                              big_endian_length=big)
 
     def _error(self, header: dict, exec_code: int) -> bytes:
-        return self._encode(header["command"], header["sequence"], exec_code, None)
+        """A reply carrying the exec code alone. With accept_any_auth it repeats the request's
+        authorisation code, else it carries the simulator's own."""
+        auth = header["auth_code"] if self.config.accept_any_auth else None
+        return self._encode(header["command"], header["sequence"], exec_code, None, auth)
 
     # -- control (runtime API for tests, the GUI and the `kctool sim` prompt) -------------------
     def set_faults(self, faults: FaultConfig | None = None, **changes: object) -> FaultConfig:
@@ -180,10 +260,14 @@ class Simulator:
         return cfg
 
     def make_ready(self) -> None:
-        """Automatic mode, localised, position confirmed (what a commissioning engineer does)."""
+        """Relocated, confirmed, automatic: the state a real vehicle reports after the
+        commissioning sequence 0x11 manual → 0x14 relocate (locating, then done) → 0x1F confirm
+        → 0x11 automatic — 0x17 mode 1, localisation state 3 "done", confidence 0.98; 0xAF work
+        mode 3 (automatic), AGV state 0 (idle), confidence 98. The pose stays where it is."""
         v = self.vehicle
         v.mode = AUTO
-        v.localisation = 1
+        v.localisation = LOC_DONE
+        v.relocate_left = 0.0
         v.confirmed = True
 
     def set_blocked(self, on: bool) -> None:
@@ -219,5 +303,7 @@ class Simulator:
             "speed": round(v.speed, 3), "blocked": v.blocked, "obstacle": v.obstacle,
             "loads": [ld.load_id for ld in v.loads], "faults": self.faults.config.describe(),
             "subscriptions": len(self.controller.subscriptions),
+            "auth": "any" if self.config.accept_any_auth else self.config.auth_code.hex(),
+            "auth_seen": ",".join(f"{c.hex()}x{n}" for c, n in self.auth_seen.items()) or "none",
             "received": self.received, "answered": self.answered, "ignored": self.ignored,
         }

@@ -11,8 +11,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from kctool import protocol as p
+from kctool.protocol.header import ExecCode
 
-WRONG_SERVICE, WRONG_COMMAND, BAD_HEADER, BAD_LENGTH, WRONG_AUTH = 0x02, 0x03, 0x04, 0x05, 0xFF
+WRONG_SERVICE, WRONG_COMMAND, BAD_HEADER = ExecCode.WRONG_SERVICE, ExecCode.WRONG_COMMAND, ExecCode.BAD_HEADER
+BAD_LENGTH, WRONG_AUTH = ExecCode.BAD_LENGTH, ExecCode.AUTH
 
 
 @dataclass(frozen=True)
@@ -23,7 +25,8 @@ class Verdict:
     exec_code: int | None = None
 
 
-def check_header(data: bytes, auth_code: bytes) -> Verdict:
+def check_header(data: bytes, auth_code: bytes | None) -> Verdict:
+    """`auth_code` None: any code is accepted (`SimConfig.accept_any_auth`)."""
     h = p.decode_header(data)
     if h is None:
         return Verdict(None)
@@ -31,11 +34,11 @@ def check_header(data: bytes, auth_code: bytes) -> Verdict:
         return Verdict(None)  # never answer a reply: two simulators would ping-pong
     if h["message_type"] != p.REQUEST:
         return Verdict(h, BAD_HEADER)
-    if h["auth_code"] != auth_code:
+    if auth_code is not None and h["auth_code"] != auth_code:
         return Verdict(h, WRONG_AUTH)
-    if h["version"] != 0x01:
+    if h["version"] != p.VERSION:
         return Verdict(h, BAD_HEADER)
-    if h["service"] != 0x10:
+    if h["service"] != p.SERVICE_CODE:
         return Verdict(h, WRONG_SERVICE)
     if h["command"] not in p.REGISTRY:
         return Verdict(h, WRONG_COMMAND)

@@ -73,7 +73,8 @@ def draw_field(draw, info: StructInfo, f: FieldInfo, scope, max_table: int):
             return draw(st.binary(max_size=16))
         if f.name == "auth_code":
             return draw(st.binary(min_size=f.size, max_size=f.size))
-        return draw(st.binary(max_size=min(f.size, 24))).rstrip(b"\0")
+        # as decoded: no zero padding, and an all-zero value is one zero byte (never empty)
+        return draw(st.binary(max_size=min(f.size, 24))).rstrip(b"\0") or b"\0"
     if f.shape == "bits":
         out = {}
         for b in f.bits:

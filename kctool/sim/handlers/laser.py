@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 from kctool.maps import Pose, RouteError
+from kctool.protocol import types as T
 from kctool.protocol.commands.laser import MAP_NAME_WIDTH, NAV_POINT_SLOTS, NavMode, NavOperation, TaskStatus
 from kctool.protocol.header import ExecCode
 from kctool.sim.handlers.context import Reply, Request
@@ -18,6 +19,7 @@ from kctool.sim.tasks.base import CANCELLED, COMPLETED, FAILED, PAUSED, RUNNING,
 from kctool.sim.tasks.laser import FailedNav, LaserNav
 from kctool.sim.vehicle import AUTO, LOC_LOCATING, MANUAL, Vehicle
 
+U16_MAX = T.INT_LIMITS["H"][1]
 CONFLICT = ExecCode.CONFLICT
 FAILED_CODE = ExecCode.FAILED
 START, CANCEL, PAUSE, RESUME, CREATE_PAUSED, RETURN_HOME, ONTO_PATH, CANCEL_NOW = NavOperation
@@ -176,8 +178,9 @@ def navigate(req: Request, body: dict) -> Reply:
     try:
         legs, start, target = _plan(v, body, op)
     except (RouteError, ValueError, KeyError):
-        v.task = FailedNav(_parse_point(body.get("point_id", "")) if body.get("mode", 0) == 0 else 0,
-                           v.point_id)
+        target = _parse_point(body.get("point_id", "")) if body.get("mode", 0) == 0 else 0
+        # the failed target as 0x17 (U32) and 0x1D (U16) can report it; text like "abc" is 0
+        v.task = FailedNav(target if 0 <= target <= U16_MAX else 0, v.point_id)
         return FAILED_CODE, None
     v.traffic.clear()
     factor = float(body.get("speed_factor", 0.0) or 0.0)
