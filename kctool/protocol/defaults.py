@@ -1,15 +1,20 @@
-"""Starting values and value carry-over for forms, derived from the schema (no Qt).
+"""A layout's default body — the one rule — and value carry-over, derived from the schema (no Qt).
 
-The top level starts from the codec's own ``compile_layout(layout).defaults()``; nested values
-(a new table row, a variant case that was just chosen) start from the same field defaults.
+`default_body(layout)` is what a form, a new task segment, a new table row and a preset start
+from: every settable field at its declared default, else zero (``0.0`` for floats, ``""`` for
+text, ``b""`` for bytes); bit fields as a dict of their bits; a nested struct as its own default
+body; a variant as the default body of the case its key selects; a table with as many default
+rows as its count's range requires (0xF1/0xF5: one segment), so the default body encodes.
+Counts, sizes and reserved bytes are left out (the codec derives them).
 """
 
 from __future__ import annotations
 
 import copy
+from functools import lru_cache
 from typing import Any
 
-from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case
+from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case, schema_of
 
 
 def field_default(f: FieldInfo, scope: tuple | None = None) -> Any:
@@ -33,6 +38,22 @@ def field_default(f: FieldInfo, scope: tuple | None = None) -> Any:
     return None
 
 
+def default_body(layout) -> dict:
+    """The default body of a struct layout (a fresh copy each call)."""
+    return copy.deepcopy(_default_body(layout))
+
+
+@lru_cache(maxsize=None)
+def _default_body(layout) -> dict:
+    return struct_default(schema_of(layout))
+
+
+def _min_rows(info: StructInfo, f: FieldInfo) -> int:
+    count = info.field(f.count_ref) if f.count_ref and not f.count_ref.startswith("_.") else None
+    r = count.meta.range if count is not None else None
+    return int(r[0]) if r is not None and r[0] > 0 else 0
+
+
 def struct_default(info: StructInfo, parent: tuple | None = None) -> dict:
     out: dict[str, Any] = {}
     scope = (out, parent)
@@ -42,6 +63,8 @@ def struct_default(info: StructInfo, parent: tuple | None = None) -> dict:
         if f.shape == "variant":
             case = pick_case(f.variant, scope)
             out[f.name] = struct_default(case, scope) if case is not None else b""
+        elif f.shape == "table" and not f.meta.default:
+            out[f.name] = [element_default(f, scope) for _ in range(_min_rows(info, f))]
         else:
             out[f.name] = field_default(f, scope)
     return out

@@ -7,19 +7,18 @@ task tools derive rather than ask for.
 
 from __future__ import annotations
 
-import copy
 import enum
 from dataclasses import dataclass
-from functools import lru_cache
 from typing import Any
 
 import construct as cs
 
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
-from kctool.protocol.commands.magnetic import MagneticLandmark, Tagmark
 from kctool.protocol import types as T
+from kctool.protocol.commands.magnetic import MagneticLandmark, Tagmark
 from kctool.protocol.commands.qr import QrActionLandmark, QrControl, QrLandmark, SpliceLandmark
+from kctool.protocol.defaults import default_body
 from kctool.protocol.header import MAX_DATA
 from kctool.protocol.registry import Command
 from kctool.protocol.schema import StructInfo, schema_of
@@ -138,21 +137,5 @@ def spec_of(kind: TaskKind | int | str) -> KindSpec:
 
 
 def default_record(layout: cs.Struct) -> dict[str, Any]:
-    """Every settable field of a layout at its default: numbers at their declared default or 0,
-    bit fields as a dict of zeros, tables empty. Counts are left out (the codec derives them).
-    A fresh copy each call."""
-    return copy.deepcopy(_defaults(layout))
-
-
-@lru_cache(maxsize=None)
-def _defaults(layout: cs.Struct) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for f in schema_of(layout).settable_fields:
-        if f.shape == "number":
-            out[f.name] = f.meta.default if f.meta.default is not None else (0.0 if f.is_float else 0)
-        elif f.shape == "bits":
-            out[f.name] = {b.name: 0 for b in f.bits}
-        elif f.shape == "table":
-            out[f.name] = []
-    return out
-
+    """A new segment / tag: the layout's default body (`kctool.protocol.defaults`, the one rule)."""
+    return default_body(layout)

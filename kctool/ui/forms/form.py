@@ -31,14 +31,13 @@ from PySide6.QtWidgets import (
     QTableView, QToolButton, QVBoxLayout, QWidget,
 )
 
-from kctool.protocol import plan as P
 from kctool.protocol.fieldpath import parse_path
 from kctool.protocol.registry import Command
 from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case, schema_of
 from kctool.ui import i18n
 from kctool.ui.forms import editors as E
 from kctool.ui.forms.rows_model import RowsModel
-from kctool.protocol.defaults import carry_over, element_default, field_default
+from kctool.protocol.defaults import carry_over, default_body, element_default, field_default
 
 LEAF_SHAPES = ("number", "text", "bytes", "list", "bits")
 ScopeFn = Callable[[], "tuple | None"]
@@ -769,7 +768,7 @@ class CommandForm(QWidget):
         info = schema_of(command.request)
         self.root = StructForm(info, lambda: "", lambda: None, self.ctx)
         self._lay.insertWidget(0, self.root)
-        start = P.compile_layout(command.request).defaults()
+        start = default_body(command.request)
         if body:
             start.update(copy.deepcopy(body))
         self.root.set_value(start)
@@ -782,7 +781,7 @@ class CommandForm(QWidget):
     def set_body(self, body: dict) -> None:
         if self.root is None:
             return
-        start = P.compile_layout(self._command.request).defaults()
+        start = default_body(self._command.request)
         start.update(copy.deepcopy(body or {}))
         self.root.set_value(start)
         self.changed.emit()
