@@ -1,0 +1,99 @@
+"""The relay over loopback UDP between the CLI's blocking client and the real simulator."""
+
+from __future__ import annotations
+
+import socket
+import time
+
+import pytest
+
+from kctool import protocol as p
+from kctool.relay import Finding, Passed, UdpRelay
+from kctool.session.profile import ConnectionProfile
+from kctool.sim.server import SimServer
+from kctool.transport.blocking import BlockingClient
+
+
+@pytest.fixture
+def sim():
+    srv = SimServer(ports=(0,)).start()
+    yield srv
+    srv.stop()
+
+
+@pytest.fixture
+def relay(sim):
+    events = []
+    r = UdpRelay([(("127.0.0.1", 0), sim.addresses[0])], on_event=events.append).start()
+    r.events = events
+    yield r
+    r.stop()
+    r.close()
+
+
+def _wait(pred, timeout=3.0):
+    end = time.monotonic() + timeout
+    while not pred() and time.monotonic() < end:
+        time.sleep(0.01)
+    return pred()
+
+
+def test_forwards_byte_for_byte_both_ways_with_a_port_per_client(sim, relay):
+    seen_by_vehicle = []
+    orig = sim.sim.handle_datagram if hasattr(sim.sim, "handle_datagram") else None
+    clients = [socket.socket(socket.AF_INET, socket.SOCK_DGRAM) for _ in range(2)]
+    try:
+        for i, c in enumerate(clients):
+            c.bind(("127.0.0.1", 0))
+            c.settimeout(2)
+            data = p.encode_request(0x17, sequence=40 + i)
+            c.sendto(data, relay.addresses[0])
+            reply, addr = c.recvfrom(65535)
+            assert addr == relay.addresses[0]
+            pk = p.decode(reply)
+            assert pk.ok and pk.header["sequence"] == 40 + i and pk.command.code == 0x17
+        assert _wait(lambda: len([e for e in relay.events if isinstance(e, Passed)]) == 4)
+        passed = [e for e in relay.events if isinstance(e, Passed)]
+        chans = {e.channel.id for e in passed}
+        assert len(chans) == 2 and len({relay.core.channels[i].local for i in chans}) == 2
+        sent = [e for e in passed if e.side == "dispatcher"]
+        assert [e.data for e in sent] == [p.encode_request(0x17, sequence=40), p.encode_request(0x17, sequence=41)]
+        replies = [e for e in passed if e.side == "vehicle"]
+        assert all(e.record.rtt is not None and e.record.request is not None for e in replies)
+    finally:
+        for c in clients:
+            c.close()
+    del orig, seen_by_vehicle
+
+
+def test_a_session_through_the_relay_and_a_dispatcher_too_fast(sim, relay):
+    prof = ConnectionProfile.single("127.0.0.1", relay.addresses[0][1], timeout_ms=500)
+    with BlockingClient(prof) as client:
+        for code in (0x17, 0x1D, 0xAF):
+            ex = client.request(code)
+            assert ex.reply is not None and ex.reply.exec_code == 0
+    assert not [e for e in relay.events if isinstance(e, Finding)]
+    fast = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    fast.bind(("127.0.0.1", 0))
+    try:
+        for seq in (1, 2, 3):
+            fast.sendto(p.encode_request(0x17, sequence=seq), relay.addresses[0])
+            time.sleep(0.01)
+        assert _wait(lambda: sum(isinstance(e, Finding) and e.rule == "too-fast" for e in relay.events) >= 2)
+    finally:
+        fast.close()
+    f = next(e for e in relay.events if isinstance(e, Finding) and e.rule == "too-fast")
+    assert f.side == "dispatcher" and "at least 50.0 ms" in f.message
+    summary = relay.stop()
+    assert summary.exchanges >= 3 and summary.findings[("too-fast", "dispatcher")] >= 2
+
+
+def test_datagrams_that_are_not_udp2_are_forwarded_too(sim, relay):
+    c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    c.bind(("127.0.0.1", 0))
+    try:
+        c.sendto(b"hello", relay.addresses[0])
+        assert _wait(lambda: any(isinstance(e, Passed) and e.record is None for e in relay.events))
+    finally:
+        c.close()
+    assert relay.core.summary.not_kctool == 1
