@@ -85,13 +85,21 @@ def _numbers(line: str) -> set[str]:
     return found
 
 
+#: a control / operation / action code written as a number in a request body
+BODY_CODE = re.compile(r"[\"'](control|operation|action_type|navigation_mode|mode)[\"']\s*:\s*(0x[0-9A-Fa-f]+|\d+)\b")
+
+
 def violations() -> list[str]:
     out = []
     for path in sorted(ROOT.rglob("*.py")):
         rel = path.relative_to(ROOT).as_posix()
         if rel.startswith("protocol/"):
             continue
+        raw = path.read_text(encoding="utf-8").splitlines()
         for no, line in _code_lines(path).items():
+            for m in BODY_CODE.finditer(raw[no - 1] if no <= len(raw) else ""):
+                if line[m.start(2):m.end(2)] == m.group(2):  # the number is code, not inside a string
+                    out.append(f"{rel}:{no}: body code as a number: {raw[no - 1].strip()}")
             key = (rel, line.strip())
             if key in ALLOWED or not line.strip():
                 continue
@@ -122,3 +130,8 @@ def test_no_protocol_literals_outside_the_protocol():
 ])
 def test_the_rules_catch_what_they_name(line, bad):
     assert any(rx.search(line) for _, rx in RULES) is bad
+
+
+def test_body_codes_are_caught():
+    assert BODY_CODE.search('return (0xF0, {"control": 3})')
+    assert not BODY_CODE.search('return (0xF0, {"control": int(QrControl.START)})')

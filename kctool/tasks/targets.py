@@ -23,14 +23,15 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from kctool.maps import Curve, RouteError, RouteGraph, SiteMap, geometry_of, nearest_curve
-from kctool.protocol.commands.dispatch import Posture
-from kctool.protocol.commands.laser import NavOperation
+from kctool.protocol.commands.dispatch import NavWay, Posture
+from kctool.protocol.commands.laser import NavMode, NavOperation
 
 #: Curve.direction (driving posture) → OrderRequest path ``posture`` code (spec §8.1).
 POSTURE_CODES = {"forward": Posture.FORWARD, "backward": Posture.BACKWARD, "leftward": Posture.CRAB_LEFT,
                  "rightward": Posture.CRAB_RIGHT}
 
 START = int(NavOperation.START)
+_TO_POINT, _TO_PATH_POINT = int(NavMode.TO_POINT), int(NavMode.TO_PATH_POINT)
 
 
 def _graph(site: SiteMap, graph: RouteGraph | None) -> RouteGraph:
@@ -93,7 +94,7 @@ def expand_path(site: SiteMap, waypoints: Sequence[int], *,
 
 def navigate_to_point_body(point_id: int | str, *, operation: int = START) -> dict:
     """0x16, mode 0: go to one point. The spec carries the id as text (8 characters)."""
-    return {"operation": operation, "mode": 0, "specify_path": 0, "point_id": str(point_id)}
+    return {"operation": operation, "mode": _TO_POINT, "specify_path": 0, "point_id": str(point_id)}
 
 
 def specified_path_body(point_ids: Sequence[int], *, operation: int = START) -> dict:
@@ -102,7 +103,7 @@ def specified_path_body(point_ids: Sequence[int], *, operation: int = START) -> 
     ids = [int(p) for p in point_ids]
     if not ids:
         raise ValueError("a specified path needs at least one point")
-    return {"operation": operation, "mode": 0, "specify_path": 1, "point_id": str(ids[-1]),
+    return {"operation": operation, "mode": _TO_POINT, "specify_path": 1, "point_id": str(ids[-1]),
             "path_points": ids}
 
 
@@ -114,7 +115,7 @@ def point_on_path_body(curve: Curve | tuple[int, int], x: float, y: float, theta
         start_id, end_id = curve.start_id, curve.end_id
     else:
         start_id, end_id = curve
-    return {"operation": operation, "mode": 1, "specify_path": 0,
+    return {"operation": operation, "mode": _TO_PATH_POINT, "specify_path": 0,
             "path_start_id": int(start_id), "path_end_id": int(end_id),
             "target_x": float(x), "target_y": float(y), "target_theta": float(theta)}
 
@@ -147,7 +148,7 @@ def order_from_points(site: SiteMap, point_ids: Sequence[int], *, order_id: int 
             path["fix_angle_mode"] = c.is_navi_fix_angle
             path["fixed_angle"] = math.remainder(c.nav_fix_angle, 2 * math.pi)
         paths.append(path)
-    return {"order_id": order_id, "task_key": task_key, "navigation_mode": 0,
+    return {"order_id": order_id, "task_key": task_key, "navigation_mode": int(NavWay.SPLICE),
             "points": points, "paths": paths}
 
 
