@@ -42,6 +42,18 @@ HISTORY_S = 30.0
 RENEW_AT = 0.6
 
 
+#: the authorisation code's size: header bytes 0x00..0x0F
+AUTH_SIZE = len(p.SPEC_AUTH_CODE)
+
+
+def auth_mismatch(got: bytes, sent: bytes) -> p.Diagnostic:
+    """A reply whose authorisation code is not the one its request carried: decoded all the same
+    (the body is the controller's), flagged so the reply panel and the log show it."""
+    return p.Diagnostic(p.Severity.WARNING, "auth-mismatch",
+                        f"the reply carries authorisation code {got.hex()}, its request carried {sent.hex()}",
+                        0x00, "header.auth_code")
+
+
 class _SubscriptionTag:
     """Marks the 0xB1 exchanges the core sends for a subscription."""
 
@@ -211,8 +223,11 @@ class Session:
         header = p.decode_header(data)
         key = None if header is None else (addr, header["sequence"], header["command"])
         ex = self._in_flight.get(key) if key else None
-        packet = p.decode(data, request=ex.body if ex is not None else self._request_body(key))
-        self._events.append(DatagramReceived(data, addr, now, packet, ex or self._recent_exchange(key)))
+        sent = ex or self._recent_exchange(key)
+        packet = p.decode(data, request=ex.body if ex is not None else (sent.body if sent is not None else None))
+        if sent is not None and header["auth_code"] != sent.datagram[:AUTH_SIZE]:
+            packet.diagnostics.append(auth_mismatch(header["auth_code"], sent.datagram[:AUTH_SIZE]))
+        self._events.append(DatagramReceived(data, addr, now, packet, sent))
         if header is None:
             self._events.append(BadDatagram(data, addr, packet, f"{len(data)} bytes: shorter than a header"))
             return
@@ -333,10 +348,6 @@ class Session:
             return None
         hit = self._recent.get(key)
         return hit[0] if hit else None
-
-    def _request_body(self, key: tuple | None) -> dict | None:
-        ex = self._recent_exchange(key)
-        return ex.body if ex is not None else None
 
     def _subscriptions_for(self, command: int, addr: tuple) -> list[Subscription]:
         return [sub for sub in self._subs.values()

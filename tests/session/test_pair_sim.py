@@ -99,3 +99,28 @@ def test_the_blocking_client_survives_a_lossy_simulator():
             results = [client.request(0x15) for _ in range(20)]
     assert sum(ex.reply is not None for ex in results) >= 14
     assert all(ex.done for ex in results)
+
+
+def test_a_reply_with_another_auth_code_decodes_with_auth_mismatch():
+    """A controller configured with another code (here the simulator's own, replying with its
+    code to a request it accepted anyway) still answers; the session flags the difference."""
+    from kctool.session.events import DatagramReceived
+
+    sim = Simulator(SimConfig(ready=True, seed=1))
+    s = Session(ConnectionProfile.single(*PEER))
+    link = Link(s, SimPeer(sim), peer_addr=PEER)
+    field_code = bytes(range(16))
+    sim.config.auth_code = field_code  # the controller answers with its own code …
+    sim.config.accept_any_auth = False
+    ex = s.request(0x17, now=0.0)
+    link.run(0.5)
+    assert ex.reply.exec_code == 0xFF  # … refusing ours, and the body is what it sent
+    diag = [d for d in ex.reply.diagnostics if d.code == "auth-mismatch"]
+    assert len(diag) == 1 and diag[0].offset == 0 and field_code.hex() in diag[0].message
+    received = [e for e in link.events if isinstance(e, DatagramReceived)]
+    assert received and received[-1].packet is ex.reply  # the traffic log shows the same decode
+    # --accept-any-auth repeats the request's code: answered, and no such finding
+    sim.config.accept_any_auth = True
+    ex2 = s.request(0x17, now=link.now)
+    link.run(link.now + 0.5)
+    assert ex2.reply.exec_code == 0 and not [d for d in ex2.reply.diagnostics if d.code == "auth-mismatch"]
