@@ -53,6 +53,8 @@ _DECLARED = [
     Setting("simulator/time_scale", float, 1.0, "simulated seconds per real second (0.1..100)"),
     Setting("simulator/standard_ports", bool, False,
             "listen on 17800/17804 instead of free ports (to reach it from other tools)"),
+    Setting("simulator/auth_code", str, "", "the simulator's authorisation code, 32 hex digits; empty: the spec's"),
+    Setting("simulator/accept_any_auth", bool, False, "the simulator answers any authorisation code"),
     Setting("plots/buffer_samples", int, 72000, "samples kept per plotted series (default 1 h at 20 Hz)"),
     Setting("plots/setup", str, "", "the plot dock's series, window and mode (kctool.live.setup, JSON)"),
     Setting("plots/presets", str, "", "named plot setups, JSON object name → setup"),

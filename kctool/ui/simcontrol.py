@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QCoreApplication, QObject, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QCheckBox, QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout,
@@ -24,6 +24,7 @@ from PySide6.QtWidgets import (
 )
 
 from kctool.errors import KctoolError
+from kctool.protocol import SPEC_AUTH_CODE
 from kctool.resources import resource_path
 from kctool.sim import FaultConfig, SimConfig, SimServer, start_fleet
 from kctool.ui.settings import Settings
@@ -72,8 +73,11 @@ class SimulatorControl(QObject):
 
     def config(self) -> SimConfig:
         scale = self.settings.get("simulator/time_scale")
+        auth = parse_auth_code(self.settings.get("simulator/auth_code"))
         return SimConfig(map_path=self.map_path(), ready=self.settings.get("simulator/ready"),
-                         time_scale=scale if scale > 0 else 1.0, faults=self.faults)
+                         time_scale=scale if scale > 0 else 1.0, faults=self.faults,
+                         auth_code=auth if isinstance(auth, bytes) else SPEC_AUTH_CODE,
+                         accept_any_auth=self.settings.get("simulator/accept_any_auth"))
 
     def ports(self) -> tuple[int, int]:
         return STANDARD_PORTS if self.settings.get("simulator/standard_ports") else (0, 0)
@@ -140,6 +144,22 @@ class SimulatorControl(QObject):
             self.message.emit(answers[0])
 
 
+def parse_auth_code(text: str) -> bytes | str:
+    """The simulator's authorisation code from the settings field: bytes, or why not (empty:
+    the spec's example code)."""
+    clean = "".join(text.split()).replace(":", "").replace("-", "")
+    if not clean:
+        return SPEC_AUTH_CODE
+    try:
+        code = bytes.fromhex(clean)
+    except ValueError:
+        return QCoreApplication.translate("SimulatorDialog", "not hex digits")
+    if len(code) != len(SPEC_AUTH_CODE):
+        return QCoreApplication.translate("SimulatorDialog", "{n} bytes; the code is 16 (32 hex digits)").format(
+            n=len(code))
+    return code
+
+
 class SimulatorDialog(QDialog):
     """Map, ready, time scale, ports; faults (drop / delay / duplicate) applied live."""
 
@@ -173,9 +193,24 @@ class SimulatorDialog(QDialog):
         self.vehicles_spin.setToolTip(self.tr(
             "Vehicles on the map, each on its own start point and ports; vehicle 1 is the simulator "
             "profile's, the others are watched on the map (status only)"))
+        self.auth_edit = QLineEdit(s.get("simulator/auth_code"))
+        self.auth_edit.setObjectName("simAuthCode")
+        self.auth_edit.setPlaceholderText(SPEC_AUTH_CODE.hex().upper())
+        self.auth_edit.setToolTip(self.tr(
+            "The authorisation code the simulator expects (32 hex digits); empty: the spec's example "
+            "code. The simulator profile's code must be the same, unless any code is accepted."))
+        self.auth_edit.textChanged.connect(self.on_auth_edit_text_changed)
+        self.auth_error = QLabel()
+        self.auth_error.setObjectName("errorLabel")
+        self.any_auth_check = QCheckBox(self.tr("Accept any authorisation code (replies repeat it)"))
+        self.any_auth_check.setObjectName("simAcceptAnyAuth")
+        self.any_auth_check.setChecked(s.get("simulator/accept_any_auth"))
         form = QFormLayout()
         form.addRow(self.tr("Map"), map_row)
         form.addRow("", self.ready_check)
+        form.addRow(self.tr("Authorisation code"), self.auth_edit)
+        form.addRow("", self.auth_error)
+        form.addRow("", self.any_auth_check)
         form.addRow(self.tr("Time scale"), self.scale_spin)
         form.addRow("", self.ports_check)
         form.addRow(self.tr("Vehicles"), self.vehicles_spin)
@@ -216,6 +251,7 @@ class SimulatorDialog(QDialog):
         lay.addWidget(buttons)
         control.changed.connect(self.on_control_changed)
         self.on_control_changed(control.server)
+        self.on_auth_edit_text_changed(self.auth_edit.text())
 
     def _events_group(self) -> QGroupBox:
         """Raise / clear a 0xAF abnormal event (codes and levels from the registry)."""
@@ -260,6 +296,8 @@ class SimulatorDialog(QDialog):
         s.set("simulator/map_path", self.map_edit.text().strip())
         s.set("simulator/ready", self.ready_check.isChecked())
         s.set("simulator/standard_ports", self.ports_check.isChecked())
+        s.set("simulator/auth_code", self.auth_edit.text().strip())
+        s.set("simulator/accept_any_auth", self.any_auth_check.isChecked())
         self.control.set_vehicles(self.vehicles_spin.value())
         self.control.set_time_scale(self.scale_spin.value())
 
@@ -273,7 +311,17 @@ class SimulatorDialog(QDialog):
         self.control.set_faults(drop=self.drop_spin.value(), duplicate=self.duplicate_spin.value(),
                                 delay_ms=float(self.delay_spin.value()))
 
+    def on_auth_edit_text_changed(self, text: str) -> None:
+        """A code that is not 16 bytes of hex is marked with its reason and blocks Start."""
+        why = parse_auth_code(text)
+        ok = isinstance(why, bytes)
+        self.auth_error.setText("" if ok else self.tr("Authorisation code: {why}").format(why=why))
+        self.auth_error.setVisible(not ok)
+        self.start_button.setEnabled(ok)
+
     def on_start_button_clicked(self) -> None:
+        if not isinstance(parse_auth_code(self.auth_edit.text()), bytes):
+            return
         self.apply_settings()
         self.control.start()
 

@@ -1558,6 +1558,30 @@
         <translation>演示仓库（内置）</translation>
     </message>
     <message>
+        <source>Authorisation code</source>
+        <translation>协议授权码</translation>
+    </message>
+    <message>
+        <source>Authorisation code: {why}</source>
+        <translation>协议授权码：{why}</translation>
+    </message>
+    <message>
+        <source>not hex digits</source>
+        <translation>不是十六进制数字</translation>
+    </message>
+    <message>
+        <source>{n} bytes; the code is 16 (32 hex digits)</source>
+        <translation>{n} 字节；授权码为 16 字节（32 个十六进制数字）</translation>
+    </message>
+    <message>
+        <source>Accept any authorisation code (replies repeat it)</source>
+        <translation>接受任意授权码（应答中回送该授权码）</translation>
+    </message>
+    <message>
+        <source>The authorisation code the simulator expects (32 hex digits); empty: the spec&apos;s example code. The simulator profile&apos;s code must be the same, unless any code is accepted.</source>
+        <translation>仿真器要求的协议授权码（32 个十六进制数字）；留空：协议示例中的授权码。仿真器连接配置中的授权码必须与之相同，除非接受任意授权码。</translation>
+    </message>
+    <message>
         <source>Start ready (automatic mode, position confirmed)</source>
         <translation>启动即就绪（自动模式，位置已确认）</translation>
     </message>
