@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING, Any
 from kctool.errors import LocalProtocolError
 from kctool.protocol import REGISTRY, encode_request
 from kctool.protocol.fieldpath import parse_path
-from kctool.protocol.plan import check_number
+from kctool.protocol.layouts import check_field_value
 from kctool.protocol.registry import Command
 from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case, schema_of
 
@@ -106,7 +106,7 @@ def _number(f: FieldInfo, v: Any, path: str, dropped: list[Dropped]) -> Any:
         dropped.append(Dropped(path, f"{v!r} is not {'a number' if f.is_float else 'an integer'}"))
         return _SKIP
     try:
-        check_number(path, f.code or "B", f.meta, v)
+        check_field_value(path, f.code or "B", f.meta, v)
     except LocalProtocolError as exc:
         dropped.append(Dropped(path, _reason(exc, path)))
         return _SKIP

@@ -17,6 +17,9 @@ from kctool.protocol.header import (
     EXEC_CODES, HEADER_SIZE, MAX_DATA, REPLY, REQUEST, SERVICE_CODE, SPEC_AUTH_CODE, VERSION, ExecCode,
     exec_meaning,
 )
+from kctool.protocol.layouts import (
+    check_field_value, decode_layout, encode_layout, fast_paths_enabled, set_fast_paths,
+)
 from kctool.protocol.meta import CodeTable
 from kctool.protocol.registry import Command, Effect, Limits, Navigation, NavKind, ServiceGroup
 
@@ -25,4 +28,5 @@ __all__ = [
     "encode_request", "resolve_command", "Diagnostic", "Severity", "Span", "EXEC_CODES", "HEADER_SIZE",
     "MAX_DATA", "REPLY", "REQUEST", "SPEC_AUTH_CODE", "exec_meaning", "Command", "Effect", "ServiceGroup",
     "ExecCode", "SERVICE_CODE", "VERSION", "CodeTable", "Limits", "Navigation", "NavKind",
+    "check_field_value", "decode_layout", "encode_layout", "fast_paths_enabled", "set_fast_paths",
 ]

@@ -21,12 +21,12 @@ from kctool.protocol.header import (
     HEADER_SIZE, MAX_DATA, REPLY, REQUEST, SERVICE_CODE, SPEC_AUTH_CODE, VERSION, Header, exec_meaning,
 )
 from kctool.protocol.plan import compile_layout, decode_area, encode_area
+from kctool.protocol.plan.fastpath import STATE as FAST
 from kctool.protocol.registry import Command, Registry
 
 REGISTRY = Registry(ALL)
 _HEADER_PLAN = compile_layout(Header)
 _HEADER_STRUCT = _HEADER_PLAN.ops[0].struct  # the header is one fixed chunk
-_PLANS: dict[int, Any] = {}  # layout id -> compiled plan, skipping compile_layout's call on the hot path
 
 
 @dataclass(slots=True)
@@ -71,14 +71,27 @@ class Packet:
             raise RemoteProtocolError(str(errs[0]), offset=errs[0].offset)
 
     def summary(self, lang: str = "en") -> str:
-        """One line for logs: command, direction, sequence, exec code."""
-        if self.header is None:
-            return f"{len(self.raw)}-byte datagram, no header"
+        """One line for logs: command, direction, sequence, exec code. Never raises: a truncated
+        header shows "?" for what is missing; a reply with error findings never reads "success"."""
+        h = self.header or {}
+        if not isinstance(h.get("command"), int):
+            return f"{len(self.raw)}-byte datagram, " + ("header incomplete" if h else "no header")
+
+        def num(key: str, fmt: str) -> str:
+            v = h.get(key)
+            return format(v, fmt) if isinstance(v, int) else "?"
+
         name = self.command.name(lang) if self.command else "?"
-        direction = "reply" if self.is_reply else "request"
-        s = f"0x{self.header['command']:02X} {name} {direction} seq={self.header['sequence']}"
+        direction = {REQUEST: "request", REPLY: "reply"}.get(h.get("message_type"),
+                                                             f"message_type={num('message_type', 'd')}")
+        s = f"0x{num('command', '02X')} {name} {direction} seq={num('sequence', 'd')}"
         if self.is_reply:
-            s += f" exec=0x{self.exec_code:02X} {self.exec_meaning(lang)}"
+            s += f" exec=0x{num('exec_code', '02X')}"
+            if isinstance(self.exec_code, int) and (self.exec_code or self.ok):
+                s += f" {self.exec_meaning(lang)}"
+        if not self.ok:
+            n = len(self.errors())
+            s += f" — not decodable ({n} error{'s' if n != 1 else ''})"
         return s
 
 
@@ -140,10 +153,39 @@ def build_datagram(command: int, message_type: int, data: bytes, *, sequence: in
     return encode_area(_HEADER_PLAN, h, unchecked=True) + data
 
 
+def _fast_datagram(cmd: Command, message_type: int, body: Any, sequence: int, auth_code: bytes,
+                   exec_code: int, unchecked: bool) -> bytes | None:
+    """The whole datagram in one generated call (`Plan.fast_pack`) and one header pack, for a
+    plain dict body without overrides; None for anything else, and the general path below
+    (encode_body, build_datagram) encodes it or names what is wrong."""
+    layout = cmd.reply if message_type else cmd.request
+    if layout is None or type(body) is not dict or len(auth_code) != 16:
+        return None
+    fast = compile_layout(layout).fast_pack
+    if fast is None:
+        return None
+    data = fast[unchecked](body)
+    if data is None:
+        return None
+    if message_type and cmd.reply_padding:
+        data += bytes(cmd.reply_padding)
+    if len(data) > MAX_DATA:
+        return None
+    try:
+        return _HEADER_STRUCT.pack(auth_code, VERSION, message_type, sequence, SERVICE_CODE, cmd.code,
+                                   exec_code, b"\0", len(data), b"\0\0") + data
+    except (struct.error, TypeError, OverflowError):
+        return None
+
+
 def encode_request(command: Command | int | str, body: Any = None, *, sequence: int = 0,
                    auth_code: bytes = SPEC_AUTH_CODE, keep_counts: bool = False, unchecked: bool = False,
                    overrides: dict[str, Any] | None = None) -> bytes:
-    cmd = resolve_command(command)
+    cmd = command if type(command) is Command else resolve_command(command)
+    if not keep_counts and not overrides:
+        out = _fast_datagram(cmd, REQUEST, body, sequence, auth_code, 0, unchecked)
+        if out is not None:
+            return out
     data = encode_body(cmd, REQUEST, body, keep_counts=keep_counts, unchecked=unchecked)
     return build_datagram(cmd.code, REQUEST, data, sequence=sequence, auth_code=auth_code, overrides=overrides)
 
@@ -152,7 +194,11 @@ def encode_reply(command: Command | int | str, body: Any = None, *, sequence: in
                  auth_code: bytes = SPEC_AUTH_CODE, exec_code: int = 0, keep_counts: bool = False,
                  unchecked: bool = False, big_endian_length: bool = False,
                  overrides: dict[str, Any] | None = None) -> bytes:
-    cmd = resolve_command(command)
+    cmd = command if type(command) is Command else resolve_command(command)
+    if not keep_counts and not overrides and not big_endian_length:
+        out = _fast_datagram(cmd, REPLY, body, sequence, auth_code, exec_code, unchecked)
+        if out is not None:
+            return out
     data = encode_body(cmd, REPLY, body, keep_counts=keep_counts, unchecked=unchecked)
     return build_datagram(cmd.code, REPLY, data, sequence=sequence, auth_code=auth_code, exec_code=exec_code,
                           overrides=overrides, big_endian_length=big_endian_length)
@@ -177,19 +223,12 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
     `explain` records field spans; `strict` turns warnings into errors."""
     if type(data) is not bytes:
         data = bytes(data)
+    if len(data) < HEADER_SIZE:
+        return _decode_short(data, strict, explain)
     diags: list[Diagnostic] = []
     spans: list[Span] | None = [] if explain else None
-    if len(data) < HEADER_SIZE:
-        header, _, hdiags, hspans = decode_area(_HEADER_PLAN, data, 0, explain, prefix="header.")
-        diags.extend(hdiags)
-        _note(diags, Severity.ERROR, "truncated",
-              f"datagram is {len(data)} byte(s); the header alone is {HEADER_SIZE}", len(data) or 0)
-        if spans is not None:
-            spans.extend(hspans)
-        return _finish(Packet(data, header or None, None, {}, diags, spans), strict)
-
     hv = _HEADER_STRUCT.unpack_from(data, 0)
-    if spans is None and hv[7] == b"\0" and hv[9] == b"\0\0":  # fast path: nothing to report here
+    if spans is None and hv[7] == b"\0" and hv[9] == b"\0\0" and FAST.enabled:  # nothing to report here
         header = {"auth_code": hv[0], "version": hv[1], "message_type": hv[2], "sequence": hv[3],
                   "service": hv[4], "command": hv[5], "exec_code": hv[6], "data_length": hv[8]}
     else:
@@ -197,6 +236,61 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
         diags.extend(d for d in hdiags if d.code != "enum-unknown")  # exec codes are checked below
         if spans is not None:
             spans.extend(hspans)
+    actual = len(data) - HEADER_SIZE
+    mtype, exec_code = hv[2], hv[6]
+    if hv[1] != VERSION or hv[4] != SERVICE_CODE or mtype > REPLY or hv[8] != actual or actual > MAX_DATA \
+            or exec_code:
+        area_len = _header_findings(header, actual, diags)
+    else:
+        area_len = actual
+    cmd = REGISTRY.get(hv[5])
+    packet = Packet(data, header, cmd, {}, diags, spans)
+    if cmd is None:
+        _note(diags, Severity.ERROR, "unknown-command",
+              f"command code 0x{header['command']:02X} is not in the protocol", 0x15, "header.command")
+        packet.body["raw"] = data[HEADER_SIZE:HEADER_SIZE + area_len]
+    elif mtype == REQUEST or mtype == REPLY:
+        layout = cmd.reply if mtype else cmd.request
+        plan = None if layout is None or spans is not None else compile_layout(layout)
+        if plan is not None and plan.fast_value is not None and plan.fixed_size == area_len:
+            # the common case, a fixed area read in place; findings for fields that fail their checks go to diags
+            packet.body = plan.fast_value(data, HEADER_SIZE, 0, diags, "body.")
+        else:
+            _decode_body(packet, cmd, layout, plan, exec_code, data, area_len, explain)
+        if mtype == REPLY and cmd.reply_hook is not None and cmd.reply is not None:
+            req = request.body if isinstance(request, Packet) else request
+            extra, hdiags2 = cmd.reply_hook(packet.body, req)
+            packet.derived.update(extra)
+            diags.extend(hdiags2)
+    if area_len < actual:
+        _note(diags, Severity.WARNING, "trailing-bytes",
+              f"{actual - area_len} byte(s) beyond data_length", HEADER_SIZE + area_len)
+    if diags:
+        _keep_inside(diags, len(data))
+    return _finish(packet, strict) if strict else packet
+
+
+def _keep_inside(diags: list[Diagnostic], size: int) -> None:
+    """Every finding points at a byte of the datagram: "data ends here" findings (offset = the
+    length, or a layout offset past a short datagram) point at its last byte; an empty datagram
+    has no byte to point at."""
+    for i, d in enumerate(diags):
+        if d.offset is not None and not 0 <= d.offset < size:
+            diags[i] = dataclasses.replace(d, offset=min(max(d.offset, 0), size - 1) if size else None)
+
+
+def _decode_short(data: bytes, strict: bool, explain: bool) -> Packet:
+    """A datagram shorter than the header: what there is of the header, and an error."""
+    header, _, diags, spans = decode_area(_HEADER_PLAN, data, 0, explain, prefix="header.")
+    _note(diags, Severity.ERROR, "truncated",
+          f"datagram is {len(data)} byte(s); the header alone is {HEADER_SIZE}", len(data) or 0)
+    _keep_inside(diags, len(data))
+    return _finish(Packet(data, header or None, None, {}, diags, spans if explain else None), strict)
+
+
+def _header_findings(header: dict, actual: int, diags: list) -> int:
+    """Notes on the header fields (version, service, message type, data_length against the
+    `actual` data bytes, exec code). Returns the length of the data area to decode."""
     if header["version"] != VERSION:
         _note(diags, Severity.WARNING, "bad-version",
               f"protocol version is 0x{header['version']:02X}, should be 0x01", 0x10, "header.version")
@@ -207,8 +301,6 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
     if mtype not in (REQUEST, REPLY):
         _note(diags, Severity.ERROR, "bad-message-type",
               f"message type is 0x{mtype:02X}; 0x00 is a request, 0x01 a reply", 0x11, "header.message_type")
-
-    actual = len(data) - HEADER_SIZE
     declared = header["data_length"]
     area_len = actual
     if declared != actual:
@@ -229,63 +321,54 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
     if actual > MAX_DATA:
         _note(diags, Severity.WARNING, "too-long",
               f"data area is {actual} bytes; the protocol allows at most {MAX_DATA}", HEADER_SIZE)
-
-    area = data[HEADER_SIZE:HEADER_SIZE + area_len]
-    cmd = REGISTRY.get(header["command"])
-    body: dict[str, Any] = {}
-    packet = Packet(data, header, cmd, body, diags, spans)
     exec_code = header["exec_code"]
     if mtype == REPLY and exec_code != 0:
-        sev = Severity.INFO
-        _note(diags, sev, "exec-code", f"exec code 0x{exec_code:02X}: {exec_meaning(exec_code)}",
+        _note(diags, Severity.INFO, "exec-code", f"exec code 0x{exec_code:02X}: {exec_meaning(exec_code)}",
               0x16, "header.exec_code")
     elif mtype == REQUEST and exec_code != 0:
         _note(diags, Severity.WARNING, "exec-code", f"requests carry exec code 0, this one 0x{exec_code:02X}",
               0x16, "header.exec_code")
+    return area_len
 
-    if cmd is None:
-        _note(diags, Severity.ERROR, "unknown-command",
-              f"command code 0x{header['command']:02X} is not in the protocol", 0x15, "header.command")
-        body["raw"] = area
-    elif mtype in (REQUEST, REPLY):
-        layout = cmd.layout(mtype)
-        if layout is None:
-            if area:
-                _note(diags, Severity.WARNING, "trailing-bytes",
-                      f"{cmd.hex} {'reply' if mtype else 'request'} has no data in the spec, "
-                      f"but {len(area)} byte(s) follow the header", HEADER_SIZE)
-                body["trailing"] = area
-        elif area or not (mtype == REPLY and exec_code != 0):
-            plan = _PLANS.get(id(layout)) or _PLANS.setdefault(id(layout), compile_layout(layout))
-            fast = plan.fast_value if spans is None else None
-            value = None
-            if fast is not None and plan.fixed_size <= area_len:  # a fixed reply read in place
-                value = fast(data, HEADER_SIZE)
-            if value is not None:
-                consumed, bdiags, bspans = plan.fixed_size, (), None
-            else:
-                value, consumed, bdiags, bspans = decode_area(plan, area, HEADER_SIZE, explain, prefix="body.")
-            packet.body = body = value  # body is still empty here: no copy
-            diags.extend(bdiags)
-            if spans is not None:
-                spans.extend(bspans)
-            if consumed < len(area) and mtype == REPLY and cmd.reply_padding:
-                consumed = _padding(diags, cmd, area, consumed)
-            if consumed < len(area):
-                _note(diags, Severity.WARNING, "trailing-bytes",
-                      f"{len(area) - consumed} byte(s) after the end of the {plan.title} layout "
-                      f"({consumed} byte(s))" + _trailing_hint(plan, body, len(area) - consumed),
-                      HEADER_SIZE + consumed)
-                body["trailing"] = area[consumed:]
-        if mtype == REPLY and cmd.reply_hook is not None and cmd.reply is not None:
-            req = request.body if isinstance(request, Packet) else request
-            extra, hdiags2 = cmd.reply_hook(body, req)
-            packet.derived.update(extra)
-            diags.extend(hdiags2)
-    if area_len < actual:
-        _note(diags, Severity.WARNING, "trailing-bytes",
-              f"{actual - area_len} byte(s) beyond data_length", HEADER_SIZE + area_len)
-    return _finish(packet, strict)
+
+def _decode_body(packet: Packet, cmd: Command, layout: Any, plan: Any, exec_code: int, data: bytes,
+                 area_len: int, explain: bool) -> None:
+    """The data area of a known command into `packet.body`, with its findings and spans; `plan`
+    is the layout's, or None where decode did not compile it (explain, no layout)."""
+    diags, spans = packet.diagnostics, packet.spans
+    mtype = packet.header["message_type"]
+    end = HEADER_SIZE + area_len
+    if layout is None:
+        if area_len:
+            _note(diags, Severity.WARNING, "trailing-bytes",
+                  f"{cmd.hex} {'reply' if mtype else 'request'} has no data in the spec, "
+                  f"but {area_len} byte(s) follow the header", HEADER_SIZE)
+            packet.body["trailing"] = data[HEADER_SIZE:end]
+        return
+    if not area_len and mtype == REPLY and exec_code != 0:
+        return  # a refusal without data
+    plan = plan or compile_layout(layout)
+    fast = plan.fast_value if spans is None else None
+    if fast is not None and plan.fixed_size <= area_len:
+        # a fixed area read in place; findings for fields that fail their checks go to diags
+        body, consumed = fast(data, HEADER_SIZE, 0, diags, "body."), plan.fixed_size
+    else:
+        body, consumed, bdiags, bspans = decode_area(plan, data[HEADER_SIZE:end], HEADER_SIZE, explain,
+                                                     prefix="body.")
+        diags.extend(bdiags)
+        if spans is not None:
+            spans.extend(bspans)
+    packet.body = body
+    if consumed < area_len:
+        area = data[HEADER_SIZE:end]
+        if mtype == REPLY and cmd.reply_padding:
+            consumed = _padding(diags, cmd, area, consumed)
+        if consumed < area_len:
+            _note(diags, Severity.WARNING, "trailing-bytes",
+                  f"{area_len - consumed} byte(s) after the end of the {plan.title} layout "
+                  f"({consumed} byte(s))" + _trailing_hint(plan, body, area_len - consumed),
+                  HEADER_SIZE + consumed)
+            body["trailing"] = area[consumed:]
 
 
 def _padding(diags: list, cmd: Command, area: bytes, consumed: int) -> int:

@@ -26,6 +26,11 @@ class Diagnostic:
     offset: int | None = None
     field: str | None = None
 
+    def __init__(self, severity: Severity, code: str, message: str, offset: int | None = None,
+                 field: str | None = None) -> None:
+        # what the generated frozen __init__ does, at half its cost (one per finding on the decode path)
+        self.__dict__.update(severity=severity, code=code, message=message, offset=offset, field=field)
+
     def escalated(self) -> "Diagnostic":
         """The strict-mode version: warnings become errors."""
         if self.severity is Severity.WARNING:

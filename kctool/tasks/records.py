@@ -13,7 +13,7 @@ from typing import Any
 import construct as cs
 
 from kctool.errors import LocalProtocolError
-from kctool.protocol.plan import compile_layout, encode_area
+from kctool.protocol.layouts import encode_layout
 from kctool.protocol.schema import schema_of
 from kctool.tasks.kinds import default_record
 
@@ -25,7 +25,7 @@ def encode_record(layout: cs.Struct, record: Any) -> bytes:
     """The bytes of one segment/tag as the codec builds them; raises LocalProtocolError."""
     if not isinstance(record, dict):
         raise LocalProtocolError(f"expected a mapping of field names to values, got {type(record).__name__}")
-    return encode_area(compile_layout(layout), record)
+    return encode_layout(layout, record)
 
 
 def record_size(layout: cs.Struct, record: dict) -> int:
@@ -41,7 +41,7 @@ def record_problems(layout: cs.Struct, record: Any, *, limit: int = 32) -> list[
     out: list[LocalProtocolError] = []
     for _ in range(limit):
         try:
-            encode_area(compile_layout(layout), work)
+            encode_layout(layout, work)
             break
         except LocalProtocolError as e:
             out.append(e)

@@ -21,6 +21,7 @@ from strategies import strip_derived, values_for
 
 LAYOUTS = [(c, mt) for c in p.REGISTRY for mt in (0, 1) if c.layout(mt) is not None]
 IDS = [f"{c.hex}-{'reply' if mt else 'request'}" for c, mt in LAYOUTS]
+pytestmark = pytest.mark.usefixtures("both_codec_paths")  # with the fast paths and without
 SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 
 

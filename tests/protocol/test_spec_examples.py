@@ -191,7 +191,8 @@ ROWS = [
     Row("4.1-reply", "4.1-reply", printed("4.1-reply"),
         header(0x00, 0, 272),                 # typed as a request, declares 272 bytes, carries none
         {},
-        {(E, "length-mismatch", 0x18), (E, "truncated", 0x1C)},
+        # the data ends with the header: "truncated" points at its last byte (never past the datagram)
+        {(E, "length-mismatch", 0x18), (E, "truncated", 0x1C - 1)},
         deviations={"reply-typed-as-request": None, "length-mismatch": "length-mismatch"}),
     Row("4.1-reply/repaired", "4.1-reply", edit(printed("4.1-reply"), (0x11, b"\x01"), (0x18, b"\0\0")),
         header(0x00, 1, 0), {}, set(), encode="exact",
@@ -329,6 +330,7 @@ def _without_trailing(body: dict) -> dict:
     return {k: v for k, v in body.items() if k != "trailing"}
 
 
+@pytest.mark.usefixtures("both_codec_paths")  # with the fast paths and without
 @pytest.mark.parametrize("row", ROWS, ids=[r.id for r in ROWS])
 def test_spec_example(row: Row) -> None:
     example = BY_ID[row.example]
