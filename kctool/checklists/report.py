@@ -78,7 +78,7 @@ def heading_rows(rep: RunReport) -> list[tuple[str, str]]:
 
 
 # -- HTML ---------------------------------------------------------------------------------------
-_CSS = """
+CSS = """
 body{font:14px/1.4 "Noto Sans","Noto Sans CJK SC",Arial,sans-serif;margin:2em;color:#111}
 h1{font-size:1.5em;margin:0 0 .3em} h2{font-size:1.1em;margin:0}
 table{border-collapse:collapse;margin:.4em 0} td,th{border:1px solid #bbb;padding:2px 6px;text-align:left;vertical-align:top}
@@ -110,7 +110,8 @@ def _packets_html(packets: list[PacketRecord], total: int) -> str:
     return f"<table><tr><th>exchange</th><th>request (hex)</th><th>reply (hex)</th></tr>{rows}</table>{more}"
 
 
-def _step_html(r: StepResult) -> str:
+def step_html(r: StepResult) -> str:
+    """One step as an HTML block (the report's, and the dock's details pane)."""
     s = r.step
     cmd = f" <span class=muted>{_e(s.command.hex)} {_e(s.command.en)}</span>" if s.command else ""
     parts = [f"<div class='step {r.state.value}'><h2>{_e(s.number)}. {_e(s.title)}{cmd}</h2>",
@@ -148,11 +149,11 @@ def render_html(rep: RunReport) -> str:
     if rep.info.stop_packets:
         stop = "<div class='step failed'><h2>STOP</h2>" + _packets_html(rep.info.stop_packets, 0) + "</div>"
     return (f"<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>{_e(title)}</title>"
-            f"<style>{_CSS}</style></head><body><h1>{_e(title)}</h1>"
+            f"<style>{CSS}</style></head><body><h1>{_e(title)}</h1>"
             + (f"<p>{_e(rep.checklist.description)}</p>" if rep.checklist.description else "")
             + f"<table class=head>{head}</table>"
             f"<table><tr><th>#</th><th>step</th><th>result</th><th>time</th></tr>{summary}</table>"
-            + "".join(_step_html(r) for r in rep.results) + stop
+            + "".join(step_html(r) for r in rep.results) + stop
             + "<p class=muted>Signature: ______________________ &nbsp; Date: ____________</p></body></html>\n")
 
 

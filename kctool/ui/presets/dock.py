@@ -16,7 +16,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from PySide6.QtCore import QModelIndex, Qt, Signal
-from PySide6.QtGui import QStandardItem, QStandardItemModel
+from PySide6.QtGui import QAction, QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import (
     QAbstractItemView, QComboBox, QDialog, QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
     QInputDialog, QLabel, QLineEdit, QMessageBox, QPlainTextEdit, QStyle, QToolButton, QTreeView,
@@ -68,11 +68,13 @@ class PresetsPanel(QWidget):
     """Signals:
         preset_activated(object): load this `Preset` into the form.
         message(str): a line for the status bar.
+        append_requested(object): "Append to checklist" (context menu) for this `Preset`.
     """
 
     preset_activated = Signal(object)
     task_preset_activated = Signal(object)
     message = Signal(str)
+    append_requested = Signal(object)
 
     def __init__(self, store: PresetStore, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -86,6 +88,10 @@ class PresetsPanel(QWidget):
         self.view.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
         self.view.doubleClicked.connect(self.on_view_doubleClicked)
         self.view.selectionModel().currentChanged.connect(self.on_view_currentChanged)
+        self.append_action = QAction(self)  # the Checklists dock appends a preset step
+        self.append_action.triggered.connect(self.on_append_action_triggered)
+        self.view.setContextMenuPolicy(Qt.ContextMenuPolicy.ActionsContextMenu)
+        self.view.addAction(self.append_action)
 
         st = self.style()
         self.save_button = self._tool(self.on_save_button_clicked, st.standardIcon(QStyle.StandardPixmap.SP_DialogSaveButton))
@@ -141,6 +147,7 @@ class PresetsPanel(QWidget):
         self.folder_button.setToolTip(self.tr("New folder (one per site)"))
         self.import_button.setText(self.tr("Import…"))
         self.export_button.setText(self.tr("Export…"))
+        self.append_action.setText(self.tr("Append to checklist"))
         self.refresh()
 
     def set_current_provider(self, fn: CurrentFn) -> None:
@@ -293,6 +300,11 @@ class PresetsPanel(QWidget):
 
     def on_view_currentChanged(self, *_args) -> None:
         self._update_buttons()
+
+    def on_append_action_triggered(self) -> None:
+        preset = self.selected_preset()
+        if preset is not None:
+            self.append_requested.emit(preset)
 
     def on_view_doubleClicked(self, index: QModelIndex) -> None:
         p = index.data(PRESET_ROLE)
