@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import argparse
 import logging
+import os
 import signal
+import stat
 import sys
 import threading
 import time
@@ -48,8 +50,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     f.add_argument("--corrupt", type=float, default=0.0, metavar="PCT", help="flip a bit in this percentage")
     f.add_argument("--big-endian-length", action="store_true",
                    help="write the reply data_length big-endian, as the spec's examples do")
-    p.add_argument("--no-prompt", action="store_true", help="do not read control commands from stdin")
-    p.add_argument("-v", "--verbose", action="count", default=0, help="log requests (-vv: everything)")
+    p.add_argument("--no-prompt", action="store_true",
+                   help="do not read control commands from stdin (automatic when stdin is closed, "
+                        "/dev/null or a terminal of a background job)")
+    p.add_argument("-v", "--verbose", action="count", default=0,
+                   help="log every accepted request and the exec code of every reply on stderr "
+                        "(-vv: also ignored datagrams and debug detail)")
     p.set_defaults(func=run)
 
 
@@ -95,18 +101,71 @@ def _banner(server) -> str:
             f"time scale {sim.config.time_scale:g}; faults {sim.faults.config.describe()}")
 
 
-def _prompt(servers) -> None:
-    """Control commands from stdin: 'CMD', '@N CMD' for vehicle N, '@all CMD'."""
-    interactive = sys.stdin.isatty()
-    print("type 'help' for controls, Ctrl+C to stop" + (" ('@2 drop 50' targets vehicle 2)" if len(servers) > 1
-                                                        else ""), flush=True)
-    while True:
-        if interactive:
-            print("sim> ", end="", flush=True)
+def stdin_mode() -> str:
+    """How the control prompt may use stdin: "terminal" (a terminal this process owns),
+    "script" (a pipe or file: commands without a prompt), "background" (a terminal owned by
+    another process group: reading would stop us with SIGTTIN) or "none" (closed, /dev/null)."""
+    stream = sys.stdin
+    if stream is None:
+        return "none"
+    try:
+        fd = stream.fileno()
+    except (OSError, ValueError, AttributeError):
+        return "script"  # a replaced stream (tests): read it
+    try:
+        if os.isatty(fd):
+            if hasattr(os, "tcgetpgrp") and os.tcgetpgrp(fd) != os.getpgrp():
+                return "background"
+            return "terminal"
+        mode = os.fstat(fd).st_mode
+    except OSError:
+        return "none"
+    if stat.S_ISCHR(mode):  # /dev/null and other devices: nothing will ever come
+        return "none"
+    return "script"
+
+
+NO_PROMPT_REASONS = {
+    "background": "stdin is a terminal of another process group (started in the background)",
+    "none": "stdin is closed or not a terminal",
+    "option": "--no-prompt",
+}
+
+
+def _no_prompt_note(reason: str) -> str:
+    return (f"no control prompt: {NO_PROMPT_REASONS[reason]}; serving until Ctrl+C, "
+            f"kill -INT {os.getpid()} or kill {os.getpid()}")
+
+
+def _read_line(mode: str) -> str | None:
+    """One control line; None when stdin cannot be read any more (closed, or we went to the
+    background: SIGTTIN is ignored, so a background read fails with EIO instead of stopping us)."""
+    if mode == "terminal":
+        print("sim> ", end="", flush=True)
+    try:
         line = sys.stdin.readline()
-        if not line:
-            while True:  # stdin closed: keep serving until interrupted
-                time.sleep(3600)
+    except OSError:
+        print("\n" + _no_prompt_note("background"), flush=True)
+        return None
+    if not line:
+        print(f"stdin closed: no more control commands; serving until Ctrl+C or kill -INT {os.getpid()}",
+              flush=True)
+        return None
+    return line
+
+
+def _prompt(servers, mode: str) -> None:
+    """Control commands from stdin: 'CMD', '@N CMD' for vehicle N, '@all CMD'."""
+    if mode == "terminal":
+        print("type 'help' for controls, Ctrl+C to stop" + (" ('@2 drop 50' targets vehicle 2)"
+                                                            if len(servers) > 1 else ""), flush=True)
+    else:
+        print("reading control commands from stdin (not a terminal: no prompt); Ctrl+C or "
+              f"kill -INT {os.getpid()} stops", flush=True)
+    while True:
+        line = _read_line(mode)
+        if line is None:
+            _serve_forever()
         line = line.strip()
         targets = servers[:1]
         if line.startswith("@"):
@@ -133,31 +192,55 @@ def _interrupt(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
+def _serve_forever() -> None:
+    while True:  # the servers run in their own threads; this thread waits for a signal
+        time.sleep(3600)
+
+
+def _install_signals() -> dict:
+    """Ctrl+C (SIGINT) and `kill` (SIGTERM) stop cleanly — also in a process started with SIGINT
+    ignored (nohup, CI runners, `cmd &` in a script), where Python leaves SIGINT ignored.
+    Returns the previous handlers (restored when the simulator stops)."""
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+    wanted = {signal.SIGINT: _interrupt, signal.SIGTERM: _interrupt}
+    if hasattr(signal, "SIGTTIN"):
+        wanted[signal.SIGTTIN] = signal.SIG_IGN  # a background read fails instead of stopping us
+    return {sig: signal.signal(sig, handler) for sig, handler in wanted.items()}
+
+
+def _restore_signals(previous: dict) -> None:
+    for sig, handler in previous.items():
+        signal.signal(sig, handler if handler is not None else signal.SIG_DFL)
+
+
 def run(args: argparse.Namespace) -> int:
     from kctool.sim import SimServer, start_fleet
+    from kctool.support.logs import setup_logging
 
-    logging.basicConfig(level=logging.WARNING - 10 * min(args.verbose, 2),
-                        format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    setup_logging(console_level=logging.WARNING - 10 * min(args.verbose, 2))
     config = _config(args)
     ports = args.port or [17800, 17804]
-    if threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGTERM, _interrupt)  # `kill` stops as cleanly as Ctrl+C
     if args.robots == 1:
         servers = [SimServer(config, host=args.bind, ports=ports).start()]
     else:
         servers = start_fleet(args.robots, config, host=args.bind, ports=ports)
+    previous = _install_signals()
     try:
         for s in servers:
             print(_banner(s), flush=True)
-        if args.no_prompt:
-            while True:
-                time.sleep(3600)
-        _prompt(servers)
+        mode = "option" if args.no_prompt else stdin_mode()
+        if mode in ("terminal", "script"):
+            _prompt(servers, mode)
+        else:
+            print(_no_prompt_note(mode), flush=True)
+            _serve_forever()
     except KeyboardInterrupt:
         pass
     finally:
         for s in servers:
             s.stop()
+        _restore_signals(previous)
     print("simulator stopped", flush=True)
     return 0
 

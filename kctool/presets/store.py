@@ -49,9 +49,10 @@ _RESERVED = {"con", "prn", "aux", "nul", *(f"com{i}" for i in range(1, 10)), *(f
 
 
 def default_root() -> Path:
-    import platformdirs
+    """The user data folder's presets (beside the executable in portable mode)."""
+    from kctool.support.paths import presets_dir
 
-    return Path(platformdirs.user_data_dir("kctool", appauthor=False)) / "presets"
+    return presets_dir()
 
 
 def now_iso() -> str:

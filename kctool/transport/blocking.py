@@ -8,6 +8,8 @@
 from __future__ import annotations
 
 import select
+import socket
+import sys
 import time
 from collections.abc import Callable, Iterator
 from typing import Any
@@ -25,6 +27,14 @@ class BlockingClient:
         self.session = Session(self.profile)
         self.sock = open_socket(self.profile)
         self.sock.setblocking(False)
+        #: endpoints the OS reported an ICMP port-unreachable for ("nothing listens there");
+        #: None stands for an unnamed one (Windows reports the error without the address)
+        self.refused: set[tuple[str, int] | None] = set()
+        if sys.platform.startswith("linux"):  # unconnected UDP sockets hear ICMP errors only with IP_RECVERR
+            try:
+                self.sock.setsockopt(socket.IPPROTO_IP, getattr(socket, "IP_RECVERR", 11), 1)
+            except OSError:
+                pass
         self.clock = clock
         self.on_event = on_event
         self.events: list[Event] = []  # everything since the last call, for callers that look
@@ -83,11 +93,25 @@ class BlockingClient:
                     except BlockingIOError:
                         break
                     except (ConnectionResetError, ConnectionRefusedError):
-                        continue  # an ICMP error for an earlier datagram (Windows reports them)
+                        self._note_refused()  # an ICMP error for an earlier datagram
+                        continue
                     s.receive_datagram(data, addr, now)
             timer = s.get_timer()
             if timer is not None and timer <= now:
                 s.handle_timer(now)
+
+    def _note_refused(self) -> None:
+        """Read the ICMP errors queued on the socket (Linux: with the address they were for)."""
+        errqueue = getattr(socket, "MSG_ERRQUEUE", None)
+        if errqueue is None:
+            self.refused.add(None)
+            return
+        while True:
+            try:
+                _data, _anc, _flags, addr = self.sock.recvmsg(512, 512, errqueue)
+            except OSError:
+                return
+            self.refused.add(tuple(addr[:2]) if addr else None)
 
     def _send(self, now: float) -> None:
         for data, addr in self.session.datagrams_to_send(now):

@@ -38,6 +38,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     """The GUI's own options (Qt's, such as ``-platform``, were taken out by QApplication)."""
     parser = argparse.ArgumentParser(prog="kctool", add_help=False)
     parser.add_argument("--demo", action="store_true")
+    parser.add_argument("--self-test", action="store_true")  # kctool.ui.support.selftest
     args, _unknown = parser.parse_known_args(argv)
     return args
 
@@ -104,17 +105,32 @@ def attach_docks(window, controller, settings: Settings) -> None:
     from kctool.ui.plots.attach import attach_live  # plots, events, status strip (issue 15)
 
     controller.live = attach_live(window, controller, settings)
+    log.capture.set_views(controller.map, controller.live.live)  # imports, replays, relays: map and plots too
+    controller.on_shutdown(log.capture.shutdown)
+    from kctool.ui.checklists import attach_checklists  # the Checklists dock (issue 16)
+
+    controller.checklists = attach_checklists(window, controller)
     window.docks["traffic_log"].raise_()
 
 
 def run(argv: list[str] | None = None) -> int:
     """Start the GUI; returns the process exit code."""
+    from kctool.support.logs import setup_logging
+
+    setup_logging()  # the rotating log file and faulthandler; a windowed build's None streams made safe
     argv = list(argv if argv is not None else sys.argv)
     app = make_app(argv)
     args = parse_args(app.arguments()[1:])
     settings = Settings()
     start_language(settings)
     window, controller = create_main(settings, demo=args.demo)
+    from kctool.ui.support import attach_support  # crash dialog, Help ▸ Create support bundle…
+
+    attach_support(window, controller)
+    if args.self_test:
+        from kctool.ui.support.selftest import arm_self_test
+
+        arm_self_test(window, controller)
     window.show()
     try:
         return app.exec()

@@ -28,7 +28,7 @@ from __future__ import annotations
 from PySide6.QtCore import Qt, Signal
 from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence, QShortcut
 from PySide6.QtWidgets import (
-    QDockWidget, QLabel, QMainWindow, QMessageBox, QPushButton, QSizePolicy, QToolBar, QWidget,
+    QDockWidget, QLabel, QMainWindow, QPushButton, QSizePolicy, QToolBar, QWidget,
 )
 
 from kctool.presets import Dropped, Preset, PresetStore, resolve

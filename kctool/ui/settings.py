@@ -76,6 +76,10 @@ class Settings:
 
     def __init__(self, qsettings: QSettings | None = None, *, path: Path | str | None = None) -> None:
         if qsettings is None:
+            if path is None:  # portable mode: the settings beside the executable
+                from kctool.support.paths import portable_settings_file
+
+                path = portable_settings_file()
             if path is not None:
                 qsettings = QSettings(str(path), QSettings.Format.IniFormat)
             else:

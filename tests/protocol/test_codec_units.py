@@ -28,7 +28,9 @@ def test_truncated_body_decodes_what_is_there():
     assert pk.body["segments"][0]["end_tag_id"] == 5
     assert pk.body["segments"][1]["end_tag_id"] == 6  # the second segment's first fields survive
     err = next(d for d in pk.diagnostics if d.code == "truncated")
-    assert err.field.startswith("body.segments[1].") and err.offset == 28 + 16 + 16 + 6
+    # the data ends at 28 + 16 + 16 + 6 = len(cut): the finding points at the last byte there is
+    # (issue 14 §5: never an offset outside the datagram)
+    assert err.field.startswith("body.segments[1].") and err.offset == 28 + 16 + 16 + 6 - 1 == len(cut) - 1
     with pytest.raises(RemoteProtocolError, match="segment_count. says 2, but the data holds only 1"):
         pk.raise_for_errors()
 

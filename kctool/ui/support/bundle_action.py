@@ -1,0 +1,77 @@
+"""Help ▸ Create support bundle…: one zip with versions, settings (auth codes masked), the last
+logs, this run's traffic log as CSV and the opened map's name and checksum."""
+
+from __future__ import annotations
+
+import hashlib
+import logging
+import tempfile
+from datetime import datetime
+from pathlib import Path
+
+from PySide6.QtCore import QCoreApplication
+from PySide6.QtWidgets import QFileDialog, QMessageBox, QWidget
+
+from kctool.support.bundle import BundleInput, build_bundle
+from kctool.support.paths import settings_file
+
+log = logging.getLogger("kctool.ui")
+
+
+def _tr(s: str) -> str:
+    return QCoreApplication.translate("SupportBundle", s)
+
+
+def bundle_input(controller) -> BundleInput:
+    """What the running application has: its settings file, logs, traffic and map."""
+    given = BundleInput.defaults()
+    settings = getattr(controller, "settings", None)
+    qs = getattr(settings, "qsettings", None)
+    if qs is not None:
+        qs.sync()
+        given.settings_file = Path(qs.fileName())
+    else:
+        given.settings_file = settings_file()
+    traffic = getattr(controller, "traffic_log", None)
+    if traffic is not None and hasattr(traffic, "export_csv"):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "traffic.csv"
+            traffic.export_csv(path)
+            given.traffic_csv = path.read_text(encoding="utf-8")
+    site = getattr(getattr(getattr(controller, "map", None), "view", None), "site", None)
+    if site is not None:
+        name = getattr(getattr(site, "header", None), "attrs", {}).get("name") or getattr(site, "name", None)
+        src = getattr(site, "path", None)
+        given.map_name = name
+        if src:
+            given.map_path = Path(src)
+        elif getattr(site, "source", None):
+            given.extra["map"] = {"name": name, "sha256": hashlib.sha256(site.source).hexdigest(),
+                                  "note": "built in memory (no file)"}
+    return given
+
+
+def default_name() -> str:
+    return f"kctool-support-{datetime.now():%Y%m%d-%H%M%S}.zip"
+
+
+def create_support_bundle(parent: QWidget, controller, path: str | Path | None = None) -> Path | None:
+    """Ask where (unless `path` is given), write the bundle, say where it is. Returns its path."""
+    if path is None:
+        chosen, _ = QFileDialog.getSaveFileName(parent, _tr("Create support bundle"),
+                                                str(Path.home() / default_name()), _tr("Zip files (*.zip)"))
+        if not chosen:
+            return None
+        path = chosen
+    try:
+        out = build_bundle(path, bundle_input(controller))
+    except OSError as exc:
+        log.warning("support bundle %s not written: %s", path, exc)
+        QMessageBox.warning(parent, _tr("Create support bundle"),
+                            _tr("The support bundle could not be written: {error}").format(error=exc))
+        return None
+    log.info("support bundle written: %s", out)
+    status = getattr(parent, "statusBar", None)
+    if callable(status):
+        status().showMessage(_tr("Support bundle written: {path}").format(path=out), 15000)
+    return out
