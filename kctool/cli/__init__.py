@@ -15,7 +15,6 @@ import os
 import sys
 from collections.abc import Sequence
 
-from kctool import __version__
 from kctool.errors import KctoolError
 
 #: Sub-command modules, in the order their commands appear in ``kctool --help``.
@@ -24,17 +23,26 @@ COMMAND_MODULES = (
     "kctool.cli.session_cmds",
     "kctool.cli.sim_cmd",
     "kctool.cli.map_cmds",
+    "kctool.cli.support_cmd",
 )
 
 
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="kctool",
-        description="Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0).",
+        description="Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0). "
+                    "A bare `kctool` (no command) opens the GUI workbench; `kctool --demo` opens it "
+                    "on the built-in simulator. The commands below work without a display.",
+        epilog="`kctool COMMAND --help` describes each command. Logs: " + _log_dir_text() + ".",
     )
-    parser.add_argument("--version", action="version", version=f"kctool {__version__}")
+    parser.add_argument("--version", action=_VersionAction,
+                        help="print the kctool, PySide6/Qt and Python versions and exit")
     parser.add_argument("--demo", action="store_true",
                         help="open the GUI with the built-in simulator running on the demo site")
+    parser.add_argument("--self-test", action="store_true",
+                        help="with the GUI: open the window, wait for its first paint, print what "
+                             "loaded (map, translations, simulator) and exit (0: all there); "
+                             "checks an installation")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
         try:
@@ -47,12 +55,36 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _VersionAction(argparse.Action):
+    def __init__(self, option_strings, dest, **kwargs) -> None:
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None) -> None:
+        from kctool.support.versions import version_text
+
+        print(version_text())
+        parser.exit()
+
+
+def _log_dir_text() -> str:
+    try:
+        from kctool.support.paths import log_dir
+
+        return str(log_dir())
+    except Exception:  # noqa: BLE001 - help text must never fail
+        return "the user log folder"
+
+
 def main(argv: Sequence[str] | None = None) -> int:
+    from kctool.support.logs import ensure_std_streams, setup_logging
+
+    ensure_std_streams()
     parser = build_parser()
     args = parser.parse_args(argv)
     func = getattr(args, "func", None)
     if func is None:
-        return _gui(parser, demo=args.demo)
+        return _gui(parser, demo=args.demo, self_test=args.self_test)
+    setup_logging(console_level=_console_level(args))
     try:
         return int(func(args) or 0)
     except KctoolError as exc:
@@ -64,7 +96,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 0
 
 
-def _gui(parser: argparse.ArgumentParser, *, demo: bool) -> int:
+def _console_level(args: argparse.Namespace) -> int:
+    """-v: INFO (every accepted request, every reply's exec code), -vv: DEBUG; else warnings."""
+    import logging
+
+    v = getattr(args, "verbose", 0) or 0
+    return logging.WARNING - 10 * min(int(v), 2)
+
+
+def _gui(parser: argparse.ArgumentParser, *, demo: bool, self_test: bool = False) -> int:
     """The bare ``kctool``: the workbench window (Qt imported here, never at CLI start)."""
     if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
                                                  or os.environ.get("QT_QPA_PLATFORM")):
@@ -79,4 +119,4 @@ def _gui(parser: argparse.ArgumentParser, *, demo: bool) -> int:
         print(f"kctool: the GUI is not available ({exc}); sub-commands still work:", file=sys.stderr)
         parser.print_help()
         return 2
-    return run(["kctool", "--demo"] if demo else ["kctool"])
+    return run(["kctool"] + (["--demo"] if demo else []) + (["--self-test"] if self_test else []))
