@@ -8,8 +8,8 @@ import shutil
 import subprocess
 
 import pytest
-from session import record_session, write_exchange
-from tshark import TSHARK, compare, tshark_json
+from dissector_session import record_session, write_exchange
+from tshark_check import TSHARK, compare, tshark_json
 
 from kctool import protocol as p
 from kctool.capture import load_capture

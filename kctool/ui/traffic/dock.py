@@ -93,6 +93,9 @@ class TrafficLogDock(QWidget):
         bar.addWidget(self.clear_button)
         bar.addWidget(self.export_button)
         bar.addWidget(self.status_label)
+        from kctool.ui.capture import install as install_capture  # Export pcap(ng), Import, Replay, Relay
+
+        self.capture = install_capture(self, bar)
 
         # the table
         self.view = QTableView()

@@ -1,0 +1,74 @@
+"""A capture source: the session bridge's signals, fed from captured records.
+
+Views connect to a `CaptureSource` with the very slots they connect to a `SessionBridge`
+(`connect_views`), so an imported capture, a replay and a relay session reach the traffic log,
+the map and the live values (plots, status strip, events) the way live datagrams do.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from PySide6.QtCore import QObject, Signal
+
+from kctool.capture.events import SessionEvents
+from kctool.capture.exchanges import Record
+from kctool.session.events import DatagramReceived, DatagramSent, Pushed, ReplyReceived, UnmatchedReply
+
+
+class CaptureSource(QObject):
+    # the SessionBridge signals views use (same signatures)
+    reply_received = Signal(object, object, float)
+    datagram_sent = Signal(object)
+    datagram_received = Signal(object)
+    pushed = Signal(object, object)
+    anomaly = Signal(object)
+    #: one record delivered (after its events): the records' consumers that are not views
+    delivered = Signal(object)
+
+    def __init__(self, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._events = SessionEvents()
+        self._wired: list[tuple[Any, Any]] = []
+
+    def deliver(self, record: Record, stamp: float) -> None:
+        for ev in self._events.of(record, stamp):
+            if isinstance(ev, DatagramSent):
+                self.datagram_sent.emit(ev)
+            elif isinstance(ev, DatagramReceived):
+                self.datagram_received.emit(ev)
+            elif isinstance(ev, ReplyReceived):
+                self.reply_received.emit(ev.exchange, ev.packet, ev.rtt)
+            elif isinstance(ev, Pushed):
+                self.pushed.emit(ev.subscription, ev.packet)
+            elif isinstance(ev, UnmatchedReply):
+                self.anomaly.emit(ev)
+        self.delivered.emit(record)
+
+    def reset(self) -> None:
+        self._events.forget()
+
+    # wiring -------------------------------------------------------------------------------------
+    def connect_views(self, *, log: Any = None, map_: Any = None, live: Any = None) -> None:
+        """Connect the traffic log dock, the map integration and the live values (any may be None)
+        with the slots their bridge feeds."""
+        pairs = []
+        if log is not None:
+            pairs += [(self.datagram_sent, log.on_bridge_datagram_sent),
+                      (self.datagram_received, log.on_bridge_datagram_received),
+                      (self.anomaly, log.on_bridge_anomaly)]
+        for target in (map_, live):
+            if target is not None:
+                pairs += [(self.reply_received, target.on_bridge_reply_received),
+                          (self.pushed, target.on_bridge_pushed)]
+        for sig, slot in pairs:
+            sig.connect(slot)
+        self._wired += pairs
+
+    def disconnect_views(self) -> None:
+        for sig, slot in self._wired:
+            try:
+                sig.disconnect(slot)
+            except (RuntimeError, TypeError):
+                pass
+        self._wired = []
