@@ -18,6 +18,8 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import ClassVar, NamedTuple
 
+from kctool.maps import schema as S
+
 #: Point classes the spec names; any other class_name is kept as written.
 POINT_CLASSES = ("LandMark", "ChargePoint", "HomePoint", "ReturnPoint")
 #: Curve shapes the spec names; an unknown curve_type is drawn as a straight line.
@@ -266,9 +268,17 @@ class Curve:
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class Area:
-    """A polygon area; subclasses add what each kind means. `tag` is the element name."""
+    """A polygon area; subclasses add what each kind means. `tag` is the element name.
+
+    An area kind is declared once, here: a subclass with its `tag` and its own attributes
+    (`xml_extra`, which attribute feeds which field, beside the `schema.AREA` every area has),
+    listed in `AREA_KINDS`. The parser, the safe XML stream, the writer's element order and the
+    validator derive from that list; the canvas needs its style (``kctool/ui/map/style.py``,
+    a test fails for a kind without one). Recipe: docs/architecture.md.
+    """
 
     tag: ClassVar[str] = ""
+    xml_extra: ClassVar[tuple[S.AttrField, ...]] = ()
     id: int
     vertices: tuple[Vec2, ...] = ()
     name: str = ""
@@ -283,6 +293,11 @@ class AdvancedArea(Area):
     """Sensor-override area: `ultrasonic` / `laseravoiding` true means that sensor is muted."""
 
     tag: ClassVar[str] = "advanced_area"
+    xml_extra: ClassVar[tuple[S.AttrField, ...]] = (
+        S.F("area_type", "area_type", S.INT, 0),
+        S.F("ultrasonic", "ultrasonic", S.BOOL, False),
+        S.F("laseravoiding", "laseravoiding", S.BOOL, False),
+    )
     area_type: int = 0
     ultrasonic: bool = False
     laseravoiding: bool = False
@@ -301,6 +316,7 @@ class ExamineArea(Area):
     a missing attribute counts as closed, the safe reading."""
 
     tag: ClassVar[str] = "examine_area"
+    xml_extra: ClassVar[tuple[S.AttrField, ...]] = (S.F("examine_open", "examine_open", S.BOOL, False),)
     examine_open: bool = False
 
     @property
@@ -313,6 +329,10 @@ class TrafficArea(Area):
     """At most `traffic_count` vehicles inside at once."""
 
     tag: ClassVar[str] = "traffic_area"
+    xml_extra: ClassVar[tuple[S.AttrField, ...]] = (
+        S.F("traffic_count", "traffic_count", S.INT, 1),
+        S.F("goal_enable", "goal_enable", S.BOOL, False),
+    )
     traffic_count: int = 1
     goal_enable: bool = False
 
@@ -338,11 +358,19 @@ class ResourceRequestArea(Area):
     devices: tuple[RequestDevice, ...] = ()
 
 
-#: Element name → area class, in the order areas follow curves in real files.
-AREA_CLASSES: dict[str, type[Area]] = {
-    cls.tag: cls
-    for cls in (AdvancedArea, DivideArea, ExamineArea, TrafficArea, ResourceRequestArea)
-}
+#: Every area kind, in the order areas follow curves in real files: the one list of kinds.
+AREA_KINDS: tuple[type[Area], ...] = (AdvancedArea, DivideArea, ExamineArea, TrafficArea, ResourceRequestArea)
+
+#: Element name → area class.
+AREA_CLASSES: dict[str, type[Area]] = {cls.tag: cls for cls in AREA_KINDS}
+
+#: Element name → its attributes (the common `schema.AREA` ones, then the kind's own).
+AREA_FIELDS: dict[str, tuple[S.AttrField, ...]] = {cls.tag: S.AREA + cls.xml_extra for cls in AREA_KINDS}
+
+#: Top-level element names in the order real files have them (the writer keeps that order; the
+#: XML stream asks libxml2 for these).
+TOP_LEVEL_TAGS: tuple[str, ...] = ("header", "path_template", "advanced_point", "advanced_curve",
+                                   *AREA_CLASSES, "annotation")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

@@ -26,6 +26,7 @@ from kctool.maps import schema
 from kctool.maps.errors import MapFileError
 from kctool.maps.model import (
     AREA_CLASSES,
+    AREA_FIELDS,
     Annotation,
     Area,
     Attrs,
@@ -172,7 +173,7 @@ _FORMS_OF: dict[type, tuple[AttrField, ...]] = {
     Property: schema.PROPERTY,
     Point: schema.POINT,
     Curve: schema.CURVE,
-    **{cls: schema.AREA_FIELDS[tag] for tag, cls in AREA_CLASSES.items()},
+    **{cls: AREA_FIELDS[tag] for tag, cls in AREA_CLASSES.items()},
 }
 
 

@@ -18,6 +18,7 @@ from pathlib import Path
 from lxml import etree
 
 from kctool.maps.errors import MapFileError
+from kctool.maps.model import TOP_LEVEL_TAGS
 
 #: Files above this are refused before any byte is parsed (override per call / --max-size).
 DEFAULT_MAX_BYTES = 100 * 1024 * 1024
@@ -152,10 +153,7 @@ def top_level(root: etree._Element) -> list[etree._Element]:
 
 #: Top-level tags the stream asks libxml2 for; anything else at top level (unknown or oddly
 #: cased elements) is found between them and yielded too.
-KNOWN_TOP = (
-    "header", "path_template", "advanced_point", "advanced_curve", "advanced_area",
-    "divide_area", "examine_area", "traffic_area", "resource_request_area", "annotation",
-)
+KNOWN_TOP = TOP_LEVEL_TAGS
 
 
 def iter_top_level(

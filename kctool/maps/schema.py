@@ -179,24 +179,8 @@ AREA = (
     F("id", "id", INT, required=True),
 )
 
-AREA_EXTRA: dict[str, tuple[AttrField, ...]] = {
-    "advanced_area": (
-        F("area_type", "area_type", INT, 0),
-        F("ultrasonic", "ultrasonic", BOOL, False),
-        F("laseravoiding", "laseravoiding", BOOL, False),
-    ),
-    "divide_area": (),
-    "examine_area": (F("examine_open", "examine_open", BOOL, False),),
-    "traffic_area": (
-        F("traffic_count", "traffic_count", INT, 1),
-        F("goal_enable", "goal_enable", BOOL, False),
-    ),
-    "resource_request_area": (),
-}
-
-AREA_FIELDS: dict[str, tuple[AttrField, ...]] = {
-    tag: AREA + extra for tag, extra in AREA_EXTRA.items()
-}
+# Each area kind's own attributes are declared with its class (`model.Area.xml_extra`);
+# `model.AREA_FIELDS` joins them to these.
 
 INT_FIELD_ID = F("id", "id", INT, required=True)
 

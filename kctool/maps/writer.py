@@ -27,6 +27,8 @@ from lxml import etree
 from kctool.maps import schema
 from kctool.maps.errors import MapFileError
 from kctool.maps.model import (
+    AREA_FIELDS,
+    TOP_LEVEL_TAGS,
     Annotation,
     Area,
     Curve,
@@ -92,10 +94,7 @@ HEADER_TEMPLATE: tuple[tuple[str, str], ...] = (
 
 #: Order of kinds in a file; new elements go after the last element of their kind (or of
 #: the nearest kind before it).
-KIND_ORDER = (
-    "header", "path_template", "advanced_point", "advanced_curve", "advanced_area",
-    "divide_area", "examine_area", "traffic_area", "resource_request_area", "annotation",
-)
+KIND_ORDER = TOP_LEVEL_TAGS
 
 
 def to_bytes(site: SiteMap, *, style: Style = "full") -> bytes:
@@ -394,7 +393,7 @@ class _Writer:
                           after=("start_pos", "end_pos", "control1_pos"))
             self.properties(el, obj.properties)
         elif isinstance(obj, Area):
-            self.attrs(el, schema.AREA_FIELDS[obj.tag], obj)
+            self.attrs(el, AREA_FIELDS[obj.tag], obj)
             self.vertices(el, obj.vertices)
             if isinstance(obj, ResourceRequestArea):
                 self.devices(el, obj)
@@ -526,7 +525,7 @@ class _Writer:
                 _new("property", self.prop_items(prop), el)
             return el
         if isinstance(obj, Area):
-            el = _new(obj.tag, _desired(obj.attrs.items(), schema.AREA_FIELDS[obj.tag], obj,
+            el = _new(obj.tag, _desired(obj.attrs.items(), AREA_FIELDS[obj.tag], obj,
                                         add_defaults=full))
             for v in obj.vertices:
                 _new("posgroup", _xy_items(v), el)

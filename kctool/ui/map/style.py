@@ -19,16 +19,18 @@ POINT_STYLES: dict[str, tuple[str, float, str, str]] = {
 }
 POINT_CLASS_ORDER = ("LandMark", "ChargePoint", "HomePoint", "ReturnPoint", "other")
 
-#: Area element name → (fill with alpha, outline). Translucent so curves show through.
+#: Area element name → (fill with alpha, outline), in drawing order (first drawn lowest).
+#: Translucent so curves show through. Every kind of `kctool.maps.model.AREA_KINDS` needs an
+#: entry here (and a legend label in `models._AREA_LABELS`); tests/ui/map/test_area_kinds.py
+#: fails for a kind without one instead of it being silently never drawn.
 AREA_STYLES: dict[str, tuple[str, str]] = {
-    "advanced_area": ("#a66bff30", "#a66bffb0"),
     "divide_area": ("#3d8bfd24", "#3d8bfd99"),
-    "examine_area": ("#ff5c5c2e", "#ff5c5cc0"),
     "traffic_area": ("#ffb02e2c", "#ffb02eb8"),
     "resource_request_area": ("#2ec4b62c", "#2ec4b6b8"),
+    "advanced_area": ("#a66bff30", "#a66bffb0"),
+    "examine_area": ("#ff5c5c2e", "#ff5c5cc0"),
 }
-AREA_ORDER = ("divide_area", "traffic_area", "resource_request_area", "advanced_area",
-              "examine_area")
+AREA_ORDER = tuple(AREA_STYLES)
 
 #: Picking markers.
 TARGET = "#34d15a"
