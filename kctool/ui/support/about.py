@@ -13,26 +13,41 @@ from kctool.support.logs import log_file
 from kctool.support.versions import BUNDLED, version_info
 
 
-def about_html() -> str:
-    tr = lambda s: QCoreApplication.translate("AboutDialog", s)  # noqa: E731
+def _e(text: object) -> str:
+    return html.escape(str(text))
+
+
+def about_rows() -> list[tuple[str, str]]:
     info = version_info()
-    rows = [
-        (tr("Version"), info["kctool"]),
-        (tr("Build date"), info["build_date"] if info["build_date"] != "development" else tr("development checkout")),
+    build = info["build_date"]
+    if build == "development":
+        build = QCoreApplication.translate("AboutDialog", "development checkout")
+    return [
+        (QCoreApplication.translate("AboutDialog", "Version"), info["kctool"]),
+        (QCoreApplication.translate("AboutDialog", "Build date"), build),
         ("Python", f"{info['python']} ({info['python_implementation']})"),
         ("Qt", qVersion()),
         ("PySide6", PYSIDE_VERSION),
-        (tr("System"), info["platform"]),
-        (tr("Log file"), str(log_file() or "—")),
+        (QCoreApplication.translate("AboutDialog", "System"), info["platform"]),
+        (QCoreApplication.translate("AboutDialog", "Log file"), str(log_file() or "—")),
     ]
-    libs = "".join(f"<tr><td>{html.escape(label)}</td><td>{html.escape(info['libraries'].get(dist) or '—')}</td>"
-                   f"<td>{html.escape(lic)}</td></tr>" for dist, label, lic in BUNDLED)
-    table = "".join(f"<tr><td><b>{html.escape(k)}</b></td><td>{html.escape(str(v))}</td></tr>" for k, v in rows)
-    return (f"<h3>kctool</h3><p>{html.escape(tr('Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0 protocol).'))}</p>"
-            f"<table>{table}</table><h4>{html.escape(tr('Bundled libraries'))}</h4>"
-            f"<table><tr><th align='left'>{html.escape(tr('Library'))}</th><th align='left'>{html.escape(tr('Version'))}</th>"
-            f"<th align='left'>{html.escape(tr('Licence'))}</th></tr>{libs}</table>"
-            f"<p>{html.escape(tr('Qt and PySide6 are used under the LGPL-3.0; their source is at qt.io.'))}</p>")
+
+
+def about_html() -> str:
+    info = version_info()
+    intro = QCoreApplication.translate(
+        "AboutDialog", "Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0 protocol).")
+    libs_title = QCoreApplication.translate("AboutDialog", "Bundled libraries")
+    heads = (QCoreApplication.translate("AboutDialog", "Library"), QCoreApplication.translate("AboutDialog", "Version"),
+             QCoreApplication.translate("AboutDialog", "Licence"))
+    lgpl = QCoreApplication.translate(
+        "AboutDialog", "Qt and PySide6 are used under the LGPL-3.0; their source code is available from qt.io.")
+    table = "".join(f"<tr><td><b>{_e(k)}</b>&nbsp;&nbsp;</td><td>{_e(v)}</td></tr>" for k, v in about_rows())
+    head = "".join(f"<th align='left'>{_e(h)}&nbsp;&nbsp;</th>" for h in heads)
+    libs = "".join(f"<tr><td>{_e(label)}</td><td>{_e(info['libraries'].get(dist) or '—')}</td><td>{_e(lic)}</td></tr>"
+                   for dist, label, lic in BUNDLED)
+    return (f"<h3>kctool</h3><p>{_e(intro)}</p><table>{table}</table>"
+            f"<h4>{_e(libs_title)}</h4><table><tr>{head}</tr>{libs}</table><p>{_e(lgpl)}</p>")
 
 
 class AboutDialog(QDialog):
@@ -46,7 +61,6 @@ class AboutDialog(QDialog):
         self.label.setWordWrap(True)
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.reject)
-        buttons.accepted.connect(self.accept)
         layout = QVBoxLayout(self)
         layout.addWidget(self.label)
         layout.addWidget(buttons)

@@ -21,7 +21,7 @@ def attach_support(window, controller) -> None:
     menu.insertAction(first, bundle)
     menu.insertSeparator(first)
     def retranslate(*_args) -> None:
-        bundle.setText(QCoreApplication.translate("MainWindow", "Create &support bundle…"))
+        bundle.setText(QCoreApplication.translate("SupportBundle", "Create &support bundle…"))
 
     i18n.language().changed.connect(retranslate)
     retranslate()

@@ -18,10 +18,6 @@ from kctool.support.paths import settings_file
 log = logging.getLogger("kctool.ui")
 
 
-def _tr(s: str) -> str:
-    return QCoreApplication.translate("SupportBundle", s)
-
-
 def bundle_input(controller) -> BundleInput:
     """What the running application has: its settings file, logs, traffic and map."""
     given = BundleInput.defaults()
@@ -57,9 +53,10 @@ def default_name() -> str:
 
 def create_support_bundle(parent: QWidget, controller, path: str | Path | None = None) -> Path | None:
     """Ask where (unless `path` is given), write the bundle, say where it is. Returns its path."""
+    title = QCoreApplication.translate("SupportBundle", "Create support bundle")
     if path is None:
-        chosen, _ = QFileDialog.getSaveFileName(parent, _tr("Create support bundle"),
-                                                str(Path.home() / default_name()), _tr("Zip files (*.zip)"))
+        chosen, _ = QFileDialog.getSaveFileName(parent, title, str(Path.home() / default_name()),
+                                                QCoreApplication.translate("SupportBundle", "Zip files (*.zip)"))
         if not chosen:
             return None
         path = chosen
@@ -67,11 +64,12 @@ def create_support_bundle(parent: QWidget, controller, path: str | Path | None =
         out = build_bundle(path, bundle_input(controller))
     except OSError as exc:
         log.warning("support bundle %s not written: %s", path, exc)
-        QMessageBox.warning(parent, _tr("Create support bundle"),
-                            _tr("The support bundle could not be written: {error}").format(error=exc))
+        QMessageBox.warning(parent, title, QCoreApplication.translate(
+            "SupportBundle", "The support bundle could not be written: {error}").format(error=exc))
         return None
     log.info("support bundle written: %s", out)
     status = getattr(parent, "statusBar", None)
     if callable(status):
-        status().showMessage(_tr("Support bundle written: {path}").format(path=out), 15000)
+        status().showMessage(QCoreApplication.translate("SupportBundle", "Support bundle written: {path}")
+                             .format(path=out), 15000)
     return out

@@ -51,16 +51,18 @@ class CrashReporter:
             self.showing = False
 
     def _dialog(self, exc_type, exc, text: str) -> QMessageBox:
-        tr = lambda s: QCoreApplication.translate("CrashDialog", s)  # noqa: E731
         path = log_file()
         box = QMessageBox(QApplication.activeWindow())
         box.setObjectName("crashDialog")
         box.setIcon(QMessageBox.Icon.Critical)
-        box.setWindowTitle(tr("kctool: unexpected error"))
-        box.setText(tr("Something went wrong inside kctool: {error}").format(error=f"{exc_type.__name__}: {exc}"))
-        where = str(path) if path is not None else tr("(no log file: the log folder could not be created)")
-        box.setInformativeText(tr("The work you typed is still there. The details are in the log file:\n{path}\n"
-                                  "Help ▸ Create support bundle… collects it for support.").format(path=where))
+        box.setWindowTitle(QCoreApplication.translate("CrashDialog", "kctool: unexpected error"))
+        box.setText(QCoreApplication.translate("CrashDialog", "Something went wrong inside kctool: {error}")
+                    .format(error=f"{exc_type.__name__}: {exc}"))
+        where = str(path) if path is not None else QCoreApplication.translate(
+            "CrashDialog", "(no log file: the log folder could not be created)")
+        box.setInformativeText(QCoreApplication.translate(
+            "CrashDialog", "What you typed is still there. The details are in the log file:\n{path}\n"
+            "Help ▸ Create support bundle… collects it for support.").format(path=where))
         box.setDetailedText(text)
         box.setStandardButtons(QMessageBox.StandardButton.Ok)
         self.last_dialog = box
