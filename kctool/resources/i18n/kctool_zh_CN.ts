@@ -2097,4 +2097,97 @@
         <translation>已加载任务预设“{name}”</translation>
     </message>
 </context>
+<context>
+    <name>CrashDialog</name>
+    <message>
+        <source>kctool: unexpected error</source>
+        <translation>kctool：意外错误</translation>
+    </message>
+    <message>
+        <source>Something went wrong inside kctool: {error}</source>
+        <translation>kctool 内部出错：{error}</translation>
+    </message>
+    <message>
+        <source>(no log file: the log folder could not be created)</source>
+        <translation>（没有日志文件：无法创建日志文件夹）</translation>
+    </message>
+    <message>
+        <source>What you typed is still there. The details are in the log file:
+{path}
+Help ▸ Create support bundle… collects it for support.</source>
+        <translation>您输入的内容仍然保留。详细信息在日志文件中：
+{path}
+帮助 ▸ 创建支持包… 可将其收集后发给技术支持。</translation>
+    </message>
+</context>
+<context>
+    <name>AboutDialog</name>
+    <message>
+        <source>development checkout</source>
+        <translation>开发版（源码检出）</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>版本</translation>
+    </message>
+    <message>
+        <source>Build date</source>
+        <translation>构建日期</translation>
+    </message>
+    <message>
+        <source>System</source>
+        <translation>系统</translation>
+    </message>
+    <message>
+        <source>Log file</source>
+        <translation>日志文件</translation>
+    </message>
+    <message>
+        <source>Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0 protocol).</source>
+        <translation>科聪 MRC 系列车辆控制器测试与调试工具（UDP 2.0 协议）。</translation>
+    </message>
+    <message>
+        <source>Bundled libraries</source>
+        <translation>随附的库</translation>
+    </message>
+    <message>
+        <source>Library</source>
+        <translation>库</translation>
+    </message>
+    <message>
+        <source>Licence</source>
+        <translation>许可证</translation>
+    </message>
+    <message>
+        <source>Qt and PySide6 are used under the LGPL-3.0; their source code is available from qt.io.</source>
+        <translation>Qt 与 PySide6 依据 LGPL-3.0 许可证使用；其源代码可从 qt.io 获取。</translation>
+    </message>
+    <message>
+        <source>About kctool</source>
+        <translation>关于 kctool</translation>
+    </message>
+</context>
+<context>
+    <name>SupportBundle</name>
+    <message>
+        <source>Create support bundle</source>
+        <translation>创建支持包</translation>
+    </message>
+    <message>
+        <source>Zip files (*.zip)</source>
+        <translation>Zip 文件 (*.zip)</translation>
+    </message>
+    <message>
+        <source>The support bundle could not be written: {error}</source>
+        <translation>无法写入支持包：{error}</translation>
+    </message>
+    <message>
+        <source>Support bundle written: {path}</source>
+        <translation>支持包已写入：{path}</translation>
+    </message>
+    <message>
+        <source>Create &amp;support bundle…</source>
+        <translation>创建支持包(&amp;S)…</translation>
+    </message>
+</context>
 </TS>
