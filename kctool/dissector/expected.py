@@ -42,14 +42,14 @@ def _node(node: Node | Variant | Leaf | None, value: Any, scope: tuple, out: lis
     if node is None:
         return
     if isinstance(node, Leaf):  # raw bytes of a sized area
-        if isinstance(value, (bytes, bytearray)) and value:
-            out.append((node.abbr, bytes(value)))
+        if isinstance(value, (bytes, bytearray, str)) and value:
+            out.append((node.abbr, _as_bytes(value)))
         return
     if isinstance(node, Variant):
         case = node.cases.get(_ref(scope, node.key))
         if case is None:
-            if isinstance(value, (bytes, bytearray)) and value:
-                out.append((node.raw.abbr, bytes(value)))
+            if isinstance(value, (bytes, bytearray, str)) and value:
+                out.append((node.raw.abbr, _as_bytes(value)))
             return
         node = case
     if not isinstance(value, dict):
@@ -68,12 +68,16 @@ def _node(node: Node | Variant | Leaf | None, value: Any, scope: tuple, out: lis
             _node(f.inner, v, inner, out)
 
 
+def _as_bytes(v: Any) -> bytes:
+    return bytes.fromhex(v) if isinstance(v, str) else bytes(v)
+
+
 def _leaf(f: Leaf, v: Any, out: list) -> None:
     if f.kind in ("number", "count", "size", "text"):
         out.append((f.abbr, v))
     elif f.kind in ("bytes", "padded", "rest"):
         if v:
-            out.append((f.abbr, bytes(v)))
+            out.append((f.abbr, _as_bytes(v)))
     elif f.kind == "bits":
         word = sum(int(v.get(b.name, 0)) << shift for b, shift, _ in f.bits)
         out.append((f.abbr, word))
@@ -84,18 +88,28 @@ def _leaf(f: Leaf, v: Any, out: list) -> None:
 
 def expected_fields(packet: Packet) -> list[tuple[str, Any]]:
     """(field name, value) pairs, header first, for a decoded datagram."""
-    out: list[tuple[str, Any]] = []
     if packet.header is None:
-        return out
-    _node(_tree(None, 0), packet.header, (None, None), out)
-    mtype = packet.message_type
+        return []
+    return expected_for(packet.header["command"], packet.message_type, packet.body, packet.header,
+                        packet.derived)
+
+
+def expected_for(code: int, mtype: int, body: dict, header: dict | None = None,
+                 derived: dict | None = None) -> list[tuple[str, Any]]:
+    """The same from plain values: a decoded body, or the ``fields`` of ``kctool decode --json``
+    (enum objects and hex strings are read back with `jsonify.from_json` and the field kinds)."""
+    from kctool.protocol.jsonify import from_json
+
+    out: list[tuple[str, Any]] = []
+    if header is not None:
+        _node(_tree(None, 0), header, (None, None), out)
     if mtype in (0, 1):
-        _node(_tree(packet.header["command"], mtype), packet.body, (None, None), out)
-    for m in (packet.derived or {}).get("members", []):
+        _node(_tree(code, mtype), from_json(body), (None, None), out)
+    for m in (derived or {}).get("members", []):
         out += [(f"{PROTO}.member.name", m["name"]), (f"{PROTO}.member.offset", m["offset"]),
                 (f"{PROTO}.member.length", m["length"])]
         if m["length"]:
-            out.append((f"{PROTO}.member.raw", bytes(m["raw"])))
+            out.append((f"{PROTO}.member.raw", _as_bytes(m["raw"])))
             if m["length"] <= 8:
                 out.append((f"{PROTO}.member.value", m["value"]))
     return out
@@ -144,7 +158,8 @@ def same_value(expected: Any, shown: str) -> bool:
             got = float(shown)
         except ValueError:
             return False
-        return (math.isnan(got) and math.isnan(expected)) or math.isclose(got, expected, rel_tol=1e-6, abs_tol=1e-9)
+        # Wireshark prints a FLOAT with 6 significant digits (a DOUBLE with 15): half a unit of the 6th
+        return (math.isnan(got) and math.isnan(expected)) or math.isclose(got, expected, rel_tol=5e-6, abs_tol=1e-9)
     if isinstance(expected, int):
         try:
             return int(shown, 0) == expected

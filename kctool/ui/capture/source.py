@@ -58,9 +58,12 @@ class CaptureSource(QObject):
                       (self.datagram_received, log.on_bridge_datagram_received),
                       (self.anomaly, log.on_bridge_anomaly)]
         for target in (map_, live):
-            if target is not None:
-                pairs += [(self.reply_received, target.on_bridge_reply_received),
-                          (self.pushed, target.on_bridge_pushed)]
+            if target is None:
+                continue
+            if not hasattr(target, "on_bridge_reply_received") and hasattr(target, "feeds"):
+                target = _MainFeed(target, self)  # the map integration: its main vehicle's feed, as it is now
+            pairs += [(self.reply_received, target.on_bridge_reply_received),
+                      (self.pushed, target.on_bridge_pushed)]
         for sig, slot in pairs:
             sig.connect(slot)
         self._wired += pairs
@@ -72,3 +75,21 @@ class CaptureSource(QObject):
             except (RuntimeError, TypeError):
                 pass
         self._wired = []
+
+
+class _MainFeed(QObject):
+    """The map integration's main vehicle feed, looked up at each call (the profile can change)."""
+
+    def __init__(self, integration: Any, parent: QObject) -> None:
+        super().__init__(parent)
+        self.integration = integration
+
+    def on_bridge_reply_received(self, exchange: Any, packet: Any, rtt: float) -> None:
+        feed = self.integration.feed()
+        if feed is not None:
+            feed.on_bridge_reply_received(exchange, packet, rtt)
+
+    def on_bridge_pushed(self, subscription: Any, packet: Any) -> None:
+        feed = self.integration.feed()
+        if feed is not None:
+            feed.on_bridge_pushed(subscription, packet)
