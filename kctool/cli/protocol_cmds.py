@@ -64,6 +64,11 @@ def _plain(v):
     if isinstance(v, dict):
         return {k: _plain(x) for k, x in v.items()}
     if isinstance(v, list):
+    if getattr(args, "pcap", None):
+        from kctool.cli.capture_cmds import decode_pcap
+        return decode_pcap(args)
+    if not args.hex:
+        raise LocalProtocolError("decode: give the datagram in hex (or - for stdin), or --pcap FILE")
         return [_plain(x) for x in v]
     return v.hex(" ") if isinstance(v, bytes) else v
 
@@ -213,7 +218,9 @@ def cmd_commands(args: argparse.Namespace) -> int:
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("decode", help="decode a datagram given in hex",
                        description="Decode a UDP 2.0 datagram. Exit code 1 when a finding is an error.")
-    p.add_argument("hex", nargs="+", help="the datagram in hex (spaces allowed), or - to read stdin")
+    p.add_argument("hex", nargs="*", help="the datagram in hex (spaces allowed), or - to read stdin")
+    p.add_argument("--pcap", metavar="FILE", help="decode every UDP 2.0 datagram of a pcap/pcapng capture")
+    p.add_argument("--filter", metavar="EXPR", help="with --pcap: e.g. 'command=0x17 dir=reply exec!=0'")
     p.add_argument("--json", action="store_true", help="print JSON: header, body, diagnostics")
     p.add_argument("--strict", action="store_true", help="treat warnings as errors")
     p.add_argument("--explain", action="store_true", help="list every field with offset and raw bytes")
