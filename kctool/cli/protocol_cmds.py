@@ -64,16 +64,16 @@ def _plain(v):
     if isinstance(v, dict):
         return {k: _plain(x) for k, x in v.items()}
     if isinstance(v, list):
-    if getattr(args, "pcap", None):
-        from kctool.cli.capture_cmds import decode_pcap
-        return decode_pcap(args)
-    if not args.hex:
-        raise LocalProtocolError("decode: give the datagram in hex (or - for stdin), or --pcap FILE")
         return [_plain(x) for x in v]
     return v.hex(" ") if isinstance(v, bytes) else v
 
 
 def cmd_decode(args: argparse.Namespace) -> int:
+    if getattr(args, "pcap", None):
+        from kctool.cli.capture_cmds import decode_pcap
+        return decode_pcap(args)
+    if not args.hex:
+        raise LocalProtocolError("decode: give the datagram in hex (or - for stdin), or --pcap FILE")
     text = sys.stdin.read() if args.hex == ["-"] else " ".join(args.hex)
     data = parse_hex(text)
     packet = decode(data, strict=args.strict, explain=args.explain)
