@@ -238,7 +238,7 @@ class ChecklistRun:
         if bad:
             return StepState.FAILED, "; ".join(f"expected {c.expected}, got {c.got_text}" for c in bad)
         self._save(r, res)
-        return StepState.PASSED, res.reply.summary() if res.reply is not None else ""
+        return StepState.PASSED, ", ".join(c.expected for c in r.checks) + " ✓"
 
     def _poll(self, r: StepResult) -> Generator[Op, Any, tuple[StepState, str]]:
         s = r.step

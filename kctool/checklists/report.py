@@ -20,6 +20,7 @@ from typing import Any
 from kctool import __version__
 from kctool.checklists.expect import got_text
 from kctool.checklists.results import PacketRecord, RunReport, StepResult, StepState
+from kctool.protocol.jsonify import plain
 
 
 def _atomic(path: Path | str, text: str) -> None:
@@ -42,14 +43,7 @@ def _value(v: Any) -> str:
     return str(v)
 
 
-def _plain(v: Any) -> Any:
-    if isinstance(v, (bytes, bytearray)):
-        return bytes(v).hex(" ")
-    if isinstance(v, dict):
-        return {str(k): _plain(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_plain(x) for x in v]
-    return v
+_plain = plain  # the one bytes-to-hex rule: kctool.protocol.jsonify.plain
 
 
 def hexdump(data: bytes | None) -> str:

@@ -59,15 +59,13 @@ class ChecklistDock(QWidget):
                         (self.step_button, self.on_step_button_clicked), (self.stop_button, self.on_stop_button_clicked),
                         (self.report_button, self.on_report_button_clicked)):
             b.clicked.connect(slot)
-        top = QHBoxLayout()
-        top.addWidget(self.title, 1)
-        top.addWidget(self.open_button)
-        top.addWidget(self.reload_button)
-        buttons = QHBoxLayout()
+        top = QHBoxLayout()  # one row: a bottom dock has width to spare, not height
         for b in (self.run_button, self.from_here_button, self.step_button, self.stop_button):
-            buttons.addWidget(b)
-        buttons.addStretch(1)
-        buttons.addWidget(self.report_button)
+            top.addWidget(b)
+        top.addSpacing(8)
+        top.addWidget(self.title, 1)
+        for b in (self.report_button, self.open_button, self.reload_button):
+            top.addWidget(b)
 
         self.tree = QTreeWidget()
         self.tree.setRootIsDecorated(False)
@@ -80,11 +78,13 @@ class ChecklistDock(QWidget):
         self.tree.currentItemChanged.connect(self.on_tree_currentItemChanged)
         self.details = QTextBrowser()
         self.details.setOpenLinks(False)
-        split = QSplitter(Qt.Orientation.Vertical)
+        split = QSplitter(Qt.Orientation.Horizontal)  # a bottom dock is wide: list | details
         split.addWidget(self.tree)
         split.addWidget(self.details)
         split.setStretchFactor(0, 3)
         split.setStretchFactor(1, 2)
+        split.setChildrenCollapsible(False)
+        self.splitter = split
 
         self.prompt = QFrame()
         self.prompt.setObjectName("checklistPrompt")
@@ -96,6 +96,8 @@ class ChecklistDock(QWidget):
         self.pass_button.clicked.connect(lambda: self._answer(True))
         self.fail_button.clicked.connect(lambda: self._answer(False))
         pl = QVBoxLayout(self.prompt)
+        pl.setContentsMargins(6, 4, 6, 4)
+        pl.setSpacing(4)
         pl.addWidget(self.prompt_label)
         row = QHBoxLayout()
         row.addWidget(self.comment_edit, 1)
@@ -106,8 +108,8 @@ class ChecklistDock(QWidget):
 
         lay = QVBoxLayout(self)
         lay.setContentsMargins(4, 4, 4, 4)
+        lay.setSpacing(4)
         lay.addLayout(top)
-        lay.addLayout(buttons)
         lay.addWidget(self.prompt)
         lay.addWidget(split, 1)
         window.stop_requested.connect(self.on_window_stop_requested)
@@ -137,6 +139,8 @@ class ChecklistDock(QWidget):
         self._show_title()
         for i in range(self.tree.topLevelItemCount()):
             self._update_row(i)
+        if self.tree.topLevelItemCount():
+            self._size_columns()
         self._update_buttons()
 
     def state_text(self, state: StepState) -> str:
@@ -184,11 +188,18 @@ class ChecklistDock(QWidget):
                 self.tree.addTopLevelItem(it)
             for i in range(len(self.run.results)):
                 self._update_row(i)
-            self.tree.resizeColumnToContents(COL_NUMBER)
-            self.tree.setColumnWidth(COL_STEP, max(220, self.tree.sizeHintForColumn(COL_STEP) // 2))
+            self._size_columns()
             self.tree.setCurrentItem(self.tree.topLevelItem(0))
         self._show_title()
         self._update_buttons()
+
+    def _size_columns(self) -> None:
+        fm = self.tree.fontMetrics()
+        self.tree.resizeColumnToContents(COL_NUMBER)
+        self.tree.setColumnWidth(COL_STEP, min(max(180, self.tree.sizeHintForColumn(COL_STEP)), 320))
+        words = [self.state_text(s) for s in StepState] + [self.tree.headerItem().text(COL_STATE)]
+        self.tree.setColumnWidth(COL_STATE, max(fm.horizontalAdvance(w) for w in words) + 16)
+        self.tree.setColumnWidth(COL_TIME, fm.horizontalAdvance("000.00 s") + 16)
 
     def _info(self) -> RunInfo:
         p = self.controller.profile
