@@ -23,6 +23,7 @@ COMMAND_MODULES = (
     "kctool.cli.session_cmds",
     "kctool.cli.sim_cmd",
     "kctool.cli.map_cmds",
+    "kctool.cli.run_cmd",
     "kctool.cli.capture_cmds",
     "kctool.cli.support_cmd",
 )
