@@ -59,10 +59,57 @@
     </message>
 </context>
 <context>
+    <name>AboutDialog</name>
+    <message>
+        <source>development checkout</source>
+        <translation>开发版（源码检出）</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>版本</translation>
+    </message>
+    <message>
+        <source>Build date</source>
+        <translation>构建日期</translation>
+    </message>
+    <message>
+        <source>System</source>
+        <translation>系统</translation>
+    </message>
+    <message>
+        <source>Log file</source>
+        <translation>日志文件</translation>
+    </message>
+    <message>
+        <source>Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0 protocol).</source>
+        <translation>科聪 MRC 系列车辆控制器测试与调试工具（UDP 2.0 协议）。</translation>
+    </message>
+    <message>
+        <source>Bundled libraries</source>
+        <translation>随附的库</translation>
+    </message>
+    <message>
+        <source>Library</source>
+        <translation>库</translation>
+    </message>
+    <message>
+        <source>Licence</source>
+        <translation>许可证</translation>
+    </message>
+    <message>
+        <source>Qt and PySide6 are used under the LGPL-3.0; their source code is available from qt.io.</source>
+        <translation>Qt 与 PySide6 依据 LGPL-3.0 许可证使用；其源代码可从 qt.io 获取。</translation>
+    </message>
+    <message>
+        <source>About kctool</source>
+        <translation>关于 kctool</translation>
+    </message>
+</context>
+<context>
     <name>AppController</name>
     <message>
         <source>STOP: sent {names}{more}</source>
-        <extracomment>what arming gates 0x16 operations: start, resume, create paused, from off-path onto the path / cancel, cancel at once 0xF0 controls: continue, start, pass traffic section, start without adjustment, flexible arrival / cancel, cancel at the next point; any code not in the spec&apos;s table also cancels (spec §6.1) 0xE1 controls: continue, start / cancel, cancel after the turn action ids of the STOP&apos;s 0xB2 cancels (far from the small ids orders use)</extracomment>
+        <extracomment>what arming gates the navigation rules (what starts / ends which navigation, STOP&apos;s cancels) are declared with the commands and derived, Qt-free, in kctool.protocol.navigation</extracomment>
         <translation>停车：已发送 {names}{more}</translation>
     </message>
     <message>
@@ -92,6 +139,14 @@
     <message>
         <source>Idle: nothing sent to {name} yet</source>
         <translation>空闲：尚未向 {name} 发送任何请求</translation>
+    </message>
+    <message>
+        <source>{cmd}: nothing to stop at {when}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>nothing to stop</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>{cmd}: answered exec 0x{code:02X} ({meaning}) at {when}</source>
@@ -149,18 +204,6 @@
         <source>Start it: Simulator ▸ Start simulator.</source>
         <translation>请启动它：仿真器 ▸ 启动仿真器。</translation>
     </message>
-    <message>
-        <source>✗ no reply</source>
-        <translation>✗ 无应答</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>已取消</translation>
-    </message>
-    <message>
-        <source>STOP: {results}</source>
-        <translation>停车：{results}</translation>
-    </message>
 </context>
 <context>
     <name>BytesEditor</name>
@@ -171,6 +214,248 @@
     <message>
         <source>hex bytes, e.g. 01 02 ff</source>
         <translation>十六进制字节，如 01 02 ff</translation>
+    </message>
+</context>
+<context>
+    <name>CaptureActions</name>
+    <message>
+        <source>Capture</source>
+        <extracomment>endpoints of imported rows, by their data object: id -&gt; (data, src, dst)</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pcap/pcapng: export the log, import a capture, replay one, or relay a dispatcher&apos;s traffic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export pcapng (with summaries)…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export pcap…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import capture…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay capture…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relay session…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pcapng captures (*.pcapng)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pcap captures (*.pcap)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export traffic log as a capture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{n} datagrams written to {name}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{n} datagrams imported from {name}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{n} other packets skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Import capture</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay capture</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ChecklistDock</name>
+    <message>
+        <source>Open…</source>
+        <translation>打开…</translation>
+    </message>
+    <message>
+        <source>Open a checklist file (.yaml)</source>
+        <translation>打开检查单文件 (.yaml)</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>重新加载</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>运行</translation>
+    </message>
+    <message>
+        <source>Run every step from the first</source>
+        <translation>从第一步开始运行所有步骤</translation>
+    </message>
+    <message>
+        <source>Run from here</source>
+        <translation>从此处运行</translation>
+    </message>
+    <message>
+        <source>Run from the selected step to the end</source>
+        <translation>从所选步骤运行到最后</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>单步</translation>
+    </message>
+    <message>
+        <source>Run the selected step alone, then select the next</source>
+        <translation>只运行所选步骤，然后选中下一步</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>STOP: abort the run and send the cancels (as the STOP button)</source>
+        <translation>停车：中止运行并发送取消命令（与停车按钮相同）</translation>
+    </message>
+    <message>
+        <source>Save report…</source>
+        <translation>保存报告…</translation>
+    </message>
+    <message>
+        <source>Save the hand-over report (HTML, or Markdown for .md)</source>
+        <translation>保存交接报告（HTML；.md 为 Markdown）</translation>
+    </message>
+    <message>
+        <source>Comment (what you saw)</source>
+        <translation>备注（你看到的情况）</translation>
+    </message>
+    <message>
+        <source>Pass</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>Fail</source>
+        <translation>不通过</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>用时</translation>
+    </message>
+    <message>
+        <source>Result</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>pending</source>
+        <translation>待运行</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <source>passed</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+    <message>
+        <source>skipped</source>
+        <translation>已跳过</translation>
+    </message>
+    <message>
+        <source>No checklist open: Open… a .yaml file</source>
+        <translation>未打开检查单：请“打开…”一个 .yaml 文件</translation>
+    </message>
+    <message>
+        <source>This checklist cannot run:</source>
+        <translation>此检查单无法运行：</translation>
+    </message>
+    <message>
+        <source>Checklist {name}: {n} problem(s)</source>
+        <translation>检查单 {name}：{n} 个问题</translation>
+    </message>
+    <message>
+        <source>Report saved: {path}</source>
+        <translation>报告已保存：{path}</translation>
+    </message>
+    <message>
+        <source>Open a checklist first (Checklists ▸ Open…)</source>
+        <translation>请先打开一个检查单（检查单 ▸ 打开…）</translation>
+    </message>
+    <message>
+        <source>Could not append “{name}”: &apos;steps:&apos; must be the file&apos;s last key</source>
+        <translation>无法追加“{name}”：'steps:' 必须是文件的最后一个键</translation>
+    </message>
+    <message>
+        <source>Appended preset “{name}” to {file}</source>
+        <translation>已将预设“{name}”追加到 {file}</translation>
+    </message>
+    <message>
+        <source>expected {want}, got {got}</source>
+        <translation>期望 {want}，实际 {got}</translation>
+    </message>
+    <message>
+        <source>Not filled in (saved by an earlier step at run time): {fields}</source>
+        <translation>未填入（运行时由前面的步骤保存）：{fields}</translation>
+    </message>
+    <message>
+        <source>Open checklist</source>
+        <translation>打开检查单</translation>
+    </message>
+    <message>
+        <source>Checklists (*.yaml *.yml);;All files (*)</source>
+        <translation>检查单 (*.yaml *.yml);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>停车</translation>
+    </message>
+    <message>
+        <source>Save report</source>
+        <translation>保存报告</translation>
+    </message>
+    <message>
+        <source>HTML (*.html);;Markdown (*.md)</source>
+        <translation>HTML (*.html);;Markdown (*.md)</translation>
+    </message>
+    <message>
+        <source>Could not save the report: {why}</source>
+        <translation>无法保存报告：{why}</translation>
+    </message>
+    <message>
+        <source>Step {n}: {question}</source>
+        <translation>第 {n} 步：{question}</translation>
+    </message>
+    <message>
+        <source>Checklist: {p} passed, {f} failed, {s} skipped</source>
+        <translation>检查单：{p} 项通过，{f} 项失败，{s} 项跳过</translation>
+    </message>
+</context>
+<context>
+    <name>ChecklistDriver</name>
+    <message>
+        <source>STOP</source>
+        <translation>停车</translation>
     </message>
 </context>
 <context>
@@ -507,6 +792,29 @@
     </message>
 </context>
 <context>
+    <name>CrashDialog</name>
+    <message>
+        <source>kctool: unexpected error</source>
+        <translation>kctool：意外错误</translation>
+    </message>
+    <message>
+        <source>Something went wrong inside kctool: {error}</source>
+        <translation>kctool 内部出错：{error}</translation>
+    </message>
+    <message>
+        <source>(no log file: the log folder could not be created)</source>
+        <translation>（没有日志文件：无法创建日志文件夹）</translation>
+    </message>
+    <message>
+        <source>What you typed is still there. The details are in the log file:
+{path}
+Help ▸ Create support bundle… collects it for support.</source>
+        <translation>您输入的内容仍然保留。详细信息在日志文件中：
+{path}
+帮助 ▸ 创建支持包… 可将其收集后发给技术支持。</translation>
+    </message>
+</context>
+<context>
     <name>DoctorDialog</name>
     <message>
         <source>Connection doctor — {name}</source>
@@ -565,6 +873,72 @@
     </message>
 </context>
 <context>
+    <name>EventsDock</name>
+    <message>
+        <source>active</source>
+        <translation>活动中</translation>
+    </message>
+    <message>
+        <source>{n} active · {m} listed</source>
+        <translation>{n} 个活动 · 共 {m} 条</translation>
+    </message>
+    <message>
+        <source>Appeared</source>
+        <translation>出现时间</translation>
+    </message>
+    <message>
+        <source>Cleared</source>
+        <translation>清除时间</translation>
+    </message>
+    <message>
+        <source>Code</source>
+        <translation>事件码</translation>
+    </message>
+    <message>
+        <source>Level</source>
+        <translation>等级</translation>
+    </message>
+    <message>
+        <source>Meaning</source>
+        <translation>含义</translation>
+    </message>
+    <message>
+        <source>Count</source>
+        <translation>次数</translation>
+    </message>
+    <message>
+        <source>Export CSV…</source>
+        <translation>导出 CSV…</translation>
+    </message>
+    <message>
+        <source>Clear cleared</source>
+        <translation>移除已清除</translation>
+    </message>
+    <message>
+        <source>Forget the events that have cleared; active ones stay</source>
+        <translation>移除已清除的事件；活动事件保留</translation>
+    </message>
+    <message>
+        <source>Export events</source>
+        <translation>导出事件</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
+    </message>
+</context>
+<context>
+    <name>FieldEditor</name>
+    <message>
+        <source>required</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>HexPanel</name>
     <message>
         <source>Bytes</source>
@@ -606,7 +980,7 @@
     <name>MainWindow</name>
     <message>
         <source>Commands</source>
-        <extracomment>STOP: Esc is the reflex; F12 is never taken by an input widget (Esc also closes an open popup first)</extracomment>
+        <extracomment>STOP: Esc is the reflex, F12 is never taken by an input widget; both work in every window and dialog (kctool.ui.stopkeys)</extracomment>
         <translation>命令列表</translation>
     </message>
     <message>
@@ -626,8 +1000,8 @@
         <translation>无法加载预设“{name}”：{why}</translation>
     </message>
     <message>
-        <source>Preset “{name}” loaded; {n} value(s) no longer fit and were left at their defaults:</source>
-        <translation>已加载预设“{name}”；有 {n} 个值已不符合协议，已改用默认值：</translation>
+        <source>Preset “{name}” loaded; {n} value(s) no longer fit: they are marked in the form and block Send until fixed:</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Loaded preset “{name}”</source>
@@ -694,20 +1068,24 @@
         <translation>已请求停车</translation>
     </message>
     <message>
-        <source>About kctool</source>
-        <translation>关于 kctool</translation>
-    </message>
-    <message>
-        <source>kctool — test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0 protocol).</source>
-        <translation>kctool — 科聪 MRC 车载控制器测试与调试工具（UDP 2.0 协议）。</translation>
-    </message>
-    <message>
         <source>Dispatch order</source>
         <translation>调度订单</translation>
     </message>
     <message>
         <source>Tasks</source>
         <translation>任务</translation>
+    </message>
+    <message>
+        <source>Plots</source>
+        <translation>曲线</translation>
+    </message>
+    <message>
+        <source>Events</source>
+        <translation>事件</translation>
+    </message>
+    <message>
+        <source>Checklists</source>
+        <translation>检查单</translation>
     </message>
 </context>
 <context>
@@ -919,8 +1297,8 @@
         <translation>清除</translation>
     </message>
     <message>
-        <source>Clear targets, path, pose and spot (Esc)</source>
-        <translation>清除目标点、路径、位姿和位置（Esc）</translation>
+        <source>Clear targets, path, pose and spot ({key}; Esc is STOP)</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Vehicles</source>
@@ -979,7 +1357,7 @@
     <name>MapView</name>
     <message>
         <source>Press at the position and drag towards the heading</source>
-        <extracomment>pan; a click selects a point (no signal beyond hover) click a point → point_picked; shift-click extends a path click successive points → path_picked press at the position, drag towards the heading → pose_picked click a curve → point_on_path_picked Layer keys for `MapView.set_layer_visible`; a group key (&quot;points&quot;, &quot;curves&quot;, &quot;areas&quot;) hides its members too.</extracomment>
+        <extracomment>pan; a click selects a point (no signal beyond hover) click a point → point_picked; shift-click extends a path click successive points → path_picked press at the position, drag towards the heading → pose_picked click a curve → point_on_path_picked Layer keys for `MapView.set_layer_visible`; a group key (&quot;points&quot;, &quot;curves&quot;, &quot;areas&quot;) hides its members too. the canvas key that clears targets, path, pose and spot (Esc is STOP everywhere)</extracomment>
         <translation>在目标位置按下并朝车头方向拖动</translation>
     </message>
     <message>
@@ -1259,6 +1637,188 @@
     </message>
 </context>
 <context>
+    <name>PlotActions</name>
+    <message>
+        <source>Save setup as preset…</source>
+        <translation>将曲线设置保存为预设…</translation>
+    </message>
+    <message>
+        <source>Load preset</source>
+        <translation>加载预设</translation>
+    </message>
+    <message>
+        <source>Delete preset</source>
+        <translation>删除预设</translation>
+    </message>
+    <message>
+        <source>XY source</source>
+        <translation>XY 数据来源</translation>
+    </message>
+    <message>
+        <source>Buffer size…</source>
+        <translation>缓冲区大小…</translation>
+    </message>
+    <message>
+        <source>Publish to PlotJuggler (UDP JSON)…</source>
+        <translation>发布到 PlotJuggler（UDP JSON）…</translation>
+    </message>
+    <message>
+        <source>Export the visible window</source>
+        <translation>导出可见时间窗</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
+    </message>
+    <message>
+        <source>{n} row(s) written to {path}</source>
+        <translation>已写入 {n} 行到 {path}</translation>
+    </message>
+    <message>
+        <source>Export the plot</source>
+        <translation>导出曲线图</translation>
+    </message>
+    <message>
+        <source>PNG (*.png)</source>
+        <translation>PNG (*.png)</translation>
+    </message>
+    <message>
+        <source>Plot written to {path}</source>
+        <translation>曲线图已写入 {path}</translation>
+    </message>
+    <message>
+        <source>Save plot preset</source>
+        <translation>保存曲线预设</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名称</translation>
+    </message>
+    <message>
+        <source>Buffer size</source>
+        <translation>缓冲区大小</translation>
+    </message>
+    <message>
+        <source>Minutes kept per series at 20 samples a second</source>
+        <translation>每条曲线保留的分钟数（按每秒 20 个采样）</translation>
+    </message>
+    <message>
+        <source>Publish to PlotJuggler</source>
+        <translation>发布到 PlotJuggler</translation>
+    </message>
+    <message>
+        <source>UDP port on 127.0.0.1 (0: off)</source>
+        <translation>127.0.0.1 上的 UDP 端口（0：关闭）</translation>
+    </message>
+</context>
+<context>
+    <name>PlotCanvas</name>
+    <message>
+        <source>time (s, 0 = newest)</source>
+        <translation>时间（秒，0 = 最新）</translation>
+    </message>
+</context>
+<context>
+    <name>PlotDock</name>
+    <message>
+        <source>Plot preset “{name}” saved</source>
+        <extracomment>redraw period (ms): 20 frames a second at most, only when something changed</extracomment>
+        <translation>曲线预设“{name}”已保存</translation>
+    </message>
+    <message>
+        <source>Window</source>
+        <translation>时间窗</translation>
+    </message>
+    <message>
+        <source>{n} s</source>
+        <translation>{n} 秒</translation>
+    </message>
+    <message>
+        <source>{n} min</source>
+        <translation>{n} 分钟</translation>
+    </message>
+    <message>
+        <source>▶ Resume</source>
+        <translation>▶ 继续</translation>
+    </message>
+    <message>
+        <source>⏸ Pause</source>
+        <translation>⏸ 暂停</translation>
+    </message>
+    <message>
+        <source>Stop the plots moving; values keep recording</source>
+        <translation>曲线停止滚动；数据继续记录</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清空</translation>
+    </message>
+    <message>
+        <source>Drop every recorded sample; the series stay</source>
+        <translation>清除所有已记录的采样；曲线保留</translation>
+    </message>
+    <message>
+        <source>Autoscale</source>
+        <translation>自动缩放</translation>
+    </message>
+    <message>
+        <source>Fit the y axes to the visible values</source>
+        <translation>按可见数据调整 y 轴范围</translation>
+    </message>
+    <message>
+        <source>Stacked</source>
+        <translation>堆叠</translation>
+    </message>
+    <message>
+        <source>One plot, own axes</source>
+        <translation>单图多轴</translation>
+    </message>
+    <message>
+        <source>XY</source>
+        <translation>XY</translation>
+    </message>
+    <message>
+        <source>Trajectory of the last samples of x and y, with heading arrows</source>
+        <translation>最近若干 x、y 采样的轨迹，带朝向箭头</translation>
+    </message>
+    <message>
+        <source>Add field</source>
+        <translation>添加字段</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <source>Visible window as CSV…</source>
+        <translation>可见时间窗导出为 CSV…</translation>
+    </message>
+    <message>
+        <source>Plot as PNG…</source>
+        <translation>曲线图导出为 PNG…</translation>
+    </message>
+    <message>
+        <source>More</source>
+        <translation>更多</translation>
+    </message>
+    <message>
+        <source>Nothing plotted yet. Right-click a number in a reply, in the traffic log&apos;s detail or in the status strip and choose “Plot this field”, or use “Add field”.</source>
+        <translation>尚未绘制曲线。在应答、通信日志详情或状态栏中右键单击数值，选择“绘制此字段”，或使用“添加字段”。</translation>
+    </message>
+    <message>
+        <source>Paused: values keep recording</source>
+        <translation>已暂停：数据继续记录</translation>
+    </message>
+    <message>
+        <source>Remove from the plot</source>
+        <translation>从曲线中移除</translation>
+    </message>
+</context>
+<context>
     <name>PresetsPanel</name>
     <message>
         <source>Save…</source>
@@ -1303,6 +1863,10 @@
     <message>
         <source>Export…</source>
         <translation>导出…</translation>
+    </message>
+    <message>
+        <source>Append to checklist</source>
+        <translation>追加到检查单</translation>
     </message>
     <message>
         <source>task</source>
@@ -1383,6 +1947,96 @@
     <message>
         <source>Exported to {path}</source>
         <translation>已导出到 {path}</translation>
+    </message>
+</context>
+<context>
+    <name>ProblemList</name>
+    <message>
+        <source>{n} field(s) to fix before sending — click one to go to it:</source>
+        <extracomment>at most this many lines; the rest are counted</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>… and {n} more</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>RelayDialog</name>
+    <message>
+        <source>Relay session</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Listen on (dispatcher side)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forward to (vehicle)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stop relay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start relay</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Listen on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Forward to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{what}: “{text}” is not HOST:PORT</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relaying {a} ⇄ {b}</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>ReplayWindow</name>
+    <message>
+        <source>Replay: {name}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>1×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>5×</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Replay speed against the recorded times</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Drag to jump in the recording; what lies before is skipped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{n} of {total} datagrams replayed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished">暂停</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1498,6 +2152,10 @@
     <message>
         <source>info</source>
         <translation>信息</translation>
+    </message>
+    <message>
+        <source>Plot this field</source>
+        <translation>绘制此字段</translation>
     </message>
 </context>
 <context>
@@ -1630,6 +2288,18 @@
         <translation>停止</translation>
     </message>
     <message>
+        <source>Raise</source>
+        <translation>触发</translation>
+    </message>
+    <message>
+        <source>Clear all</source>
+        <translation>全部清除</translation>
+    </message>
+    <message>
+        <source>Events (0xAF)</source>
+        <translation>事件（0xAF）</translation>
+    </message>
+    <message>
         <source>Simulator map</source>
         <translation>仿真器地图</translation>
     </message>
@@ -1679,6 +2349,109 @@
     <message>
         <source>Simulator &amp;settings…</source>
         <translation>仿真器设置(&amp;S)…</translation>
+    </message>
+</context>
+<context>
+    <name>StatusStrip</name>
+    <message>
+        <source>Mode: {v}</source>
+        <extracomment>how often the age is refreshed (ms), how long a new error flashes (ms) and how fast</extracomment>
+        <translation>模式：{v}</translation>
+    </message>
+    <message>
+        <source>Localisation: {v}</source>
+        <translation>定位：{v}</translation>
+    </message>
+    <message>
+        <source>point {id}</source>
+        <translation>点 {id}</translation>
+    </message>
+    <message>
+        <source>Task: {v}</source>
+        <translation>任务：{v}</translation>
+    </message>
+    <message>
+        <source>Battery: {v}</source>
+        <translation>电量：{v}</translation>
+    </message>
+    <message>
+        <source>charging</source>
+        <translation>充电中</translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation>电量低</translation>
+    </message>
+    <message>
+        <source>Speed: {v}</source>
+        <translation>速度：{v}</translation>
+    </message>
+    <message>
+        <source>E-STOP</source>
+        <translation>急停</translation>
+    </message>
+    <message>
+        <source>blocked</source>
+        <translation>被阻挡</translation>
+    </message>
+    <message>
+        <source>not blocked</source>
+        <translation>未阻挡</translation>
+    </message>
+    <message>
+        <source>no status received yet</source>
+        <translation>尚未收到状态</translation>
+    </message>
+    <message>
+        <source>updated {s} s ago</source>
+        <translation>{s} 秒前更新</translation>
+    </message>
+    <message>
+        <source>stale</source>
+        <translation>已过时</translation>
+    </message>
+    <message>
+        <source>Greyed when the newest value is older than {s} s</source>
+        <translation>最新数据超过 {s} 秒时显示为灰色</translation>
+    </message>
+    <message>
+        <source>Poll</source>
+        <translation>轮询</translation>
+    </message>
+    <message>
+        <source>Ask 0x17 once a second; off: the strip only shows what the session receives anyway</source>
+        <translation>每秒查询一次 0x17；关闭时状态栏只显示会话本来就收到的数据</translation>
+    </message>
+    <message>
+        <source>Error event from the vehicle (0xAF); see the Events dock</source>
+        <translation>车辆上报的错误事件（0xAF）；详见“事件”面板</translation>
+    </message>
+    <message>
+        <source>Plot this field</source>
+        <translation>绘制此字段</translation>
+    </message>
+</context>
+<context>
+    <name>SupportBundle</name>
+    <message>
+        <source>Create support bundle</source>
+        <translation>创建支持包</translation>
+    </message>
+    <message>
+        <source>Zip files (*.zip)</source>
+        <translation>Zip 文件 (*.zip)</translation>
+    </message>
+    <message>
+        <source>The support bundle could not be written: {error}</source>
+        <translation>无法写入支持包：{error}</translation>
+    </message>
+    <message>
+        <source>Support bundle written: {path}</source>
+        <translation>支持包已写入：{path}</translation>
+    </message>
+    <message>
+        <source>Create &amp;support bundle…</source>
+        <translation>创建支持包(&amp;S)…</translation>
     </message>
 </context>
 <context>
@@ -1836,7 +2609,7 @@
     <name>TextEditor</name>
     <message>
         <source>ASCII text, up to {n} characters</source>
-        <extracomment>spin-box limits for floats without a declared range (the wire holds ±3.4e38; nobody types it)</extracomment>
+        <extracomment>units that are angles in the protocol: the editor offers degrees beside them</extracomment>
         <translation>ASCII 文本，最多 {n} 个字符</translation>
     </message>
     <message>
@@ -2085,6 +2858,10 @@
         <source>Motion commands are disarmed</source>
         <translation>运动类命令未解锁</translation>
     </message>
+    <message>
+        <source>{first} (and {n} more invalid field(s))</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>panel</name>
@@ -2095,99 +2872,6 @@
     <message>
         <source>Loaded task preset “{name}”</source>
         <translation>已加载任务预设“{name}”</translation>
-    </message>
-</context>
-<context>
-    <name>CrashDialog</name>
-    <message>
-        <source>kctool: unexpected error</source>
-        <translation>kctool：意外错误</translation>
-    </message>
-    <message>
-        <source>Something went wrong inside kctool: {error}</source>
-        <translation>kctool 内部出错：{error}</translation>
-    </message>
-    <message>
-        <source>(no log file: the log folder could not be created)</source>
-        <translation>（没有日志文件：无法创建日志文件夹）</translation>
-    </message>
-    <message>
-        <source>What you typed is still there. The details are in the log file:
-{path}
-Help ▸ Create support bundle… collects it for support.</source>
-        <translation>您输入的内容仍然保留。详细信息在日志文件中：
-{path}
-帮助 ▸ 创建支持包… 可将其收集后发给技术支持。</translation>
-    </message>
-</context>
-<context>
-    <name>AboutDialog</name>
-    <message>
-        <source>development checkout</source>
-        <translation>开发版（源码检出）</translation>
-    </message>
-    <message>
-        <source>Version</source>
-        <translation>版本</translation>
-    </message>
-    <message>
-        <source>Build date</source>
-        <translation>构建日期</translation>
-    </message>
-    <message>
-        <source>System</source>
-        <translation>系统</translation>
-    </message>
-    <message>
-        <source>Log file</source>
-        <translation>日志文件</translation>
-    </message>
-    <message>
-        <source>Test and commissioning tool for Kecong MRC vehicle controllers (UDP 2.0 protocol).</source>
-        <translation>科聪 MRC 系列车辆控制器测试与调试工具（UDP 2.0 协议）。</translation>
-    </message>
-    <message>
-        <source>Bundled libraries</source>
-        <translation>随附的库</translation>
-    </message>
-    <message>
-        <source>Library</source>
-        <translation>库</translation>
-    </message>
-    <message>
-        <source>Licence</source>
-        <translation>许可证</translation>
-    </message>
-    <message>
-        <source>Qt and PySide6 are used under the LGPL-3.0; their source code is available from qt.io.</source>
-        <translation>Qt 与 PySide6 依据 LGPL-3.0 许可证使用；其源代码可从 qt.io 获取。</translation>
-    </message>
-    <message>
-        <source>About kctool</source>
-        <translation>关于 kctool</translation>
-    </message>
-</context>
-<context>
-    <name>SupportBundle</name>
-    <message>
-        <source>Create support bundle</source>
-        <translation>创建支持包</translation>
-    </message>
-    <message>
-        <source>Zip files (*.zip)</source>
-        <translation>Zip 文件 (*.zip)</translation>
-    </message>
-    <message>
-        <source>The support bundle could not be written: {error}</source>
-        <translation>无法写入支持包：{error}</translation>
-    </message>
-    <message>
-        <source>Support bundle written: {path}</source>
-        <translation>支持包已写入：{path}</translation>
-    </message>
-    <message>
-        <source>Create &amp;support bundle…</source>
-        <translation>创建支持包(&amp;S)…</translation>
     </message>
 </context>
 </TS>

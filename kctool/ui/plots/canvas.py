@@ -136,7 +136,7 @@ class PlotCanvas(pg.GraphicsLayoutWidget):
             if s.ref.is_enum:
                 plot.setMaximumHeight(150)
             if i < len(series) - 1:
-                plot.getAxis("bottom").setStyle(showValues=False)
+                plot.hideAxis("bottom")  # one time axis, under the last plot (each costs a redraw a frame)
         for i in range(len(series)):
             self.ci.layout.setRowStretchFactor(i, 1 if series[i].ref.is_enum else 2)
 

@@ -16,19 +16,16 @@ from pathlib import Path
 from typing import Any
 
 from PySide6.QtCore import QBuffer, QIODevice, Qt, QTimer, Signal
-from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
-    QComboBox, QFileDialog, QHBoxLayout, QInputDialog, QLabel, QListWidget, QListWidgetItem, QMenu,
-    QMessageBox, QSplitter, QStackedWidget, QToolButton, QVBoxLayout, QWidget,
+    QComboBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem, QMenu, QSplitter, QStackedWidget,
+    QToolButton, QVBoxLayout, QWidget,
 )
 
 from kctool.errors import KctoolError
 from kctool.live.export import window_csv, write_atomic
-from kctool.live.fields import plottable_paths
-from kctool.live.series import DEFAULT_RATE_HZ
 from kctool.live.setup import WINDOWS_S, XY_SOURCES, PlotSetup
-from kctool.protocol import REGISTRY
 from kctool.ui import i18n
+from kctool.ui.plots.actions import PlotActions, PlotPresets
 from kctool.ui.plots.canvas import PALETTE, PlotCanvas
 from kctool.ui.plots.live import LiveValues
 from kctool.ui.plots.publish import Publisher
@@ -54,6 +51,8 @@ class PlotDock(QWidget):
         self.paused = False
         self._frozen_now: float | None = None
         self._dirty = True
+        self.presets = PlotPresets(settings)
+        self.actions_ = PlotActions(self)
         self._build()
         self.publisher = Publisher(live, lambda: [f"0x{c:02X}:{p}" for c, p in self.setup.series], self)
         live.sampled.connect(self.on_live_sampled)
@@ -103,20 +102,20 @@ class PlotDock(QWidget):
         self.add_button = self._tool()
         self.add_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
         self.add_menu = QMenu(self)
-        self.add_menu.aboutToShow.connect(self._fill_add_menu)
+        self.add_menu.aboutToShow.connect(lambda: self.actions_.fill_add_menu(self.add_menu))
         self.add_button.setMenu(self.add_menu)
         self.export_button = self._tool()
         self.export_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
         m = QMenu(self)
         self.csv_action = m.addAction("")
-        self.csv_action.triggered.connect(self.on_csv_action_triggered)
+        self.csv_action.triggered.connect(lambda: self.actions_.export_csv_dialog())
         self.png_action = m.addAction("")
-        self.png_action.triggered.connect(self.on_png_action_triggered)
+        self.png_action.triggered.connect(lambda: self.actions_.export_png_dialog())
         self.export_button.setMenu(m)
         self.more_button = self._tool()
         self.more_button.setPopupMode(QToolButton.ToolButtonPopupMode.InstantPopup)
         self.more_menu = QMenu(self)
-        self.more_menu.aboutToShow.connect(self._fill_more_menu)
+        self.more_menu.aboutToShow.connect(lambda: self.actions_.fill_more_menu(self.more_menu))
         self.more_button.setMenu(self.more_menu)
         self.bar.addStretch(1)
 
@@ -271,7 +270,7 @@ class PlotDock(QWidget):
 
     def _restore(self) -> None:
         if self.settings is None:
-            self._rebuild()
+            self.apply_setup(self.setup)
             return
         text = self.settings.get("plots/setup")
         self.publisher.set_port(self.settings.get("plots/publish_port"))
@@ -282,41 +281,22 @@ class PlotDock(QWidget):
                 data = None
             self.apply_setup(PlotSetup.from_json(data))
         else:
-            self._rebuild()
+            self.apply_setup(self.setup)
 
     def _save(self) -> None:
         if self.settings is not None:
             self.settings.set("plots/setup", json.dumps(self.setup.to_json()))
 
-    def presets(self) -> dict[str, dict]:
-        if self.settings is None:
-            return {}
-        try:
-            data = json.loads(self.settings.get("plots/presets") or "{}")
-        except ValueError:
-            return {}
-        return data if isinstance(data, dict) else {}
-
     def save_preset(self, name: str) -> None:
-        name = name.strip()
-        if not name or self.settings is None:
-            return
-        presets = self.presets()
-        presets[name] = self.setup.to_json()
-        self.settings.set("plots/presets", json.dumps(presets, ensure_ascii=False))
-        self.message.emit(self.tr("Plot preset “{name}” saved").format(name=name))
+        if self.presets.save(name, self.setup):
+            self.message.emit(self.tr("Plot preset “{name}” saved").format(name=name.strip()))
 
     def load_preset(self, name: str) -> bool:
-        data = self.presets().get(name)
-        if data is None:
+        setup = self.presets.load(name)
+        if setup is None:
             return False
-        self.apply_setup(PlotSetup.from_json(data))
+        self.apply_setup(setup)
         return True
-
-    def delete_preset(self, name: str) -> None:
-        presets = self.presets()
-        if presets.pop(name, None) is not None and self.settings is not None:
-            self.settings.set("plots/presets", json.dumps(presets, ensure_ascii=False))
 
     def set_buffer_samples(self, n: int) -> None:
         n = max(100, int(n))
@@ -360,42 +340,6 @@ class PlotDock(QWidget):
         self._dirty = True
 
     # menus ------------------------------------------------------------------------------------
-    def _fill_add_menu(self) -> None:
-        self.add_menu.clear()
-        lang = i18n.lang()
-        for cmd in REGISTRY:
-            refs = list(plottable_paths(cmd))
-            if not refs:
-                continue
-            sub = self.add_menu.addMenu(f"{cmd.hex} {cmd.name(lang)}")
-            for ref in refs:
-                a = sub.addAction(f"{ref.meta.label(lang)}  ·  {ref.path}")
-                a.triggered.connect(lambda _=False, c=cmd.code, p=ref.path: self.plot_field(c, p))
-
-    def _fill_more_menu(self) -> None:
-        m = self.more_menu
-        m.clear()
-        m.addAction(self.tr("Save setup as preset…"), self.on_save_preset)
-        names = sorted(self.presets())
-        load = m.addMenu(self.tr("Load preset"))
-        delete = m.addMenu(self.tr("Delete preset"))
-        for name in names:
-            load.addAction(name, lambda n=name: self.load_preset(n))
-            delete.addAction(name, lambda n=name: self.delete_preset(n))
-        load.setEnabled(bool(names))
-        delete.setEnabled(bool(names))
-        m.addSeparator()
-        xy = m.addMenu(self.tr("XY source"))
-        for code in XY_SOURCES:
-            cmd = REGISTRY.get(code)
-            a = xy.addAction(f"{cmd.hex} {cmd.name(i18n.lang())}", lambda c=code: self.set_xy(True, c))
-            a.setCheckable(True)
-            a.setChecked(code == self.setup.xy_source)
-        m.addAction(self.tr("Buffer size…"), self.on_buffer_size)
-        pub: QAction = m.addAction(self.tr("Publish to PlotJuggler (UDP JSON)…"), self.on_publish)
-        pub.setCheckable(True)
-        pub.setChecked(bool(self.publisher.port))
-
     # translation ------------------------------------------------------------------------------
     def retranslate(self, *_args) -> None:
         self.window_label.setText(self.tr("Window"))
@@ -469,47 +413,6 @@ class PlotDock(QWidget):
         menu.addAction(self.tr("Remove from the plot"), lambda k=item.data(KEY_ROLE): self.remove_series(k))
         menu.exec(self.series_list.viewport().mapToGlobal(pos))
 
-    def on_csv_action_triggered(self) -> None:
-        path, _ = QFileDialog.getSaveFileName(self, self.tr("Export the visible window"), "plot.csv",
-                                              self.tr("CSV (*.csv)"))
-        if path:
-            try:
-                n = self.export_csv(path)
-            except OSError as exc:
-                QMessageBox.warning(self, self.tr("Export failed"), f"{path}: {exc}")
-                return
-            self.message.emit(self.tr("{n} row(s) written to {path}").format(n=n, path=path))
-
-    def on_png_action_triggered(self) -> None:
-        path, _ = QFileDialog.getSaveFileName(self, self.tr("Export the plot"), "plot.png", self.tr("PNG (*.png)"))
-        if path:
-            try:
-                self.export_png(path)
-            except OSError as exc:
-                QMessageBox.warning(self, self.tr("Export failed"), f"{path}: {exc}")
-                return
-            self.message.emit(self.tr("Plot written to {path}").format(path=path))
-
-    def on_save_preset(self) -> None:
-        name, ok = QInputDialog.getText(self, self.tr("Save plot preset"), self.tr("Name"))
-        if ok and name.strip():
-            self.save_preset(name)
-
-    def on_buffer_size(self) -> None:
-        minutes = self.live.store.capacity // (60 * DEFAULT_RATE_HZ)
-        n, ok = QInputDialog.getInt(self, self.tr("Buffer size"),
-                                    self.tr("Minutes kept per series at 20 samples a second"),
-                                    max(1, minutes), 1, 24 * 60)
-        if ok:
-            self.set_buffer_samples(n * 60 * DEFAULT_RATE_HZ)
-
-    def on_publish(self) -> None:
-        port, ok = QInputDialog.getInt(self, self.tr("Publish to PlotJuggler"),
-                                       self.tr("UDP port on 127.0.0.1 (0: off)"), self.publisher.port or 9870, 0, 65535)
-        if ok:
-            self.publisher.set_port(port)
-            if self.settings is not None:
-                self.settings.set("plots/publish_port", port)
 
 
 def _swatch(colour: str):

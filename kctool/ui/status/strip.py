@@ -25,6 +25,7 @@ AGE_MS = 250
 FLASH_MS = 4000
 BLINK_MS = 250
 POLL_MS = 1000
+REFRESH_MS = 100
 POLL_TAG = ("status", "poll")
 _RUN_STATUS = REGISTRY.lookup("run_status").code
 
@@ -83,7 +84,12 @@ class StatusStrip(QWidget):
         self.poll_timer.setInterval(POLL_MS)
         self.poll_timer.timeout.connect(self.on_poll_timer_timeout)
         self.polls_sent = 0
-        live.status_changed.connect(self.refresh)
+        # values arrive at up to 20 Hz per source: redraw at most every REFRESH_MS
+        self.refresh_timer = QTimer(self)
+        self.refresh_timer.setSingleShot(True)
+        self.refresh_timer.setInterval(REFRESH_MS)
+        self.refresh_timer.timeout.connect(self.refresh)
+        live.status_changed.connect(self.on_live_status_changed)
         live.new_errors.connect(self.on_live_new_errors)
         live.events_changed.connect(self.on_live_events_changed)
         i18n.language().changed.connect(self.retranslate)
@@ -103,10 +109,12 @@ class StatusStrip(QWidget):
 
     def _set(self, key: str, text: str, level: str = "", tip: str = "") -> None:
         lab = self.labels[key]
-        lab.setText(text)
+        if lab.text() != text:
+            lab.setText(text)
         lab.setProperty("attention", level)
-        lab.setStyleSheet(_STYLE.get(level, ""))
-        lab.setToolTip(tip)
+        _style(lab, _STYLE.get(level, ""))
+        if lab.toolTip() != tip:
+            lab.setToolTip(tip)
 
     def refresh(self, *_args) -> None:
         st = self.live.status
@@ -150,11 +158,11 @@ class StatusStrip(QWidget):
                                    + (" · " + self.tr("stale") if stale else ""))
         self.age_label.setToolTip(self.tr("Greyed when the newest value is older than {s} s").format(s=f"{STALE_S:g}"))
         grey = "color:#9e9e9e;" if stale else ""
-        self.age_label.setStyleSheet(grey)
+        _style(self.age_label, grey)
         for key in ("mode", "localisation", "task", "battery", "speed"):
             lab = self.labels[key]
             if stale and not lab.property("attention"):
-                lab.setStyleSheet(grey)
+                _style(lab, grey)
         self.setProperty("stale", stale)
 
     def retranslate(self, *_args) -> None:
@@ -163,6 +171,10 @@ class StatusStrip(QWidget):
                                            "the session receives anyway"))
         self._render_event()
         self.refresh()
+
+    def on_live_status_changed(self) -> None:
+        if not self.refresh_timer.isActive():
+            self.refresh_timer.start()
 
     # flashing on new errors ---------------------------------------------------------------------
     def on_live_new_errors(self, occurrences: list) -> None:
@@ -212,7 +224,7 @@ class StatusStrip(QWidget):
             self.poll_timer.stop()
 
     def on_poll_timer_timeout(self) -> None:
-        if self.bridge is None or not self.connected():
+        if not self.poll_check.isChecked() or self.bridge is None or not self.connected():
             return
         self.bridge.request(_RUN_STATUS, retries=0, tag=POLL_TAG)
         self.polls_sent += 1
@@ -234,3 +246,9 @@ class StatusStrip(QWidget):
         menu = QMenu(self)
         menu.addAction(self.tr("Plot this field"), lambda: self.plot_requested.emit(*src))
         menu.exec(self.labels[key].mapToGlobal(pos))
+
+
+def _style(widget: QWidget, sheet: str) -> None:
+    """Set a style sheet only when it changes (each set re-polishes the widget)."""
+    if widget.styleSheet() != sheet:
+        widget.setStyleSheet(sheet)

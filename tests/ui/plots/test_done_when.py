@@ -109,6 +109,15 @@ def test_plot_drive_pause_export_and_events(qtbot, demo, tmp_path):
     qtbot.mouseClick(plots.pause_button, Qt.MouseButton.LeftButton)
     assert not plots.paused
 
+    # "Plot this field" from the traffic log's detail: a pushed 0xAF's nested speed
+    log = controller.traffic_log
+    log.model.flush()
+    index = next(i for i, r in enumerate(log.visible_rows()) if r.code == 0xAF and r.exec_code == 0)
+    log.select_row(index)
+    qtbot.waitUntil(lambda: log.detail.panel is not None and log.detail.panel.state() == "reply", timeout=2000)
+    click_plot(log.detail.panel, "body.running.speed")
+    assert plots.series()[-1].key == "0xAF:running.speed"
+
     # a fault raised from the GUI's simulator control: user emergency stop, level error
     dialog = SimulatorDialog(controller.simulator, window)
     qtbot.addWidget(dialog)
