@@ -95,6 +95,7 @@ class ChecklistRun:
         self.clock, self.wall = clock, wall
         self._gen: Generator[Op, Any, None] | None = None
         self._current: int | None = None
+        self._span = range(0)  # the steps the current run covers
         self._t0 = 0.0
 
     # -- driving ---------------------------------------------------------------------------------
@@ -132,7 +133,7 @@ class ChecklistRun:
             if r.state is StepState.RUNNING:
                 self._finish(self._current, StepState.FAILED, f"aborted: {reason}")
         for i, r in enumerate(self.results):
-            if r.state is StepState.PENDING and self._pending_in_run(i):
+            if r.state is StepState.PENDING and i in self._span:
                 r.state = StepState.SKIPPED
                 r.message = f"not run: {reason}"
                 self._tell(i)
@@ -145,9 +146,6 @@ class ChecklistRun:
         return RunReport(self.checklist, self.results, self.info)
 
     # -- internals -------------------------------------------------------------------------------
-    def _pending_in_run(self, i: int) -> bool:
-        return i in getattr(self, "_span", range(0))
-
     def _begin(self, indices: range) -> Op | None:
         assert self._gen is None, "a run is already going"
         self._span = indices

@@ -177,3 +177,25 @@ def test_stop_during_a_running_drive_aborts_within_one_pacing_interval(write):
         with server.locked() as sim:
             v = sim.vehicles[0] if hasattr(sim, "vehicles") else sim.vehicle
             assert v.point_id != 11
+
+
+def test_ctrl_c_is_stop_the_cancel_goes_out_and_the_rest_is_skipped(write):
+    from kctool.sim import SimConfig, SimServer
+
+    cl = loads_checklist("checklist: c\nsteps:\n  - send: navigate\n    set: {operation: 0, point_id: '11'}\n"
+                         "  - prompt: Is the vehicle moving?\n  - send: position\n")
+
+    def ctrl_c(_op):
+        raise KeyboardInterrupt
+
+    with SimServer(SimConfig(ready=True, seed=1), ports=[0]) as server:
+        with BlockingClient(ConnectionProfile.single(*server.addresses[0])) as client:
+            runner = BlockingRunner(client, ChecklistRun(cl), ask=ctrl_c)
+            report = runner.execute()
+        assert [r.state for r in report.results] == [StepState.PASSED, StepState.FAILED, StepState.SKIPPED]
+        assert report.info.aborted == "interrupted (Ctrl+C)"
+        assert [(ex.command.code, ex.body) for ex in runner.stop_exchanges] == [(0x16, {"operation": 1})]
+        assert runner.stop_exchanges[0].reply.exec_code == 0
+        with server.locked() as sim:
+            v = sim.vehicles[0] if hasattr(sim, "vehicles") else sim.vehicle
+            assert v.task is None or not v.task.active
