@@ -15,7 +15,9 @@ from pathlib import Path
 from kctool.capture import compile_filter, load_capture, open_writer, record_json
 from kctool.capture.recorder import SessionRecorder
 from kctool.errors import KctoolError, LocalProtocolError
+from kctool.protocol import Effect
 from kctool.relay import Finding, Passed, UdpRelay
+from kctool.session.profile import MIN_PACING_MS
 
 EXIT_FINDINGS = 5
 
@@ -163,6 +165,15 @@ def cmd_relay(args: argparse.Namespace) -> int:
     return EXIT_FINDINGS if args.fail_on_findings and summary.findings else 0
 
 
+def _loopback(host: str) -> bool:
+    import ipaddress
+
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return host == "localhost"
+
+
 # replay -----------------------------------------------------------------------------------------
 
 def cmd_replay(args: argparse.Namespace) -> int:
@@ -178,18 +189,26 @@ def cmd_replay(args: argparse.Namespace) -> int:
     if not plan.items:
         print(f"{args.file}: no requests to replay ({log.skipped_text() or 'no UDP 2.0 datagrams'})", file=sys.stderr)
         return 1
+    risky = sorted({i.record.packet.command.hex for i in plan.items
+                    if i.record.packet.command is not None and i.record.packet.command.effect is not Effect.READ})
+    if risky and not _loopback(to[0]) and not args.yes:
+        print(f"kctool: not sent: the capture holds {', '.join(risky)}, which move the vehicle or write its "
+              f"state, and {to[0]} is not this machine; add --yes to replay them there", file=sys.stderr)
+        return 2
     sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     sock.bind(("127.0.0.1" if to[0].startswith("127.") else "", 0))
+    gap = MIN_PACING_MS / 1000.0  # never faster than the controller takes requests (spec §2)
+    last = -gap
     sock.settimeout(args.timeout / 1000.0)
     answered = 0
     t0 = time.monotonic()
     try:
         for item in plan.items:
-            wait = t0 + item.at - time.monotonic()
+            wait = max(t0 + item.at, last + gap) - time.monotonic()
             if wait > 0:
                 time.sleep(wait)
             sock.sendto(item.record.data, to)
-            sent = time.monotonic()
+            sent = last = time.monotonic()
             line = f"{item.at:8.3f}s  {item.record.summary(args.lang)}"
             try:
                 while True:
@@ -258,9 +277,12 @@ def register(sub: argparse._SubParsersAction) -> None:
                        "again, at the recorded pace times --speed, printing each reply.")
     p.add_argument("file", help="the capture")
     p.add_argument("--to", required=True, metavar="HOST:PORT", help="where to send (e.g. 127.0.0.1:17800)")
-    p.add_argument("--speed", type=float, default=1.0, help="pace factor; 0 sends as fast as replies come")
+    p.add_argument("--speed", type=float, default=1.0,
+                   help="pace factor; 0 sends as fast as replies come (never faster than 50 ms apart)")
     p.add_argument("--filter", metavar="EXPR", help="only requests matching (see decode --pcap)")
     p.add_argument("--timeout", type=int, default=1000, metavar="MS", help="wait per reply (default 1000)")
+    p.add_argument("-y", "--yes", action="store_true",
+                   help="replay commands that move the vehicle or write its state to a host that is not this machine")
     p.add_argument("--lang", choices=("en", "zh"), default="en")
     p.set_defaults(func=cmd_replay)
 
