@@ -171,3 +171,16 @@ def test_an_unarmed_motion_step_on_an_external_vehicle_is_refused_without_a_data
             listener.recvfrom(2048)
     r = dock.run.results[0]
     assert r.state is StepState.FAILED and r.message.startswith("refused: Disarmed")
+
+
+def test_the_dock_speaks_chinese(app):
+    from kctool.ui import i18n
+
+    window, _controller, dock = app
+    i18n.set_language("zh")
+    assert dock.run_button.text() == "运行" and dock.step_button.text() == "单步"
+    assert dock.from_here_button.text() == "从此处运行" and dock.stop_button.text() == "停止"
+    assert window.docks["checklists"].windowTitle() == "检查单"
+    assert window.presets.append_action.text() == "追加到检查单"
+    dock.open_file(resource_path("checklists", "variables-check.yaml"))
+    assert dock.tree.topLevelItem(0).text(2) == "待运行"
