@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 import gc
+import linecache
 import os
 from collections.abc import Callable
 from typing import Any
@@ -85,10 +86,12 @@ def _builder(cls: type) -> Callable[[list[Any]], Any]:
     ``__class__`` assignment, which Python allows between classes with identical layouts
     (it raises TypeError otherwise, checked once below). Nothing else differs: the model
     classes have no ``__post_init__`` and the caller passes a value for every field."""
-    names = tuple(f.name for f in dataclasses.fields(cls))
+    fields = dataclasses.fields(cls)
+    names = tuple(f.name for f in fields)
     if getattr(cls, "__slots__", None) != names or cls.__bases__ != (object,) or hasattr(
         cls, "__post_init__"
-    ):
+    ) or not all(f.init for f in fields):
+        # the rules stated in kctool/maps/model.py's docstring
         raise TypeError(f"{cls.__name__} is not a plain slotted dataclass")
     twin = type(f"_{cls.__name__}Builder", (), {"__slots__": names})
     # One unpacking assignment to all slots, generated the way dataclasses generates
@@ -125,7 +128,7 @@ class _Form:
     `layouts` caches, per distinct attribute-name tuple seen, which attribute feeds which
     field and how it is parsed (real maps have a handful of layouts for 10^5 elements)."""
 
-    __slots__ = ("cls", "spec", "at", "attrs_at", "base", "build", "layouts")
+    __slots__ = ("cls", "spec", "at", "attrs_at", "base", "build", "layouts", "serial")
 
     def __init__(self, cls: type, spec: tuple[AttrField, ...]) -> None:
         fields = dataclasses.fields(cls)
@@ -139,10 +142,12 @@ class _Form:
         self.base = base
         self.build = _area_builder(cls) if issubclass(cls, Area) else _builder(cls)
         self.layouts: dict[tuple[str, ...], tuple] = {}
+        self.serial = 0
 
     def layout(self, names: tuple[str, ...]) -> tuple:
-        """``(names, present, missing)``: `present` lists ``(field position, attribute
-        position, parse, AttrField)`` in schema order; `missing` the required fields absent."""
+        """``(names, extract)`` for elements whose attribute names are `names`: `extract(el,
+        values, out, reader)` stores the typed attributes into `out` (field order) and raises
+        MapFileError for a required one missing or empty, or a value its codec refuses."""
         low: dict[str, int] = {}
         for i, name in enumerate(names):
             low.setdefault(name.lower(), i)
@@ -152,9 +157,38 @@ class _Form:
             if index is not None:
                 present.append((self.at[f.name], index, _fast_parse(f.codec), f))
         missing = tuple(f for f in self.spec if f.required and low.get(f.xml.lower()) is None)
-        plan = (names, tuple(present), missing)
+        self.serial += 1
+        plan = (names, _extractor(f"{self.cls.__name__} layout {self.serial}", present, missing))
         self.layouts[names] = plan
         return plan
+
+
+def _extractor(label: str, present: list[tuple], missing: tuple) -> Callable[..., None]:
+    """Straight-line code for one attribute layout (as dataclasses generates __init__): per
+    typed attribute a local read, a truth test and one conversion; no loop, no unpacking of
+    plan tuples. Conversions the fast parse refuses go to the codec's own (`parse_slow`)."""
+    ns: dict[str, Any] = {}
+    src = ["def extract(el, values, out, reader):"]
+    for k, (at, index, parse, f) in enumerate(present):
+        ns[f"F{k}"] = f
+        src.append(f"    t = values[{index}]")
+        src.append("    if t:")
+        if parse is None:
+            src.append(f"        out[{at}] = t")
+        else:
+            ns[f"P{k}"] = parse
+            src += ["        try:", f"            out[{at}] = P{k}(t)", "        except ValueError:",
+                    f"            out[{at}] = reader.parse_slow(el, F{k}, t)"]
+        if f.required:
+            src += ["    else:", f"        raise reader.error(el, {f'attribute {f.xml} is missing or empty'!r})"]
+    if missing:
+        src.append(f"    raise reader.error(el, {f'attribute {missing[0].xml} is missing or empty'!r})")
+    src.append("    return None")
+    filename = f"<kctool map parser: {label}>"
+    text = "\n".join(src) + "\n"
+    linecache.cache[filename] = (len(text), None, text.splitlines(True), filename)
+    exec(compile(text, filename, "exec"), ns)  # noqa: S102 - built above from the schema's own names
+    return ns["extract"]
 
 
 def _fast_parse(codec: schema.Codec) -> Callable[[str], Any] | None:
@@ -201,6 +235,12 @@ class _Reader:
         self.forms = {cls: _Form(cls, spec) for cls, spec in _FORMS_OF.items()}
         self.floats: dict[str, float] = {}  # coordinate text → value, see xy()
         self.point_ids: dict[str, int] = {}  # curve-end id text → point id, see curve_end()
+        # field positions the two hot kinds fill after fields(), looked up once per parse
+        at = self.forms[Curve].at
+        self.curve_at = tuple(at[n] for n in ("start", "end", "control1", "control2", "properties", "line",
+                                              "source_index"))
+        at = self.forms[Point].at
+        self.point_at = tuple(at[n] for n in ("x", "y", "properties", "line", "source_index"))
 
     # -- errors ---------------------------------------------------------------------------
     def error(self, el: etree._Element, message: str) -> MapFileError:
@@ -214,23 +254,10 @@ class _Reader:
         plan = form.layouts.get(names)
         if plan is None:
             plan = form.layout(names)
-        shared_names, present, missing = plan
+        shared_names, extract = plan
         values = tuple(el.values())
         out = form.base.copy()
-        for at, index, parse, f in present:
-            text = values[index]
-            if text:
-                if parse is None:
-                    out[at] = text
-                else:
-                    try:
-                        out[at] = parse(text)
-                    except ValueError:
-                        out[at] = self.parse_slow(el, f, text)
-            elif f.required:
-                raise self.error(el, f"attribute {f.xml} is missing or empty")
-        if missing:
-            raise self.error(el, f"attribute {missing[0].xml} is missing or empty")
+        extract(el, values, out, self)
         # Sharing the layout's names tuple keeps one copy per layout, not one per element;
         # Attrs is filled directly, its __init__ would be a Python call per element.
         attrs = _new(Attrs)
@@ -374,7 +401,6 @@ class _Reader:
 
     def point(self, el: etree._Element, index: int) -> Point:
         form = self.forms[Point]
-        at = form.at
         out = self.fields(el, form)
         pos = None
         props: list[Property] = []
@@ -392,11 +418,12 @@ class _Reader:
                     props.append(self.prop(child))
         if pos is None:
             raise self.error(el, "has no <pos> child, so the point has no position")
-        out[at["x"]], out[at["y"]] = pos
+        at_x, at_y, at_props, at_line, at_index = self.point_at
+        out[at_x], out[at_y] = pos
         if props:
-            out[at["properties"]] = tuple(props)
-        out[at["line"]] = el.sourceline
-        out[at["source_index"]] = index
+            out[at_props] = tuple(props)
+        out[at_line] = el.sourceline
+        out[at_index] = index
         return form.build(out)
 
     def curve_end(self, el: etree._Element) -> CurveEnd:
@@ -408,7 +435,13 @@ class _Reader:
         for child in el:
             tag = child.tag
             if tag == "pos" or (isinstance(tag, str) and tag.lower() == "pos"):
-                return _new_tuple(CurveEnd, (point_id, *self.xy(child)))
+                # the point's embedded copy, inline: a curve has two ends, a big map 10^5 curves
+                floats = self.floats
+                x = floats.get(child.get("x"))  # type: ignore[arg-type]
+                y = floats.get(child.get("y"))  # type: ignore[arg-type]
+                if x is None or y is None:
+                    x, y = self.xy(child)
+                return _new_tuple(CurveEnd, (point_id, x, y))
         return CurveEnd(point_id)
 
     def curve_end_id(self, el: etree._Element, text: str | None) -> int:
@@ -466,15 +499,15 @@ class _Reader:
         if start is _UNSET or end is _UNSET:
             which = "start" if start is _UNSET else "end"
             raise self.error(el, f"has no <{which}_pos> child, so the curve has no {which}")
-        at = form.at
-        out[at["start"]] = start
-        out[at["end"]] = end
-        out[at["control1"]] = None if control1 is _UNSET else control1
-        out[at["control2"]] = None if control2 is _UNSET else control2
+        at_start, at_end, at_c1, at_c2, at_props, at_line, at_index = self.curve_at
+        out[at_start] = start
+        out[at_end] = end
+        out[at_c1] = None if control1 is _UNSET else control1
+        out[at_c2] = None if control2 is _UNSET else control2
         if props:
-            out[at["properties"]] = tuple(props)
-        out[at["line"]] = el.sourceline
-        out[at["source_index"]] = index
+            out[at_props] = tuple(props)
+        out[at_line] = el.sourceline
+        out[at_index] = index
         return form.build(out)
 
     def area(self, el: etree._Element, index: int, tag: str) -> Area:

@@ -179,10 +179,18 @@ def iter_top_level(
                 yield root, -1, root
             if el.getparent() is not root:
                 continue  # a known tag nested somewhere odd: part of its parent
+            prev = el.getprevious()
+            if prev is last:  # the usual case: nothing in between, and root[0] is `last`
+                yield root, index, el
+                index += 1
+                el.clear()
+                if prev is not None:
+                    del root[0]
+                last = el
+                continue
             # libxml2 reads ahead, so look back from `el` (not at the root's end) for
             # unknown or oddly cased elements since the last known one.
             between = []
-            prev = el.getprevious()
             while prev is not None and prev is not last:
                 between.append(prev)
                 prev = prev.getprevious()
