@@ -221,63 +221,67 @@
     <message>
         <source>Capture</source>
         <extracomment>endpoints of imported rows, by their data object: id -&gt; (data, src, dst)</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>抓包</translation>
     </message>
     <message>
         <source>pcap/pcapng: export the log, import a capture, replay one, or relay a dispatcher&apos;s traffic</source>
-        <translation type="unfinished"></translation>
+        <translation>pcap/pcapng：导出日志、导入抓包文件、回放抓包，或中继调度系统的通信</translation>
     </message>
     <message>
         <source>Export pcapng (with summaries)…</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 pcapng（带摘要）…</translation>
     </message>
     <message>
         <source>Export pcap…</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 pcap…</translation>
     </message>
     <message>
         <source>Import capture…</source>
-        <translation type="unfinished"></translation>
+        <translation>导入抓包文件…</translation>
     </message>
     <message>
         <source>Replay capture…</source>
-        <translation type="unfinished"></translation>
+        <translation>回放抓包文件…</translation>
     </message>
     <message>
         <source>Relay session…</source>
-        <translation type="unfinished"></translation>
+        <translation>中继会话…</translation>
     </message>
     <message>
         <source>pcapng captures (*.pcapng)</source>
-        <translation type="unfinished"></translation>
+        <translation>pcapng 抓包文件 (*.pcapng)</translation>
     </message>
     <message>
         <source>pcap captures (*.pcap)</source>
-        <translation type="unfinished"></translation>
+        <translation>pcap 抓包文件 (*.pcap)</translation>
     </message>
     <message>
         <source>Export traffic log as a capture</source>
-        <translation type="unfinished"></translation>
+        <translation>将通信日志导出为抓包文件</translation>
     </message>
     <message>
         <source>{n} datagrams written to {name}</source>
-        <translation type="unfinished"></translation>
+        <translation>已将 {n} 个数据报写入 {name}</translation>
     </message>
     <message>
         <source>{n} datagrams imported from {name}</source>
-        <translation type="unfinished"></translation>
+        <translation>已从 {name} 导入 {n} 个数据报</translation>
     </message>
     <message>
         <source>{n} other packets skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>跳过 {n} 个其他数据包</translation>
     </message>
     <message>
         <source>Import capture</source>
-        <translation type="unfinished"></translation>
+        <translation>导入抓包文件</translation>
     </message>
     <message>
         <source>Replay capture</source>
-        <translation type="unfinished"></translation>
+        <translation>回放抓包文件</translation>
+    </message>
+    <message>
+        <source>Captures (*.pcapng *.pcap *.cap);;All files (*)</source>
+        <translation>抓包文件 (*.pcapng *.pcap *.cap);;所有文件 (*)</translation>
     </message>
 </context>
 <context>
@@ -1965,78 +1969,78 @@ Help ▸ Create support bundle… collects it for support.</source>
     <name>RelayDialog</name>
     <message>
         <source>Relay session</source>
-        <translation type="unfinished"></translation>
+        <translation>中继会话</translation>
     </message>
     <message>
         <source>Listen on (dispatcher side)</source>
-        <translation type="unfinished"></translation>
+        <translation>监听地址（调度系统一侧）</translation>
     </message>
     <message>
         <source>Forward to (vehicle)</source>
-        <translation type="unfinished"></translation>
+        <translation>转发到（车辆）</translation>
     </message>
     <message>
         <source>Stop relay</source>
-        <translation type="unfinished"></translation>
+        <translation>停止中继</translation>
     </message>
     <message>
         <source>Start relay</source>
-        <translation type="unfinished"></translation>
+        <translation>开始中继</translation>
     </message>
     <message>
         <source>Listen on</source>
-        <translation type="unfinished"></translation>
+        <translation>监听地址</translation>
     </message>
     <message>
         <source>Forward to</source>
-        <translation type="unfinished"></translation>
+        <translation>转发到</translation>
     </message>
     <message>
         <source>{what}: “{text}” is not HOST:PORT</source>
-        <translation type="unfinished"></translation>
+        <translation>{what}：“{text}”不是 主机:端口 格式</translation>
     </message>
     <message>
         <source>Relaying {a} ⇄ {b}</source>
-        <translation type="unfinished"></translation>
+        <translation>正在中继 {a} ⇄ {b}</translation>
     </message>
 </context>
 <context>
     <name>ReplayWindow</name>
     <message>
         <source>Replay: {name}</source>
-        <translation type="unfinished"></translation>
+        <translation>回放：{name}</translation>
     </message>
     <message>
         <source>1×</source>
-        <translation type="unfinished"></translation>
+        <translation>1×</translation>
     </message>
     <message>
         <source>5×</source>
-        <translation type="unfinished"></translation>
+        <translation>5×</translation>
     </message>
     <message>
         <source>max</source>
-        <translation type="unfinished"></translation>
+        <translation>最快</translation>
     </message>
     <message>
         <source>Replay speed against the recorded times</source>
-        <translation type="unfinished"></translation>
+        <translation>相对于记录时间的回放速度</translation>
     </message>
     <message>
         <source>Drag to jump in the recording; what lies before is skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>拖动以在记录中跳转；之前的内容将被跳过</translation>
     </message>
     <message>
         <source>{n} of {total} datagrams replayed</source>
-        <translation type="unfinished"></translation>
+        <translation>已回放 {n} / {total} 个数据报</translation>
     </message>
     <message>
         <source>Pause</source>
-        <translation type="unfinished">暂停</translation>
+        <translation>暂停</translation>
     </message>
     <message>
         <source>Play</source>
-        <translation type="unfinished"></translation>
+        <translation>播放</translation>
     </message>
 </context>
 <context>

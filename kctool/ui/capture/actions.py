@@ -23,7 +23,6 @@ from kctool.ui.capture.replay import ReplayController
 from kctool.ui.capture.source import CaptureSource
 from kctool.ui.traffic.model import Direction
 
-_CAPTURES = "Captures (*.pcapng *.pcap *.cap *.pcapng.gz);;All files (*)"
 
 
 class CaptureActions(QObject):
@@ -69,6 +68,9 @@ class CaptureActions(QObject):
         self.import_action.setText(self.tr("Import capture…"))
         self.replay_action.setText(self.tr("Replay capture…"))
         self.relay_action.setText(self.tr("Relay session…"))
+
+    def _filter(self) -> str:
+        return self.tr("Captures (*.pcapng *.pcap *.cap);;All files (*)")
 
     def set_views(self, map_: Any = None, live: Any = None) -> None:
         self.map, self.live = map_, live
@@ -141,7 +143,7 @@ class CaptureActions(QObject):
         pass
 
     def on_import_action_triggered(self) -> None:
-        path, _ = QFileDialog.getOpenFileName(self.dock, self.tr("Import capture"), "", _CAPTURES)
+        path, _ = QFileDialog.getOpenFileName(self.dock, self.tr("Import capture"), "", self._filter())
         if path:
             try:
                 self.import_capture(path)
@@ -172,7 +174,7 @@ class CaptureActions(QObject):
         self.replay = self.replay_window = None
 
     def on_replay_action_triggered(self) -> None:
-        path, _ = QFileDialog.getOpenFileName(self.dock, self.tr("Replay capture"), "", _CAPTURES)
+        path, _ = QFileDialog.getOpenFileName(self.dock, self.tr("Replay capture"), "", self._filter())
         if path:
             try:
                 self.open_replay(path)

@@ -113,3 +113,18 @@ def test_replay_window_plays_at_5x_and_seeks(qtbot, tmp_path):
     qtbot.waitUntil(lambda: dock.capture.replay.clock.finished, timeout=5000)
     dock.model.flush()
     assert 4 <= dock.model.total - before <= 8
+
+
+def test_chinese_labels(qtbot, tmp_path):
+    from kctool.ui import i18n
+    dock = TrafficLogDock(batch_ms=1)
+    qtbot.addWidget(dock)
+    i18n.set_language("zh")
+    assert dock.capture.button.text() == "抓包"
+    assert dock.capture.import_action.text() == "导入抓包文件…"
+    cap = tmp_path / "z.pcapng"
+    write_session(cap, n=1)
+    win = dock.capture.open_replay(cap)
+    qtbot.addWidget(win)
+    assert win.play_button.text() == "播放" and win.speed_combo.itemText(2) == "最快"
+    assert win.windowTitle() == "回放：z.pcapng"
