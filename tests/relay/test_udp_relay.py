@@ -97,3 +97,32 @@ def test_datagrams_that_are_not_udp2_are_forwarded_too(sim, relay):
     finally:
         c.close()
     assert relay.core.summary.not_kctool == 1
+
+
+def test_cli_relay_fail_on_findings_exit_code_and_json(sim, tmp_path):
+    import json
+    import subprocess
+    import sys
+
+    lport = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    lport.bind(("127.0.0.1", 0))
+    port = lport.getsockname()[1]
+    lport.close()
+    proc = subprocess.Popen([sys.executable, "-m", "kctool", "relay", "--listen", f"127.0.0.1:{port}", "--to",
+                             f"127.0.0.1:{sim.addresses[0][1]}", "--json", "--duration", "2.5",
+                             "--fail-on-findings"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    assert "relaying" in proc.stderr.readline()
+    c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    c.bind(("127.0.0.1", 0))
+    c.settimeout(2)
+    for seq in (1, 2):
+        c.sendto(p.encode_request(0x17, sequence=seq), ("127.0.0.1", port))
+        time.sleep(0.005)
+    c.recvfrom(65535)
+    c.close()
+    out, _ = proc.communicate(timeout=20)
+    assert proc.returncode == 5
+    objs = [json.loads(x) for x in out.splitlines()]
+    assert any(o.get("finding") == "too-fast" and o.get("side") == "dispatcher" for o in objs)
+    assert any(o.get("side") == "vehicle" and o.get("direction") == "reply" and "rtt_ms" in o for o in objs)
+    assert objs[-1]["summary"]["findings"][0]["finding"] == "too-fast"

@@ -189,8 +189,9 @@ class CaptureActions(QObject):
             source = CaptureSource(self)
             source.connect_views(log=self.dock, map_=self.map, live=self.live)
             self.relay_dialog = RelayDialog(source, self.dock.window())
+        if self.relay_dialog.isVisible():
+            self.relay_dialog.raise_()  # opened again: bring it forward
         self.relay_dialog.show()
-        self.relay_dialog.raise_()
         return self.relay_dialog
 
     def on_relay_action_triggered(self) -> None:

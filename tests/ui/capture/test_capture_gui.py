@@ -128,3 +128,42 @@ def test_chinese_labels(qtbot, tmp_path):
     qtbot.addWidget(win)
     assert win.play_button.text() == "播放" and win.speed_combo.itemText(2) == "最快"
     assert win.windowTitle() == "回放：z.pcapng"
+
+
+def test_relay_session_shows_what_passes_and_the_findings(qtbot):
+    import socket
+
+    from kctool.sim.server import SimServer
+    srv = SimServer(ports=(0,)).start()
+    dock = TrafficLogDock(batch_ms=1)
+    qtbot.addWidget(dock)
+    try:
+        dlg = dock.capture.open_relay()
+        qtbot.addWidget(dlg)
+        dlg.listen_edit.setText("127.0.0.1:99999")
+        assert not dlg.start_button.isEnabled() and "is not HOST:PORT" in dlg.status_label.text()
+        dlg.listen_edit.setText("127.0.0.1:0")
+        dlg.to_edit.setText(f"127.0.0.1:{srv.addresses[0][1]}")
+        qtbot.mouseClick(dlg.start_button, Qt.MouseButton.LeftButton)
+        assert dlg.session is not None and dlg.start_button.text() == "Stop relay"
+        at = dlg.session.addresses[0]
+        c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        c.bind(("127.0.0.1", 0))
+        c.settimeout(2)
+        for seq in (1, 2):  # 10 ms apart: too fast
+            c.sendto(p.encode_request(0x17, sequence=seq), at)
+            time.sleep(0.01)
+        for _ in range(2):
+            assert p.decode(c.recvfrom(65535)[0]).ok
+        c.close()
+        qtbot.waitUntil(lambda: dlg.findings.count() >= 1 and dock.model.total >= 4, timeout=3000)
+        assert "too-fast" in dlg.findings.item(0).text() and "[dispatcher]" in dlg.findings.item(0).text()
+        dock.model.flush()
+        rows = [r for r in dock.model.rows() if r.direction is not Direction.ANOMALY]
+        assert [r.direction for r in rows] == [Direction.SENT, Direction.RECEIVED] * 2 or \
+            sorted(r.direction for r in rows) == [Direction.SENT] * 2 + [Direction.RECEIVED] * 2
+        qtbot.mouseClick(dlg.start_button, Qt.MouseButton.LeftButton)
+        assert dlg.session is None and "exchange(s) answered" in dlg.status_label.text()
+    finally:
+        dock.capture.shutdown()
+        srv.stop()
