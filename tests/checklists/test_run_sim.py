@@ -199,3 +199,33 @@ def test_ctrl_c_is_stop_the_cancel_goes_out_and_the_rest_is_skipped(write):
         with server.locked() as sim:
             v = sim.vehicles[0] if hasattr(sim, "vehicles") else sim.vehicle
             assert v.task is None or not v.task.active
+
+
+def test_preset_steps_send_saved_presets_and_task_presets(sim_server, write, tmp_path, capsys):
+    import json
+
+    from kctool.presets import PresetStore
+    from kctool.resources import resource_path
+
+    store = PresetStore(tmp_path / "presets")
+    store.create("Hall 3", "manual", REGISTRY.get(0x11), {"mode": 0})
+    store.create("Hall 3", "automatic", REGISTRY.get(0x11), {"mode": 1})
+    task = json.loads(resource_path("checklists", "qr-task.json").read_text(encoding="utf-8"))
+    store.create_task("Hall 3", "two tags", task)
+    path = write("p.yaml", "checklist: presets\nsteps:\n  - preset: Hall 3/manual\n  - send: run_status\n"
+                           "    expect: {mode: 0}\n  - preset: Hall 3/automatic\n  - preset: Hall 3/two tags\n"
+                           "  - send: qr_control\n    set: {control: 3}\n  - poll: qr_status\n    every: 0.2\n"
+                           "    timeout: 20\n    until: {run_status: 0, last_tag_id: 1003}\n")
+    assert run_cli(sim_server, path, "--presets", tmp_path / "presets") == 0
+    out = capsys.readouterr().out
+    assert out.count(" PASS ") == 6
+
+
+def test_included_checklists_run_in_place_with_their_variables(sim_server, write, capsys):
+    write("read.yaml", "checklist: read one\nsteps:\n  - send: read_variable\n    set: {name: '${var}'}\n"
+                       "    save: {raw: value}\n")
+    path = write("outer.yaml", "checklist: outer\nsteps:\n  - include: read.yaml\n    variables: {var: QR_ID}\n"
+                               "  - send: write_variable\n    set: {name: Counter, value: '${raw}'}\n")
+    assert run_cli(sim_server, path) == 0
+    out = capsys.readouterr().out
+    assert "1.1 PASS" in out and "read one › send 0x01 read variable" in out and "2 PASS" in out
