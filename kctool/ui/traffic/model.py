@@ -15,18 +15,18 @@ No widgets here (the dock is in `dock.py`).
 
 from __future__ import annotations
 
+import bisect
 import enum
 import time
 from collections.abc import Iterable, Iterator
 from typing import Any
 
 from PySide6.QtCore import (
-    QAbstractTableModel, QModelIndex, QObject, QPersistentModelIndex, QSortFilterProxyModel, Qt, QTimer,
-    Signal,
+    QAbstractProxyModel, QAbstractTableModel, QModelIndex, QObject, QPersistentModelIndex, Qt, QTimer, Signal,
 )
 from PySide6.QtGui import QColor
 
-from kctool.protocol import REGISTRY, Packet, decode, decode_header, exec_meaning
+from kctool.protocol import REGISTRY, ExecCode, Packet, decode, decode_header, exec_meaning
 from kctool.protocol.diagnostics import Severity
 from kctool.protocol.explain import body_line
 from kctool.session.events import (
@@ -451,7 +451,7 @@ class TrafficLogModel(QAbstractTableModel):
             if c == 1:
                 return _DIR_COLOURS[row.direction]
             if c == 5 and row.exec_code is not None:
-                return _OK if row.exec_code == 0 else _FAIL
+                return _OK if row.exec_code == ExecCode.OK else _FAIL
             if c == 7:
                 self.summary(row)
                 if row.bad:
@@ -526,18 +526,32 @@ class TrafficLogModel(QAbstractTableModel):
             self._warm_timer.stop()
 
 
-class TrafficFilterProxy(QSortFilterProxyModel):
-    """Filters a `TrafficLogModel` by command code, direction and free text.
+class TrafficFilterProxy(QAbstractProxyModel):
+    """Filters a `TrafficLogModel` by command code, direction and free text, without blocking.
 
     The text matches (case-insensitively) the cached summary, the endpoint, the command's hex
     and names in both languages, and the raw bytes ("17 00 1c" or "17001c" as hex). Row order
-    stays chronological (no sorting). Not dynamic: rows are judged when they arrive or when a
-    filter changes, not when a language switch rewrites the summaries.
+    stays chronological. Not dynamic: rows are judged when they arrive or when a filter changes,
+    not when a language switch rewrites the summaries.
+
+    Judging a row may need its summary (a decode, ~30 µs), so 100k rows can take seconds. A
+    filter change therefore judges rows in chunks of at most `CHUNK_MS` of work each, the first
+    at once (a small log is filtered before `set_filters` returns), the rest from a zero-delay
+    timer, so the GUI thread handles input between chunks; matches appear as they are found.
+    New rows are judged as they arrive (or when the scan reaches them). `scanning()` tells
+    whether a scan is still going; `finish()` completes it at once (exports do).
+
+    Signals:
+        scan_progress(int judged, int total): after each chunk of a scan.
     """
+
+    scan_progress = Signal(int, int)
+
+    #: at most this much judging per chunk (ms): well under the 100 ms a GUI may stall
+    CHUNK_MS = 30
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
-        self.setDynamicSortFilter(False)
         self._code: int | None = None
         self._direction: Direction | None = None
         self._needle = ""
@@ -545,9 +559,41 @@ class TrafficFilterProxy(QSortFilterProxyModel):
         self._hex_bytes: bytes | None = None
         self._hex_text: str | None = None
         self._active = False
+        #: while filtering: absolute row numbers (`TrafficLogModel._base` + row) that passed
+        self._map: list[int] = []
+        self._scan_next = 0  # absolute number of the next row the scan judges
+        self._scan_timer = QTimer(self)
+        self._scan_timer.setInterval(0)
+        self._scan_timer.timeout.connect(self.on_scan_timer_timeout)
+        self._removing: tuple[int, int] | None = None  # proxy rows between rowsAboutToBeRemoved and rowsRemoved
 
     def source(self) -> TrafficLogModel:
         return self.sourceModel()  # type: ignore[return-value]
+
+    def setSourceModel(self, model: TrafficLogModel) -> None:  # noqa: N802 - Qt override
+        old = self.sourceModel()
+        if old is not None:
+            for sig, slot in self._wiring(old):
+                sig.disconnect(slot)
+        self.beginResetModel()
+        super().setSourceModel(model)
+        for sig, slot in self._wiring(model):
+            sig.connect(slot)
+        self._restart()
+        self.endResetModel()
+        self._scan(self.CHUNK_MS)
+
+    def _wiring(self, m: TrafficLogModel) -> list:
+        return [(m.rowsAboutToBeInserted, self.on_source_rowsAboutToBeInserted),
+                (m.rowsInserted, self.on_source_rowsInserted),
+                (m.rowsAboutToBeRemoved, self.on_source_rowsAboutToBeRemoved),
+                (m.rowsRemoved, self.on_source_rowsRemoved),
+                (m.modelAboutToBeReset, self.beginResetModel),
+                (m.modelReset, self.on_source_modelReset),
+                (m.dataChanged, self.on_source_dataChanged),
+                (m.headerDataChanged, self.headerDataChanged)]
+
+    # filters ----------------------------------------------------------------------------------
 
     @property
     def command(self) -> int | None:
@@ -595,20 +641,33 @@ class TrafficFilterProxy(QSortFilterProxyModel):
 
     def _change(self, apply) -> None:
         apply()
+        self.beginResetModel()
+        self._restart()
+        self.endResetModel()
+        self._scan(self.CHUNK_MS)
+
+    def _restart(self) -> None:
         self._active = bool(self._code is not None or self._direction is not None or self._needle)
-        # invalidate() rebuilds the mapping in one layoutChanged. The incremental path
-        # (endFilterChange / invalidateRowsFilter) emits one remove or insert per contiguous run
-        # of rows: "received only" over 100k alternating rows took 2 s that way, 0.2 s this way.
-        self.invalidate()
+        self._map = []
+        src = self.sourceModel()
+        self._scan_next = src._base if src is not None else 0  # noqa: SLF001
+        self._scan_timer.stop()
 
     def is_filtering(self) -> bool:
         return self._active
 
-    def filterAcceptsRow(self, source_row: int, source_parent: QModelIndex | QPersistentModelIndex) -> bool:
-        if not self._active:
-            return True
-        model = self.sourceModel()
-        row = model._rows[source_row]  # noqa: SLF001 — the hot path skips QModelIndex creation
+    def scanning(self) -> bool:
+        """True while rows logged before the last filter change are still being judged."""
+        src = self.sourceModel()
+        return self._active and src is not None and self._scan_next < src._base + len(src._rows)  # noqa: SLF001
+
+    def finish(self) -> None:
+        """Judge every remaining row now (blocking), e.g. before exporting what the filter shows."""
+        while self.scanning():
+            self._scan(1000.0)
+
+    def accepts(self, row: TrafficRow) -> bool:
+        """Whether `row` passes the current filters (its summary is computed if needed)."""
         if self._code is not None and row.code != self._code:
             return False
         if self._direction is not None and row.direction is not self._direction:
@@ -626,12 +685,145 @@ class TrafficFilterProxy(QSortFilterProxyModel):
             return True
         s = row.summary
         if s is None:
-            s = model.summary(row)
+            s = self.sourceModel().summary(row)
         return needle in s.lower()
 
-    def source_rows(self) -> list[TrafficRow]:
-        """The rows that pass the filter, oldest first."""
+    # the scan ---------------------------------------------------------------------------------
+
+    def _scan(self, budget_ms: float) -> None:
+        """Judge rows from `_scan_next` for up to `budget_ms`; append the matches in one insert."""
+        if not self.scanning():
+            return
+        src = self.sourceModel()
+        rows, base = src._rows, src._base  # noqa: SLF001 — the hot path skips QModelIndex creation
+        i = self._scan_next - base
+        n = len(rows)
+        accepts = self.accepts
+        found: list[int] = []
+        deadline = time.perf_counter() + budget_ms / 1000.0
+        while i < n:
+            if accepts(rows[i]):
+                found.append(base + i)
+            i += 1
+            if not i & 15 and time.perf_counter() >= deadline:
+                break
+        self._scan_next = base + i
+        self._append(found)
+        if i < n:
+            self._scan_timer.start()
+        else:
+            self._scan_timer.stop()
+        self.scan_progress.emit(i, n)
+
+    def _append(self, found: list[int]) -> None:
+        if found:
+            k = len(self._map)
+            self.beginInsertRows(QModelIndex(), k, k + len(found) - 1)
+            self._map.extend(found)
+            self.endInsertRows()
+
+    def on_scan_timer_timeout(self) -> None:
+        self._scan(self.CHUNK_MS)
+
+    # following the source ---------------------------------------------------------------------
+
+    def on_source_rowsAboutToBeInserted(self, _parent: QModelIndex, first: int, last: int) -> None:  # noqa: N802
         if not self._active:
-            return list(self.source().rows())
+            self.beginInsertRows(QModelIndex(), first, last)
+
+    def on_source_rowsInserted(self, _parent: QModelIndex, first: int, last: int) -> None:  # noqa: N802
+        if not self._active:
+            self.endInsertRows()
+        elif not self._scan_timer.isActive():  # caught up: judge the new rows as they arrive
+            self._scan(1000.0)
+
+    def _proxy_span(self, first: int, last: int) -> tuple[int, int]:
+        """Proxy rows [a, b) that show source rows first..last."""
+        base = self.sourceModel()._base  # noqa: SLF001
+        return bisect.bisect_left(self._map, base + first), bisect.bisect_right(self._map, base + last)
+
+    def on_source_rowsAboutToBeRemoved(self, _parent: QModelIndex, first: int, last: int) -> None:  # noqa: N802
+        if not self._active:
+            self.beginRemoveRows(QModelIndex(), first, last)
+            return
+        a, b = self._proxy_span(first, last)
+        self._removing = (a, b)
+        if b > a:
+            self.beginRemoveRows(QModelIndex(), a, b - 1)
+
+    def on_source_rowsRemoved(self, _parent: QModelIndex, first: int, last: int) -> None:  # noqa: N802
+        if not self._active:
+            self.endRemoveRows()
+            return
+        a, b = self._removing or (0, 0)
+        self._removing = None
+        if b > a:
+            del self._map[a:b]
+            self.endRemoveRows()
+        src = self.sourceModel()
+        self._scan_next = max(self._scan_next, src._base)  # noqa: SLF001 - rows dropped before the scan reached them
+
+    def on_source_modelReset(self) -> None:  # noqa: N802
+        self._restart()
+        self.endResetModel()
+
+    def on_source_dataChanged(self, top_left: QModelIndex, bottom_right: QModelIndex, roles=()) -> None:  # noqa: N802
+        n = self.rowCount()
+        if n:
+            self.dataChanged.emit(self.index(0, top_left.column()), self.index(n - 1, bottom_right.column()))
+
+    # Qt proxy API -----------------------------------------------------------------------------
+
+    def _source_row(self, r: int) -> int:
+        return r if not self._active else self._map[r] - self.sourceModel()._base  # noqa: SLF001
+
+    def rowCount(self, parent: QModelIndex | QPersistentModelIndex = QModelIndex()) -> int:  # noqa: N802
+        if parent.isValid():
+            return 0
+        if not self._active:
+            src = self.sourceModel()
+            return 0 if src is None else len(src._rows)  # noqa: SLF001
+        return len(self._map)
+
+    def columnCount(self, parent: QModelIndex | QPersistentModelIndex = QModelIndex()) -> int:  # noqa: N802
+        return 0 if parent.isValid() else len(Column)
+
+    def index(self, row: int, column: int, parent: QModelIndex | QPersistentModelIndex = QModelIndex()) -> QModelIndex:
+        if parent.isValid() or not (0 <= row < self.rowCount() and 0 <= column < len(Column)):
+            return QModelIndex()
+        return self.createIndex(row, column)
+
+    def parent(self, index: QModelIndex | QPersistentModelIndex = QModelIndex()) -> QModelIndex:  # type: ignore[override]
+        return QModelIndex()
+
+    def mapToSource(self, proxy_index: QModelIndex | QPersistentModelIndex) -> QModelIndex:  # noqa: N802
+        if not proxy_index.isValid() or not 0 <= proxy_index.row() < self.rowCount():
+            return QModelIndex()
+        return self.sourceModel().index(self._source_row(proxy_index.row()), proxy_index.column())
+
+    def mapFromSource(self, source_index: QModelIndex | QPersistentModelIndex) -> QModelIndex:  # noqa: N802
+        if not source_index.isValid():
+            return QModelIndex()
+        r = source_index.row()
+        if self._active:
+            target = self.sourceModel()._base + r  # noqa: SLF001
+            k = bisect.bisect_left(self._map, target)
+            if k >= len(self._map) or self._map[k] != target:
+                return QModelIndex()
+            r = k
+        return self.index(r, source_index.column())
+
+    def data(self, index: QModelIndex | QPersistentModelIndex, role: int = _DISPLAY) -> Any:
+        return self.sourceModel().data(self.mapToSource(index), role)
+
+    def headerData(self, section: int, orientation: Qt.Orientation, role: int = _DISPLAY) -> Any:  # noqa: N802
+        return self.sourceModel().headerData(section, orientation, role)
+
+    def source_rows(self) -> list[TrafficRow]:
+        """The rows that pass the filter, oldest first (the scan is finished first)."""
         src = self.source()
-        return [src.row(self.mapToSource(self.index(i, 0)).row()) for i in range(self.rowCount())]
+        if not self._active:
+            return list(src.rows())
+        self.finish()
+        rows, base = src._rows, src._base  # noqa: SLF001
+        return [rows[a - base] for a in self._map]
