@@ -170,6 +170,10 @@ class ChecklistRun:
                 state, message = yield from self._execute(r)
             except KctoolError as exc:  # a value the protocol refuses at run time (a saved variable …)
                 state, message = StepState.FAILED, str(exc)
+            except KeyError as exc:  # a variable no step saved (its step failed before saving)
+                state, message = StepState.FAILED, f"variable ${{{exc.args[0]}}} has no value"
+            except (TypeError, ValueError) as exc:  # a saved value of the wrong shape for this field
+                state, message = StepState.FAILED, f"cannot build the request: {exc}"
             self._finish(i, state, message)
         self._current = None
         self.info.finished = self.wall()

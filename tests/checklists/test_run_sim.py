@@ -229,3 +229,12 @@ def test_included_checklists_run_in_place_with_their_variables(sim_server, write
     assert run_cli(sim_server, path) == 0
     out = capsys.readouterr().out
     assert "1.1 PASS" in out and "read one › send 0x01 read variable" in out and "2 PASS" in out
+
+
+def test_a_saved_value_that_does_not_fit_fails_its_step_not_the_run(sim_server, write, capsys):
+    path = write("v.yaml", "checklist: v\nsteps:\n  - send: run_status\n    save: {name: map_name}\n"
+                           "  - send: relocate\n    set: {x: '${name}'}\n  - send: position\n")
+    assert run_cli(sim_server, path) == 1
+    out = capsys.readouterr().out
+    assert "2 FAIL" in " ".join(out.split()) and "3 PASS" in " ".join(out.split())
+    assert "demo-warehouse" in out  # the value that did not fit, named by the codec
