@@ -6,20 +6,20 @@ Description with nanosecond resolution, one Enhanced Packet Block per datagram w
 ``opt_comment`` carries kctool's one-line summary). MAC addresses are derived from the IPv4
 addresses (``02:00:a.b.c.d``, locally administered) so Wireshark's conversations read right.
 
-Files are written atomically: into a temporary file beside the target, renamed over it on
-`close()`; a writer abandoned by an exception (`with` block) leaves the old file untouched.
+Files are written atomically (`kctool.fileio.atomic_open`): into a temporary file beside the
+target, renamed over it on `close()`; a writer abandoned by an exception (`with` block) leaves
+the old file untouched.
 """
 
 from __future__ import annotations
 
 import ipaddress
-import os
 import struct
-import tempfile
 from pathlib import Path
 from typing import BinaryIO
 
 from kctool.errors import KctoolError
+from kctool.fileio import atomic_open
 
 LINKTYPE_ETHERNET = 1
 _ETHERTYPE_IPV4 = 0x0800
@@ -61,24 +61,26 @@ def frame(src: tuple[str, int], dst: tuple[str, int], payload: bytes, ident: int
     return eth + ip + udp
 
 
+class _Aborted(Exception):
+    """Thrown into the atomic file's block to drop the half-written capture."""
+
+
 class _AtomicFile:
+    """A capture streamed into `kctool.fileio.atomic_open` across the writer's calls."""
+
     def __init__(self, path: Path | str) -> None:
         self.path = Path(path)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        fd, self._tmp = tempfile.mkstemp(prefix="." + self.path.name + ".", suffix=".tmp", dir=self.path.parent)
-        self.f: BinaryIO = os.fdopen(fd, "wb")
+        self._cm = atomic_open(self.path, "wb")
+        self.f: BinaryIO = self._cm.__enter__()
 
     def commit(self) -> None:
-        self.f.flush()
-        os.fsync(self.f.fileno())
-        self.f.close()
-        os.replace(self._tmp, self.path)
+        self._cm.__exit__(None, None, None)
 
     def abort(self) -> None:
-        self.f.close()
+        err = _Aborted()
         try:
-            os.unlink(self._tmp)
-        except OSError:
+            self._cm.__exit__(_Aborted, err, None)
+        except _Aborted:
             pass
 
 

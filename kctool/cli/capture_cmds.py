@@ -242,14 +242,12 @@ def cmd_dissector(args: argparse.Namespace) -> int:
         sys.stdout.write(text)
         return 0
     path = Path(args.out)
-    from kctool.capture.writer import _AtomicFile
+    from kctool.fileio import atomic_write_text
 
     try:
-        f = _AtomicFile(path)
+        atomic_write_text(path, text)
     except OSError as exc:
         raise KctoolError(f"{path}: cannot write: {exc.strerror or exc}") from None
-    f.f.write(text.encode("utf-8"))
-    f.commit()
     print(f"{path}: Wireshark dissector written ({len(text.splitlines())} lines); load it with "
           f"tshark -X lua_script:{path} or copy it into Wireshark's personal Lua plugins folder", file=sys.stderr)
     return 0
@@ -269,7 +267,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--quiet", action="store_true", help="print only findings and the summary")
     p.add_argument("--duration", type=float, default=None, metavar="S", help="stop after S seconds")
     p.add_argument("--fail-on-findings", action="store_true", help="exit 5 when there were findings (CI)")
-    p.add_argument("--lang", choices=("en", "zh"), default="en")
+    p.add_argument("--lang", choices=("en", "zh"), default="en", help="language of names and values (default en)")
     p.set_defaults(func=cmd_relay)
 
     p = sub.add_parser("replay", help="re-send a capture's requests to a controller or kctool sim",
@@ -283,7 +281,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--timeout", type=int, default=1000, metavar="MS", help="wait per reply (default 1000)")
     p.add_argument("-y", "--yes", action="store_true",
                    help="replay commands that move the vehicle or write its state to a host that is not this machine")
-    p.add_argument("--lang", choices=("en", "zh"), default="en")
+    p.add_argument("--lang", choices=("en", "zh"), default="en", help="language of names and values (default en)")
     p.set_defaults(func=cmd_replay)
 
     p = sub.add_parser("dissector", help="write the Wireshark Lua dissector generated from the registry")

@@ -39,8 +39,6 @@ def _wait(pred, timeout=3.0):
 
 
 def test_forwards_byte_for_byte_both_ways_with_a_port_per_client(sim, relay):
-    seen_by_vehicle = []
-    orig = sim.sim.handle_datagram if hasattr(sim.sim, "handle_datagram") else None
     clients = [socket.socket(socket.AF_INET, socket.SOCK_DGRAM) for _ in range(2)]
     try:
         for i, c in enumerate(clients):
@@ -63,7 +61,6 @@ def test_forwards_byte_for_byte_both_ways_with_a_port_per_client(sim, relay):
     finally:
         for c in clients:
             c.close()
-    del orig, seen_by_vehicle
 
 
 def test_a_session_through_the_relay_and_a_dispatcher_too_fast(sim, relay):

@@ -167,3 +167,33 @@ def test_relay_session_shows_what_passes_and_the_findings(qtbot):
     finally:
         dock.capture.shutdown()
         srv.stop()
+
+
+def test_export_of_a_live_session_has_real_times_endpoints_and_summaries(qtbot, tmp_path):
+    from kctool.session.profile import ConnectionProfile
+    from kctool.sim.server import SimServer
+    from kctool.ui.session_bridge import SessionBridge
+
+    srv = SimServer(ports=(0,)).start()
+    bridge = SessionBridge(ConnectionProfile.single("127.0.0.1", srv.addresses[0][1]))
+    dock = TrafficLogDock(batch_ms=1)
+    qtbot.addWidget(dock)
+    dock.attach(bridge)
+    try:
+        t0 = time.time()
+        exs = [bridge.request(0x17), bridge.request(0x1D)]
+        qtbot.waitUntil(lambda: all(ex.done for ex in exs), timeout=5000)
+        t1 = time.time()
+        out = tmp_path / "live.pcapng"
+        assert dock.capture.export(out) == 4
+        me = ("127.0.0.1", bridge.local_port)
+    finally:
+        bridge.close()
+        srv.stop()
+    recs = load_capture(out).records
+    assert [r.direction for r in recs] == ["request", "reply", "request", "reply"]
+    assert all((r.src, r.dst) == (me, srv.addresses[0]) for r in recs[::2])
+    assert all((r.src, r.dst) == (srv.addresses[0], me) for r in recs[1::2])
+    assert all(t0 - 0.01 <= r.time <= t1 + 0.01 for r in recs)
+    assert recs[1].request is recs[0] and recs[1].rtt == pytest.approx(exs[0].rtt, abs=0.002)
+    assert "x=" in recs[1].comment and recs[1].comment == dock.model.summary(dock.model.rows()[1])
