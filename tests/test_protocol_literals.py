@@ -41,7 +41,8 @@ RULES = [
     ("exec code constant", re.compile(rf"^\s*{EXEC_NAME}\s*=\s*(0x[0-9A-Fa-f]+|\d+)\s*$")),
     ("exec code compared with a number", re.compile(r"\b(exec_code|errcode|exec)\b\s*(==|!=)\s*(0x[0-9A-Fa-f]+|\d+)\b")),
     ("exec code compared with a number", re.compile(r"\b(0x[0-9A-Fa-f]+|\d+)\s*(==|!=)\s*\w*exec_code\b")),
-    ("code table as range()", re.compile(r"^\s*[A-Z_]+(\s*,\s*[A-Z_]+)*\s*=\s*range\(\d+\)\s*$")),
+    # (column / row / page indices of a view are not protocol codes)
+    ("code table as range()", re.compile(r"^\s*(?!(COL|ROW|TAB|PAGE)_)[A-Z_]+(\s*,\s*[A-Z_]+)*\s*=\s*range\(\d+\)\s*$")),
     # small codes (0..15) listed for names: a choices table typed again (command codes are names)
     ("code list typed again", re.compile(r"^\s*[A-Z_]+(\s*,\s*[A-Z_]+)+\s*=\s*(0x0?[0-9A-Fa-f]|1[0-5]|[0-9])"
                                          r"(\s*,\s*(0x0?[0-9A-Fa-f]|1[0-5]|[0-9]))+\s*$")),

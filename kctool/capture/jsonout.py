@@ -5,16 +5,11 @@ from __future__ import annotations
 from typing import Any
 
 from kctool.capture.exchanges import Record
-from kctool.protocol.jsonify import struct_to_json
+from kctool.protocol.jsonify import plain, struct_to_json
 from kctool.protocol.schema import schema_of
 
 
-def _plain(v: Any) -> Any:
-    if isinstance(v, dict):
-        return {k: _plain(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_plain(x) for x in v]
-    return v.hex(" ") if isinstance(v, (bytes, bytearray)) else v
+_plain = plain  # the one bytes-to-hex rule: kctool.protocol.jsonify.plain
 
 
 def fields_json(record: Record, lang: str = "en") -> dict[str, Any]:

@@ -14,7 +14,7 @@ from kctool.protocol import REGISTRY, SPEC_AUTH_CODE, decode, encode_reply, enco
 from kctool.protocol.diagnostics import Severity
 from kctool.protocol.explain import explain_text
 from kctool.protocol.fieldpath import set_field
-from kctool.protocol.jsonify import enum_value, from_json, struct_to_json
+from kctool.protocol.jsonify import enum_value, from_json, plain, struct_to_json
 from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, schema_of
 from kctool.protocol.header import Header
 
@@ -60,12 +60,7 @@ def packet_json(packet, lang: str = "en") -> dict[str, Any]:
     return out
 
 
-def _plain(v):
-    if isinstance(v, dict):
-        return {k: _plain(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_plain(x) for x in v]
-    return v.hex(" ") if isinstance(v, bytes) else v
+_plain = plain  # the one bytes-to-hex rule: kctool.protocol.jsonify.plain
 
 
 def cmd_decode(args: argparse.Namespace) -> int:
@@ -224,7 +219,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--json", action="store_true", help="print JSON: header, body, diagnostics")
     p.add_argument("--strict", action="store_true", help="treat warnings as errors")
     p.add_argument("--explain", action="store_true", help="list every field with offset and raw bytes")
-    p.add_argument("--lang", choices=("en", "zh"), default="en")
+    p.add_argument("--lang", choices=("en", "zh"), default="en", help="language of names and values (default en)")
     p.set_defaults(func=cmd_decode)
 
     p = sub.add_parser("encode", help="build a request (or reply) and print its hex",
@@ -241,10 +236,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--keep-counts", action="store_true",
                    help="fault testing: write counts/sizes as given instead of deriving them")
     p.add_argument("--json", action="store_true", help="print the decoded result with the hex")
-    p.add_argument("--lang", choices=("en", "zh"), default="en")
+    p.add_argument("--lang", choices=("en", "zh"), default="en", help="language of names and values (default en)")
     p.set_defaults(func=cmd_encode)
 
     p = sub.add_parser("commands", help="list the protocol's commands")
     p.add_argument("--json", action="store_true", help="every command with its full layouts")
-    p.add_argument("--lang", choices=("en", "zh"), default="en")
+    p.add_argument("--lang", choices=("en", "zh"), default="en", help="language of names and values (default en)")
     p.set_defaults(func=cmd_commands)

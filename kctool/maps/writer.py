@@ -17,13 +17,13 @@ from __future__ import annotations
 
 import os
 import re
-import tempfile
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any, Literal
 
 from lxml import etree
 
+from kctool.fileio import atomic_write_bytes
 from kctool.maps import schema
 from kctool.maps.errors import MapFileError
 from kctool.maps.model import (
@@ -105,20 +105,9 @@ def to_bytes(site: SiteMap, *, style: Style = "full") -> bytes:
 
 
 def save_map(site: SiteMap, path: str | os.PathLike[str], *, style: Style = "full") -> None:
-    """Write atomically (temp file + rename) so a crash never leaves half a map."""
-    data = to_bytes(site, style=style)
-    target = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", dir=target.parent or ".")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-        # mkstemp makes the file private; give it the mode a plain open() would have.
-        mode = target.stat().st_mode & 0o777 if target.exists() else 0o666 & ~_umask()
-        os.chmod(tmp, mode)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """Write atomically (`kctool.fileio`: temp file, fsync, replace) so a crash never leaves half
+    a map; an existing file keeps its mode."""
+    atomic_write_bytes(path, to_bytes(site, style=style))
 
 
 # libxml2 writes namespace declarations before all attributes; the vendor writes
@@ -126,12 +115,6 @@ def save_map(site: SiteMap, path: str | os.PathLike[str], *, style: Style = "ful
 # their first use so that unchanged curves stay byte-identical.
 _NS_INSIDE = re.compile(rb'" xmlns:[\w.-]+="[^"]*" ')
 _NS_FIRST = re.compile(rb'<([\w:.-]+) (xmlns:([\w.-]+)="[^"]*") ([^<>]*? )(\3:)')
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
 
 
 def _kind(obj: object) -> str:

@@ -30,13 +30,14 @@ import json
 import os
 import re
 import shutil
-import tempfile
 from dataclasses import dataclass, field, replace
 from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
 from kctool.errors import InputFileError
+from kctool.fileio import atomic_write_text, clean_leftovers, read_json
+from kctool.protocol.jsonify import plain
 from kctool.protocol.registry import Command
 
 FORMAT = "kctool-preset"
@@ -109,6 +110,9 @@ class Preset:
                                  path=where)
         data = migrate(data)
         cmd = data.get("command") or {}
+        if not isinstance(cmd, dict):
+            raise InputFileError(f"\"command\" must be an object with its \"key\" and \"code\", not {cmd!r:.40}",
+                                 path=where)
         name = data.get("name")
         if not isinstance(name, str) or not name.strip():
             name = path.stem if path else "unnamed"
@@ -119,8 +123,12 @@ class Preset:
         if task is not None and not (isinstance(task, dict) and isinstance(task.get("format"), str)):
             raise InputFileError("\"task\" must be a task object (with its \"format\")", path=where)
         code = cmd.get("code")
-        return cls(name=name, folder=folder, command_key=str(cmd.get("key") or ""),
-                   command_code=code if isinstance(code, int) else -1, body=body,
+        code = code if isinstance(code, int) and not isinstance(code, bool) and 0 <= code <= 0xFF else -1
+        key = cmd.get("key")
+        if code == -1 and not (isinstance(key, str) and key) and task is None:
+            raise InputFileError("\"command\" names no command (a \"key\" or a \"code\" 0..255)", path=where)
+        return cls(name=name, folder=folder, command_key=key if isinstance(key, str) else "",
+                   command_code=code, body=body,
                    note=str(data.get("note") or ""), created=str(data.get("created") or ""),
                    modified=str(data.get("modified") or ""), path=path, task=task)
 
@@ -150,46 +158,15 @@ def dumps(data: Any) -> str:
 
 
 def atomic_write(path: Path, text: str) -> None:
-    """Write `text` to `path` so that readers see the old or the new content, never a mix."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    if hasattr(os, "O_DIRECTORY"):  # make the rename itself durable (POSIX)
-        try:
-            dfd = os.open(path.parent, os.O_DIRECTORY)
-        except OSError:
-            return
-        try:
-            os.fsync(dfd)
-        except OSError:
-            pass
-        finally:
-            os.close(dfd)
+    """Write `text` to `path` so that readers see the old or the new content, never a mix
+    (`kctool.fileio.atomic_write_text`)."""
+    atomic_write_text(path, text)
 
 
 def read_preset(path: Path, folder: str = "") -> Preset:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise InputFileError(f"cannot read: {exc.strerror}", path=str(path)) from None
-    except UnicodeDecodeError:
-        raise InputFileError("not UTF-8 text", path=str(path)) from None
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise InputFileError(f"not JSON: {exc.msg} (column {exc.colno})", path=str(path), line=exc.lineno) from None
-    return Preset.from_json(data, folder=folder, path=path)
+    """The preset in `path`, or InputFileError naming the file and what is wrong — never another
+    exception, whatever the file holds (tests/robustness/test_hostile_files.py)."""
+    return Preset.from_json(read_json(path), folder=folder, path=path)
 
 
 class PresetExists(InputFileError):
@@ -202,6 +179,8 @@ class PresetStore:
 
     def __init__(self, root: Path | str | None = None) -> None:
         self.root = Path(root) if root is not None else default_root()
+        #: temp files of saves a crash interrupted, removed when the store opened (at start)
+        self.leftovers_removed: list[Path] = clean_leftovers(self.root)
 
     # folders --------------------------------------------------------------------------------
 
@@ -287,10 +266,8 @@ class PresetStore:
 
     def create(self, folder: str, name: str, command: Command, body: dict, note: str = "", *,
                overwrite: bool = False) -> Preset:
-        from kctool.presets.validate import body_to_json
-
         name, created = self._name_and_created(folder, name, overwrite)
-        preset = Preset(name, folder, command.key, command.code, body_to_json(None, body), note, created)
+        preset = Preset(name, folder, command.key, command.code, plain(body), note, created)
         return self.save(preset, overwrite=overwrite)
 
     def _name_and_created(self, folder: str, name: str, overwrite: bool) -> tuple[str, str]:

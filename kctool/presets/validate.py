@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 from kctool.errors import LocalProtocolError
 from kctool.protocol import REGISTRY, encode_request
 from kctool.protocol.fieldpath import parse_path
+from kctool.protocol.jsonify import plain
 from kctool.protocol.layouts import check_field_value
 from kctool.protocol.registry import Command
 from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case, schema_of
@@ -60,14 +61,7 @@ def body_to_json(info: StructInfo | None, body: dict) -> dict:
     return _plain(body)
 
 
-def _plain(v: Any) -> Any:
-    if isinstance(v, (bytes, bytearray)):
-        return bytes(v).hex(" ")
-    if isinstance(v, dict):
-        return {str(k): _plain(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_plain(x) for x in v]
-    return v
+_plain = plain  # the one bytes-to-hex rule: kctool.protocol.jsonify.plain
 
 
 # ---------------------------------------------------------------------------------------------

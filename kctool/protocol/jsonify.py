@@ -37,12 +37,20 @@ def struct_to_json(info: StructInfo, value: dict, scope: tuple | None = None, la
     return out
 
 
-def _plain(v: Any) -> Any:
+def plain(v: Any) -> Any:
+    """A JSON-ready copy of a codec value: bytes become hex text ("01 02 ff"), tuples lists.
+
+    The one bytes-to-hex rule for every file and report kctool writes (presets, task files,
+    CSV cells, checklist reports, ``--json`` output); `from_json` / the readers take it back.
+    """
     if isinstance(v, dict):
-        return {k: _plain(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_plain(x) for x in v]
+        return {k: plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [plain(x) for x in v]
     return _bytes(v)
+
+
+_plain = plain
 
 
 def field_to_json(f: FieldInfo, v: Any, scope: tuple, lang: str = "en") -> Any:

@@ -17,7 +17,8 @@ from kctool.tasks.from_map import segments_from_map, tenth_degrees
 from kctool.tasks.jsonfile import dumps_task, load_task, loads_task, save_task, task_from_dict, task_to_dict
 from kctool.tasks.kinds import KindSpec, TaskKind, resolve_kind, spec_of
 from kctool.tasks.orders import OrderBuilder, OrderKey
-from kctool.tasks.segments import Change, SegmentList, Totals
+from kctool.tasks.packets import Totals
+from kctool.tasks.segments import Change, SegmentList
 from kctool.tasks.split import packet_ranges, packet_sizes, split_task
 from kctool.tasks.task import Task
 from kctool.tasks.upload import (

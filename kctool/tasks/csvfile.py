@@ -31,9 +31,11 @@ from typing import Any
 
 import construct as cs
 
+from kctool.fileio import atomic_write_text
+from kctool.protocol.jsonify import plain
+from kctool.protocol.schema import FieldInfo, schema_of
 from kctool.tasks.errors import FileProblem, TaskFileError
 from kctool.tasks.kinds import TaskKind, default_record, resolve_kind, spec_of
-from kctool.protocol.schema import FieldInfo, schema_of
 from kctool.tasks.records import record_problems
 
 MAX_PROBLEMS = 50
@@ -102,8 +104,9 @@ def format_segments_csv(kind: TaskKind | int | str, segments: Iterable[Mapping[s
 
 
 def write_segments_csv(kind, segments, path: str | Path, *, header: str = "names", tags: bool = False) -> None:
-    Path(path).write_text(format_segments_csv(kind, segments, header=header, tags=tags), encoding="utf-8-sig",
-                          newline="")
+    """Atomically (`kctool.fileio`): a crash leaves the old file or the new one."""
+    atomic_write_text(path, format_segments_csv(kind, segments, header=header, tags=tags), encoding="utf-8-sig",
+                      newline="")
 
 
 def _cell(v: Any) -> str:
@@ -112,14 +115,7 @@ def _cell(v: Any) -> str:
     return str(v)
 
 
-def _plain(v: Any) -> Any:
-    if isinstance(v, dict):
-        return {k: _plain(x) for k, x in v.items()}
-    if isinstance(v, list):
-        return [_plain(x) for x in v]
-    if isinstance(v, (bytes, bytearray)):
-        return bytes(v).hex(" ")
-    return v
+_plain = plain  # the one bytes-to-hex rule: kctool.protocol.jsonify.plain
 
 
 # -- import -----------------------------------------------------------------------------------

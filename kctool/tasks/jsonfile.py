@@ -24,7 +24,9 @@ import json
 from pathlib import Path
 from typing import Any
 
-from kctool.errors import LocalProtocolError
+from kctool.errors import InputFileError, LocalProtocolError
+from kctool.fileio import atomic_write_text, decode_text, loads_json
+from kctool.protocol.jsonify import plain
 from kctool.tasks.errors import FileProblem, TaskFileError
 from kctool.tasks.kinds import resolve_kind, spec_of
 from kctool.tasks.records import record_problems
@@ -52,24 +54,27 @@ def dumps_task(task: Task) -> str:
 
 
 def save_task(task: Task, path: str | Path) -> None:
-    Path(path).write_text(dumps_task(task), encoding="utf-8")
+    """Atomically (`kctool.fileio`): a crash leaves the old file or the new one."""
+    atomic_write_text(path, dumps_task(task))
 
 
 def loads_task(text: str, *, path: str | None = None) -> Task:
     try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise TaskFileError([FileProblem(e.lineno, None, f"not JSON: {e.msg} (column {e.colno})")],
-                            path=path) from None
+        doc = loads_json(text)
+    except InputFileError as e:  # bad syntax (with its line), too deep, unusable numbers
+        raise TaskFileError([FileProblem(e.line, None, str(e))], path=path) from None
     return task_from_dict(doc, path=path)
 
 
 def load_task(path: str | Path) -> Task:
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as e:
-        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e}")], path=str(p)) from None
+        text = decode_text(p.read_bytes(), path=None)
+    except OSError as e:
+        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e.strerror or e}")],
+                            path=str(p)) from None
+    except InputFileError as e:
+        raise TaskFileError([FileProblem(None, None, str(e))], path=str(p)) from None
     return loads_task(text, path=str(p))
 
 
@@ -122,14 +127,7 @@ def task_from_dict(doc: Any, *, path: str | None = None) -> Task:
         raise fail(str(e)) from None
 
 
-def _plain(v: Any) -> Any:
-    if isinstance(v, dict):
-        return {k: _plain(x) for k, x in v.items()}
-    if isinstance(v, (list, tuple)):
-        return [_plain(x) for x in v]
-    if isinstance(v, (bytes, bytearray)):
-        return bytes(v).hex(" ")
-    return v
+_plain = plain  # the one bytes-to-hex rule: kctool.protocol.jsonify.plain
 
 
 # ---------------------------------------------------------------------------------------------
@@ -160,24 +158,27 @@ def dumps_order(key: Any) -> str:
 
 
 def save_order(key: Any, path: str | Path) -> None:
-    Path(path).write_text(dumps_order(key), encoding="utf-8")
+    """Atomically, as `save_task`."""
+    atomic_write_text(path, dumps_order(key))
 
 
 def loads_order(text: str, *, path: str | None = None):
     try:
-        doc = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise TaskFileError([FileProblem(e.lineno, None, f"not JSON: {e.msg} (column {e.colno})")],
-                            path=path) from None
+        doc = loads_json(text)
+    except InputFileError as e:  # bad syntax (with its line), too deep, unusable numbers
+        raise TaskFileError([FileProblem(e.line, None, str(e))], path=path) from None
     return order_from_dict(doc, path=path, lines=json_lines(text))
 
 
 def load_order(path: str | Path):
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as e:
-        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e}")], path=str(p)) from None
+        text = decode_text(p.read_bytes(), path=None)
+    except OSError as e:
+        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e.strerror or e}")],
+                            path=str(p)) from None
+    except InputFileError as e:
+        raise TaskFileError([FileProblem(None, None, str(e))], path=str(p)) from None
     return loads_order(text, path=str(p))
 
 

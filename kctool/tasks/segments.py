@@ -23,6 +23,7 @@ import construct as cs
 from kctool.errors import LocalProtocolError
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import TaskKind, default_record, spec_of
+from kctool.tasks.packets import Totals, task_header, totals
 from kctool.tasks.records import encode_record
 
 
@@ -133,16 +134,20 @@ class SegmentList:
 
     # -- totals --------------------------------------------------------------------------------
 
-    def totals(self, **params: Any) -> "Totals":
+    def totals(self, **params: Any) -> Totals:
         """How the list will go out: segments, packets and bytes per packet (data area).
         `params` are the task's parameters. An empty list gives zeros; a list the command cannot
         carry raises TaskError (`check_task` explains). For 0xE0 use `Task.totals()`, which
         counts the landmarks and the tagmarks together."""
-        from kctool.tasks.task import Task
-
         if self.tags:
             raise TaskError("tagmarks travel with their landmarks: ask the task (Task.totals())")
-        return Task(self.kind, params=params, segments=self).totals()
+        spec = spec_of(self.kind)
+        unknown = set(params) - set(spec.params) - set(spec.derived)
+        if unknown:
+            raise TaskError(f"{self.kind.hex} has no task parameter {', '.join(sorted(unknown))}; "
+                            f"it takes {', '.join(spec.params)}", field=sorted(unknown)[0])
+        segs = self.to_list()
+        return totals(self.kind, task_header(self.kind, params, segs), segs)
 
     # -- listeners -----------------------------------------------------------------------------
 
@@ -188,9 +193,3 @@ class SegmentList:
         return f"SegmentList({self.kind.hex}, {len(self._items)} {'tags' if self.tags else 'segments'})"
 
 
-@dataclass(frozen=True)
-class Totals:
-    segments: int
-    packets: int
-    #: data-area bytes of each packet, header fields included (≤512 each)
-    packet_bytes: tuple[int, ...]

@@ -24,7 +24,8 @@ from typing import Any
 
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import TaskKind, resolve_kind, spec_of
-from kctool.tasks.segments import SegmentList, Totals
+from kctool.tasks.packets import Totals, task_header, totals
+from kctool.tasks.segments import SegmentList
 
 
 @dataclass
@@ -87,27 +88,12 @@ class Task:
 
     def header(self) -> dict[str, Any]:
         """The header fields every packet of this task carries (per-packet ones excluded)."""
-        spec = self.spec
-        out = {k: copy.deepcopy(self.params.get(k, spec.defaults.get(k))) for k in spec.params}
-        if "angle_limit" in out:
-            limit = out["angle_limit"] or 0
-            if out.get("angle_limit_enabled") is None:
-                out["angle_limit_enabled"] = 1 if limit else 0
-            out["angle_limit"] = limit
-        if self.kind in (TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS):
-            out["total_segments"] = len(self.segments)
-        if self.kind is TaskKind.SPLICE_QR:
-            out["end_tag_id"] = self.segments[-1]["end_tag_id"] if len(self.segments) else 0
-        return out
+        return task_header(self.kind, self.params, self.segments.to_list())
 
     def totals(self) -> Totals:
         """Segments, packets and data-area bytes per packet; zeros for an empty task."""
-        from kctool.tasks.split import packet_sizes
-
-        if not len(self.segments):
-            return Totals(0, 0, ())
-        sizes = packet_sizes(self)
-        return Totals(len(self.segments), len(sizes), tuple(sizes))
+        tags = self.tagmarks.to_list() if self.tagmarks is not None else []
+        return totals(self.kind, self.header(), self.segments.to_list(), tags)
 
     def copy(self) -> "Task":
         return Task.new(self.kind, self.segments.to_list(),

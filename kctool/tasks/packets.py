@@ -1,0 +1,125 @@
+"""Planning the packets of a task from plain data: header fields, segments, tagmarks.
+
+The lowest layer of the task tools, below `SegmentList` and `Task` (which both ask it for
+totals) and `split` (which returns its bodies): it knows the kinds and the codec, not the
+classes above it, so the list does not build its owner to count itself.
+"""
+
+from __future__ import annotations
+
+import copy
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from kctool import protocol as p
+from kctool.errors import LocalProtocolError
+from kctool.tasks.errors import TaskError
+from kctool.tasks.kinds import PACKET_LIMIT, TaskKind, spec_of
+from kctool.tasks.records import encode_record
+
+
+@dataclass(frozen=True)
+class Totals:
+    segments: int
+    packets: int
+    #: data-area bytes of each packet, header fields included (≤512 each)
+    packet_bytes: tuple[int, ...]
+
+
+def task_header(kind: TaskKind, params: Mapping[str, Any], segments: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    """The header fields every packet of a task carries (per-packet ones excluded)."""
+    spec = spec_of(kind)
+    out = {k: copy.deepcopy(params.get(k, spec.defaults.get(k))) for k in spec.params}
+    if "angle_limit" in out:
+        limit = out["angle_limit"] or 0
+        if out.get("angle_limit_enabled") is None:
+            out["angle_limit_enabled"] = 1 if limit else 0
+        out["angle_limit"] = limit
+    if kind in (TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS):
+        out["total_segments"] = len(segments)
+    if kind is TaskKind.SPLICE_QR:
+        out["end_tag_id"] = segments[-1]["end_tag_id"] if len(segments) else 0
+    return out
+
+
+def totals(kind: TaskKind, header: dict[str, Any], segments: list[dict], tags: list[dict] | None = None) -> Totals:
+    """Segments, packets and data-area bytes per packet; zeros for an empty task."""
+    if not segments:
+        return Totals(0, 0, ())
+    sizes = [size for _, size in plan(kind, header, segments, tags or [], 0)]
+    return Totals(len(segments), len(sizes), tuple(sizes))
+
+
+def plan(kind: TaskKind, header: dict[str, Any], segs: list[dict], tags: list[dict],
+         first_path_sequence: int) -> list[tuple[dict[str, Any], int]]:
+    """(body, data-area bytes) of each packet, in sending order; raises TaskError."""
+    spec = spec_of(kind)
+    n = len(segs)
+    what = "landmarks (segments)" if kind is TaskKind.MAGNETIC else "segments"
+    if n == 0:
+        raise TaskError(f"{kind.label()}: the task has no {what}; store at least one")
+    if n > spec.max_total:
+        long_qr = spec_of(TaskKind.LONG_QR)
+        hint = f" (use {long_qr.kind.hex} for up to {long_qr.max_total})" if kind is TaskKind.QR else ""
+        raise TaskError(f"{kind.label()}: {n} {what}; the command takes at most {spec.max_total}{hint}",
+                        field=spec.table)
+    sizes = [_segment_size(spec.segment_layout, s, i) for i, s in enumerate(segs)]
+
+    if kind is TaskKind.MAGNETIC:
+        for i, tag in enumerate(tags):
+            _segment_size(spec.tag_layout, tag, i, what="tag")
+        body = {**header, "landmarks": segs, "tagmarks": tags}
+        size = _body_size(kind, body)
+        if size > PACKET_LIMIT:
+            raise TaskError(f"{kind.label()}: {n} landmarks and {len(tags)} tagmarks make {size} bytes; "
+                            f"one packet holds at most {PACKET_LIMIT}")
+        return [(body, size)]
+
+    if kind is TaskKind.QR:
+        body = {**header, "segments": segs}
+        return [(body, _body_size(kind, body))]
+
+    fixed = _fixed_size(kind, header)
+    out: list[tuple[dict[str, Any], int]] = []
+    start = 0
+    while start < n:
+        count, size = 0, fixed
+        while start + count < n:
+            nxt = size + sizes[start + count]
+            if nxt > PACKET_LIMIT or (spec.max_per_packet is not None and count >= spec.max_per_packet):
+                break
+            size, count = nxt, count + 1
+        if count == 0:
+            raise TaskError(f"{kind.label()}: segment {start + 1} alone is {sizes[start]} bytes with its "
+                            f"actions; with the {fixed}-byte packet header it does not fit in {PACKET_LIMIT}",
+                            index=start, field="actions")
+        chunk = segs[start:start + count]
+        if kind is TaskKind.SPLICE_QR:
+            body = {**copy.deepcopy(header), "path_sequence": first_path_sequence + len(out), "segments": chunk}
+        else:
+            body = {**copy.deepcopy(header), "segment_offset": start, "segments": chunk}
+        out.append((body, size))
+        start += count
+    return out
+
+
+def _segment_size(layout, seg: dict, index: int, what: str = "segment") -> int:
+    try:
+        return len(encode_record(layout, seg))
+    except LocalProtocolError as e:
+        raise TaskError(f"{what} {index + 1}: {e}", index=index, field=e.field) from None
+
+
+def _body_size(kind: TaskKind, body: dict, *, unchecked: bool = False) -> int:
+    try:
+        return len(p.encode_body(kind.command, p.REQUEST, body, unchecked=unchecked))
+    except LocalProtocolError as e:
+        raise TaskError(f"{kind.label()}: {e}", field=e.field) from None
+
+
+def _fixed_size(kind: TaskKind, header: dict) -> int:
+    """The packet's own fields, measured by encoding it with no segments."""
+    position = {"path_sequence": 0} if kind is TaskKind.SPLICE_QR else {"segment_offset": 0}
+    # unchecked: an empty table is below the count's minimum, which is beside the point here
+    return _body_size(kind, {**header, **position, "segments": []}, unchecked=True)
