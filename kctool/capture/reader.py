@@ -203,28 +203,37 @@ class CaptureReader:
             if length < 12 or length % 4 or pos + length > len(d):
                 raise self._err(pos, f"block of type 0x{kind:X} says {length} bytes, which does not fit the file")
             body = d[pos + 8: pos + length - 4]
-            if kind == 1:  # interface description
-                linktype = struct.unpack_from(e + "H", body, 0)[0]
-                res = 1e-6
-                for code, val in _options(body[8:], e):
-                    if code == 9 and val:
-                        r = val[0]
-                        res = 2.0 ** -(r & 0x7F) if r & 0x80 else 10.0 ** -r
-                ifaces.append((linktype, res))
-            elif kind in (6, 3):
-                if kind == 6:
-                    iface, hi, lo, incl = struct.unpack_from(e + "IIII", body, 0)
-                    frame, opts = body[20:20 + incl], body[20 + ((incl + 3) & ~3):]
-                else:  # simple packet block: no time stamp, interface 0
-                    iface, hi, lo = 0, 0, 0
-                    orig = struct.unpack_from(e + "I", body, 0)[0]
-                    frame, opts = body[4:4 + orig], b""
-                if iface >= len(ifaces):
-                    raise self._err(pos, f"packet refers to interface {iface}, which no block described")
-                linktype, res = ifaces[iface]
-                comment = next((v.decode("utf-8", "replace") for c, v in _options(opts, e) if c == 1), "")
-                yield ((hi << 32) | lo) * res, linktype, frame, comment
+            try:
+                yield from self._block(kind, body, e, ifaces, pos)
+            except struct.error:
+                raise self._err(pos, f"block of type 0x{kind:X} is too short for its fields") from None
             pos += length
+
+    def _block(self, kind: int, body: bytes, e: str, ifaces: list, pos: int) -> Iterator[tuple[float, int, bytes, str]]:
+        """One pcapng block: an interface is remembered, a packet yielded, anything else skipped."""
+        if kind == 1:  # interface description
+            linktype = struct.unpack_from(e + "H", body, 0)[0]
+            res = 1e-6
+            for code, val in _options(body[8:], e):
+                if code == 9 and val:
+                    r = val[0]
+                    res = 2.0 ** -(r & 0x7F) if r & 0x80 else 10.0 ** -r
+            ifaces.append((linktype, res))
+            return
+        if kind not in (6, 3):
+            return
+        if kind == 6:  # enhanced packet block
+            iface, hi, lo, incl = struct.unpack_from(e + "IIII", body, 0)
+            frame, opts = body[20:20 + incl], body[20 + ((incl + 3) & ~3):]
+        else:  # simple packet block: no time stamp, interface 0
+            iface, hi, lo = 0, 0, 0
+            orig = struct.unpack_from(e + "I", body, 0)[0]
+            frame, opts = body[4:4 + orig], b""
+        if iface >= len(ifaces):
+            raise self._err(pos, f"packet refers to interface {iface}, which no block described")
+        linktype, res = ifaces[iface]
+        comment = next((v.decode("utf-8", "replace") for c, v in _options(opts, e) if c == 1), "")
+        yield ((hi << 32) | lo) * res, linktype, frame, comment
 
 
 def _options(data: bytes, e: str) -> Iterator[tuple[int, bytes]]:
