@@ -11,7 +11,6 @@ Signals:
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from PySide6.QtCore import Qt, Signal
@@ -22,6 +21,7 @@ from PySide6.QtWidgets import (
 )
 
 from kctool.checklists import ChecklistError, ChecklistRun, RunInfo, StepState, load_checklist
+from kctool.checklists.edit import append_preset_step
 from kctool.checklists.report import CSS, step_html, write_report
 from kctool.checklists.variables import names_in, request_body, substitute
 from kctool.errors import KctoolError
@@ -47,6 +47,21 @@ class ChecklistDock(QWidget):
         self.driver.prompt_requested.connect(self.on_driver_prompt_requested)
         self.driver.finished.connect(self.on_driver_finished)
 
+        top = self._build_buttons()
+        split = self._build_list()
+        self._build_prompt()
+
+        lay = QVBoxLayout(self)
+        lay.setContentsMargins(4, 4, 4, 4)
+        lay.setSpacing(4)
+        lay.addLayout(top)
+        lay.addWidget(self.prompt)
+        lay.addWidget(split, 1)
+        window.stop_requested.connect(self.on_window_stop_requested)
+        i18n.language().changed.connect(self.retranslate)
+        self.retranslate()
+
+    def _build_buttons(self) -> QHBoxLayout:
         self.title = QLabel()
         self.title.setWordWrap(True)
         self.open_button, self.reload_button = QToolButton(), QToolButton()
@@ -66,7 +81,9 @@ class ChecklistDock(QWidget):
         top.addWidget(self.title, 1)
         for b in (self.report_button, self.open_button, self.reload_button):
             top.addWidget(b)
+        return top
 
+    def _build_list(self) -> QSplitter:
         self.tree = QTreeWidget()
         self.tree.setRootIsDecorated(False)
         self.tree.setUniformRowHeights(True)
@@ -85,7 +102,9 @@ class ChecklistDock(QWidget):
         split.setStretchFactor(1, 2)
         split.setChildrenCollapsible(False)
         self.splitter = split
+        return split
 
+    def _build_prompt(self) -> None:
         self.prompt = QFrame()
         self.prompt.setObjectName("checklistPrompt")
         self.prompt.setFrameShape(QFrame.Shape.StyledPanel)
@@ -102,16 +121,6 @@ class ChecklistDock(QWidget):
         pl.addWidget(self.pass_button)
         pl.addWidget(self.fail_button)
         self.prompt.hide()
-
-        lay = QVBoxLayout(self)
-        lay.setContentsMargins(4, 4, 4, 4)
-        lay.setSpacing(4)
-        lay.addLayout(top)
-        lay.addWidget(self.prompt)
-        lay.addWidget(split, 1)
-        window.stop_requested.connect(self.on_window_stop_requested)
-        i18n.language().changed.connect(self.retranslate)
-        self.retranslate()
 
     # texts ------------------------------------------------------------------------------------
     def retranslate(self, *_args) -> None:
@@ -244,19 +253,14 @@ class ChecklistDock(QWidget):
         if self.path is None or self.driver.busy:
             self.message.emit(self.tr("Open a checklist first (Checklists ▸ Open…)"))
             return False
-        from kctool.presets.store import atomic_write
-
-        ref = f"{preset.folder}/{preset.name}" if preset.folder else preset.name
-        old = self.path.read_text(encoding="utf-8-sig")
-        text = old + ("" if old.endswith("\n") else "\n") + \
-            f"  - name: {json.dumps(preset.name, ensure_ascii=False)}\n    preset: {json.dumps(ref, ensure_ascii=False)}\n"
-        atomic_write(self.path, text)
-        if not self.reload():
-            atomic_write(self.path, old)  # the file did not take the step (steps: not last): as it was
-            self.reload()
-            self.message.emit(self.tr("Could not append “{name}”: 'steps:' must be the file's last key").format(
-                name=preset.name))
+        try:
+            append_preset_step(self.path, preset.folder, preset.name, presets=self.window.store)
+        except (ChecklistError, OSError) as exc:
+            self.message.emit(self.tr("Could not append “{name}”: {why}").format(
+                name=preset.name, why="; ".join(p.message for p in exc.problems) if isinstance(exc, ChecklistError)
+                else exc.strerror or exc))
             return False
+        self.reload()
         self.message.emit(self.tr("Appended preset “{name}” to {file}").format(name=preset.name, file=self.path.name))
         self.tree.setCurrentItem(self.tree.topLevelItem(self.tree.topLevelItemCount() - 1))
         return True
