@@ -407,8 +407,8 @@
         <translation>请先打开一个检查单（检查单 ▸ 打开…）</translation>
     </message>
     <message>
-        <source>Could not append “{name}”: &apos;steps:&apos; must be the file&apos;s last key</source>
-        <translation>无法追加“{name}”：'steps:' 必须是文件的最后一个键</translation>
+        <source>Could not append “{name}”: {why}</source>
+        <translation>无法追加“{name}”：{why}</translation>
     </message>
     <message>
         <source>Appended preset “{name}” to {file}</source>
