@@ -26,7 +26,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                                    "on 127.0.0.1). Exit codes: 0 every step passed, 1 a step failed, 2 the file "
                                    "is invalid. Commands that move the vehicle or write its state need --arm "
                                    "unless the target is a loopback address (the simulator).")
-    p.add_argument("checklist", help="the checklist file (.yaml)")
+    p.add_argument("checklist", help="the checklist file (.yaml), or a packaged example: demo:first-drive, "
+                                     "demo:variables-check, demo:qr-task")
     p.add_argument("--host", help="controller address (default 127.0.0.1, or the site profile's)")
     p.add_argument("--port", type=int, default=None, help=f"UDP port (default {DEFAULT_PORT})")
     p.add_argument("--profile", metavar="FILE",
@@ -95,13 +96,35 @@ def cmd_run(args: argparse.Namespace) -> int:
         name, value = parse_var(text)
         given[name] = value
     presets = _presets(args)
-    checklist = load_checklist(args.checklist, variables=given, presets=presets)
+    checklist = load_checklist(checklist_path(args.checklist), variables=given, presets=presets)
     if not 1 <= args.from_step <= len(checklist.steps):
         raise LocalProtocolError(f"--from-step {args.from_step}: the checklist has steps 1..{len(checklist.steps)}")
     profile = build_profile(args, site)
     if args.dry_run:
         return dry_run(checklist, profile)
     return _run(args, checklist, profile, site, presets)
+
+
+def checklist_path(text: str) -> Path:
+    """The file for a CHECKLIST argument: a path, or a packaged example — ``demo:first-drive``, or
+    a path that does not exist whose file name is an example's (``resources/checklists/first-drive.yaml``
+    as the README of a checkout names it)."""
+    from kctool.resources import DEMO_SCHEME, resource_path
+
+    folder = resource_path("checklists")
+    if text.startswith(DEMO_SCHEME):
+        name = text[len(DEMO_SCHEME):]
+        path = folder / (name if name.endswith((".yaml", ".yml")) else name + ".yaml")
+        if "/" in name or "\\" in name or not path.is_file():
+            known = ", ".join(DEMO_SCHEME + p.stem for p in sorted(folder.glob("*.yaml")))
+            raise InputFileError(f"no packaged checklist {text!r} (known: {known})")
+        return path
+    path = Path(text)
+    packaged = folder / path.name
+    if not path.exists() and path.suffix in (".yaml", ".yml") and packaged.is_file():
+        print(f"{text} not found; using the packaged example {packaged}", file=sys.stderr)
+        return packaged
+    return path
 
 
 def _presets(args: argparse.Namespace):

@@ -238,3 +238,14 @@ def test_a_saved_value_that_does_not_fit_fails_its_step_not_the_run(sim_server, 
     out = capsys.readouterr().out
     assert "2 FAIL" in " ".join(out.split()) and "3 PASS" in " ".join(out.split())
     assert "demo-warehouse" in out  # the value that did not fit, named by the codec
+
+
+def test_packaged_examples_by_name_and_by_the_readme_path(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # no resources/ here: the README's path falls back to the package
+    assert main(["run", "demo:qr-task", "--dry-run"]) == 0
+    assert "QR task upload and status" in capsys.readouterr().out
+    assert main(["run", "resources/checklists/first-drive.yaml", "--dry-run"]) == 0
+    captured = capsys.readouterr()
+    assert "First drive: 9 step(s)" in captured.out and "using the packaged example" in captured.err
+    assert main(["run", "demo:nope"]) == 2
+    assert "known: demo:first-drive, demo:qr-task, demo:variables-check" in capsys.readouterr().err
