@@ -9,13 +9,12 @@ from __future__ import annotations
 
 import csv
 import io
-import os
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
+from kctool.fileio import atomic_write_bytes
 from kctool.live.series import Series
 
 BOM = "\ufeff"
@@ -53,22 +52,8 @@ def _num(v: float) -> str:
 
 
 def write_atomic(path: Path | str, data: bytes) -> None:
-    """Readers see the old file or the new one, never a part."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix="." + path.name + ".", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    """Readers see the old file or the new one, never a part (`kctool.fileio`)."""
+    atomic_write_bytes(path, data)
 
 
 def read_csv(path: Path | str) -> list[list[str]]:

@@ -24,6 +24,8 @@ from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
+from kctool.fileio import atomic_open
+
 FIELDS = ("time", "wall_clock", "direction", "endpoint", "sequence", "command", "command_name",
           "exec_code", "rtt_ms", "summary", "hex")
 
@@ -31,7 +33,7 @@ FIELDS = ("time", "wall_clock", "direction", "endpoint", "sequence", "command", 
 def write_csv(path: Path | str, records: Iterable[dict[str, Any]]) -> int:
     """Write `records` to `path`; returns the number of data rows written. Raises OSError."""
     n = 0
-    with open(path, "w", newline="", encoding="utf-8-sig") as f:
+    with atomic_open(path, "w", newline="", encoding="utf-8-sig") as f:  # a crash leaves the old file
         w = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
         w.writeheader()
         for rec in records:
