@@ -30,6 +30,8 @@ from typing import IO, Any
 TEMP_SUFFIX = ".kctool-tmp"
 #: leftovers younger than this may belong to a save running in another kctool: kept
 STALE_SECONDS = 60.0
+#: Windows refuses to replace a file another process holds open (retried, see `_replace`)
+_WINDOWS = os.name == "nt"
 _REPLACE_DELAYS = (0.01, 0.02, 0.05, 0.1, 0.1, 0.2, 0.2, 0.3)
 
 
@@ -50,7 +52,7 @@ def _replace(tmp: Path, path: Path) -> None:
             os.replace(tmp, path)
             return
         except PermissionError:
-            if delay is None or os.name != "nt":
+            if delay is None or not _WINDOWS:
                 raise
             time.sleep(delay)
 
