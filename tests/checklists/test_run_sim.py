@@ -20,7 +20,19 @@ from kctool.transport.blocking import BlockingClient
 
 def run_cli(server, *args):
     host, port = server.addresses[0]
-    return main(["run", *map(str, args), "--host", host, "--port", str(port), "--non-interactive"])
+    return main(["run", *map(str, args), "--host", host, "--port", str(port)])
+
+
+@pytest.fixture(autouse=True)
+def engineer(monkeypatch):
+    """Answers every terminal prompt: pass, with a comment (as `kctool run` asks them)."""
+    answers = []
+
+    def answer(prompt=""):
+        answers.append(prompt)
+        return "p" if "pass or fail" in prompt else "seen on site"
+    monkeypatch.setattr("builtins.input", answer)
+    return answers
 
 
 @pytest.mark.parametrize("name", ["first-drive.yaml", "variables-check.yaml", "qr-task.yaml"])
@@ -90,14 +102,14 @@ def test_dry_run_prints_the_packets_and_sends_nothing(write, capsys):
     assert "0x11" in out and "10 11 00 00 04 00 00 00 00 00 00 00" in out  # header tail + mode 0
 
 
-def test_prompts_fail_under_non_interactive_and_ask_on_the_terminal(sim_server, write, monkeypatch, capsys):
+def test_prompts_fail_under_non_interactive_and_ask_on_the_terminal(sim_server, write, tmp_path, engineer, capsys):
     path = write("q.yaml", "checklist: q\nsteps:\n  - prompt: Did the fork move up?\n")
-    assert run_cli(sim_server, path) == 1
-    assert "not answered: --non-interactive" in capsys.readouterr().out
-    answers = iter(["p", "the fork moved up"])
-    monkeypatch.setattr("builtins.input", lambda _prompt="": next(answers))
-    host, port = sim_server.addresses[0]
-    assert main(["run", str(path), "--host", host, "--port", str(port)]) == 0
+    assert run_cli(sim_server, path, "--non-interactive") == 1
+    assert "not answered: --non-interactive" in capsys.readouterr().out and not engineer
+    report = tmp_path / "q.md"
+    assert run_cli(sim_server, path, "--report", report) == 0
+    assert "Did the fork move up?" in capsys.readouterr().out and len(engineer) == 2
+    assert "Answer: **pass** — “seen on site”" in report.read_text(encoding="utf-8")
 
 
 def test_variables_from_the_command_line_and_a_site_profile(sim_server, write, examples, capsys):
@@ -246,6 +258,6 @@ def test_packaged_examples_by_name_and_by_the_readme_path(capsys, tmp_path, monk
     assert "QR task upload and status" in capsys.readouterr().out
     assert main(["run", "resources/checklists/first-drive.yaml", "--dry-run"]) == 0
     captured = capsys.readouterr()
-    assert "First drive: 9 step(s)" in captured.out and "using the packaged example" in captured.err
+    assert "First drive: 10 step(s)" in captured.out and "using the packaged example" in captured.err
     assert main(["run", "demo:nope"]) == 2
     assert "known: demo:first-drive, demo:qr-task, demo:variables-check" in capsys.readouterr().err

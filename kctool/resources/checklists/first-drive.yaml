@@ -44,6 +44,8 @@ steps:
     timeout: 120
     until:
       status: 4
+  - name: The vehicle stands at the target
+    prompt: Is the vehicle standing at point ${target}, where the map shows it, and did it drive smoothly?
   - name: Check the position at the target
     send: run_status
     expect:

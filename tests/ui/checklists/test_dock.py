@@ -145,7 +145,7 @@ def test_stop_during_a_running_drive_aborts_and_sends_the_cancel(qtbot, app):
     clicked = time.monotonic()
     qtbot.mouseClick(dock.stop_button, Qt.MouseButton.LeftButton)
     assert not dock.driver.busy
-    assert states(dock)[7:] == [StepState.FAILED, StepState.SKIPPED]
+    assert states(dock)[7:] == [StepState.FAILED, StepState.SKIPPED, StepState.SKIPPED]
     assert dock.run.results[7].message == "aborted: STOP"
     qtbot.waitUntil(lambda: any(pk.header["command"] == 0x16 and pk.body.get("operation") == 1
                                 for _, pk in sent), timeout=2000)
@@ -184,3 +184,36 @@ def test_the_dock_speaks_chinese(app):
     assert window.presets.append_action.text() == "追加到检查单"
     dock.open_file(resource_path("checklists", "variables-check.yaml"))
     assert dock.tree.topLevelItem(0).text(2) == "待运行"
+
+
+@pytest.fixture
+def fast_app(qtbot, settings, store):
+    settings.set("simulator/time_scale", 10.0)  # the drive of first-drive takes ~1 s
+    make, cleanup = app_window_factory(qtbot, settings, store, docks=False)
+    window, controller = make()
+    dock = attach_checklists(window, controller)
+    window.docks["checklists"].show()
+    yield window, controller, dock
+    cleanup()
+
+
+def test_first_drive_step_by_step_with_its_prompt_and_the_report(qtbot, fast_app, tmp_path):
+    """The issue's "done when" in the GUI: the packaged first drive, Step by Step, a prompt answered,
+    the report saved."""
+    _window, _controller, dock = fast_app
+    assert dock.open_file(resource_path("checklists", "first-drive.yaml"))
+    n = dock.tree.topLevelItemCount()
+    for i in range(n):
+        assert dock.selected_index() == i
+        qtbot.mouseClick(dock.step_button, Qt.MouseButton.LeftButton)
+        if dock.run.results[i].step.kind == "prompt":
+            qtbot.waitUntil(dock.prompt.isVisible, timeout=3000)
+            assert "point 2" in dock.prompt_label.text()
+            qtbot.keyClicks(dock.comment_edit, "on point 2, smooth")
+            qtbot.mouseClick(dock.pass_button, Qt.MouseButton.LeftButton)
+        qtbot.waitUntil(lambda: not dock.driver.busy, timeout=20000)
+        assert dock.run.results[i].state is StepState.PASSED, dock.run.results[i].message
+    out = tmp_path / "first-drive.html"
+    dock.save_report(out)
+    page = out.read_text(encoding="utf-8")
+    assert "PASSED — 10 passed, 0 failed" in page and "on point 2, smooth" in page
