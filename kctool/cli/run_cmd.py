@@ -74,7 +74,7 @@ def build_profile(args: argparse.Namespace, site: dict[str, Any]):
 
     conn = {k: v for k, v in site.items() if k in ("name", "site", "auth_code", "endpoints", "pacing_ms",
                                                    "timeout_ms", "read_retries", "bind_address")}
-    if args.host or not conn.get("endpoints"):
+    if args.host or args.port or not conn.get("endpoints"):
         conn["endpoints"] = {"variables": f"{args.host or site.get('host', '127.0.0.1')}:{args.port or DEFAULT_PORT}"}
     if args.auth:
         conn["auth_code"] = parse_auth(args.auth).hex()
@@ -154,7 +154,9 @@ def _run(args, checklist, profile, site: dict, presets) -> int:
           flush=True)
     capture = _open_capture(args.pcap)
     try:
-        with BlockingClient(profile, on_event=_capture_hook(capture) if capture else None) as client:
+        with BlockingClient(profile) as client:
+            if capture is not None:
+                client.on_event = _capture_hook(capture, _local_address(client))
             runner = BlockingRunner(client, run, ask=_terminal_ask(args.non_interactive), armed=args.arm,
                                     exempt=exempt)
             report = runner.execute(args.from_step - 1)
@@ -223,14 +225,22 @@ def _open_capture(path: str | None):
     return open_writer(path)
 
 
-def _capture_hook(writer):
+def _local_address(client) -> tuple[str, int]:
+    """Our end of the exchanges as the capture shows it (an unbound socket says 0.0.0.0)."""
+    host, port = client.local_address[:2]
+    if host in ("0.0.0.0", "::"):
+        host = client.profile.bind_address or "127.0.0.1"
+    return host, port
+
+
+def _capture_hook(writer, local: tuple[str, int]):
     from kctool.session.events import DatagramReceived, DatagramSent
 
     def on_event(ev: Any) -> None:
         if isinstance(ev, DatagramSent):
-            writer.write(time.time(), ("127.0.0.1", 0), ev.addr, ev.data, _summary(ev.data))
+            writer.write(time.time(), local, ev.addr, ev.data, _summary(ev.data))
         elif isinstance(ev, DatagramReceived):
-            writer.write(time.time(), ev.addr, ("127.0.0.1", 0), ev.data, ev.packet.summary())
+            writer.write(time.time(), ev.addr, local, ev.data, ev.packet.summary())
     return on_event
 
 

@@ -76,3 +76,5 @@ def test_pcap_holds_every_datagram_of_the_run(sim_server, write, tmp_path, capsy
     log = load_capture(pcap)
     codes = sorted(r.code for r in log.records)
     assert codes == [0x15, 0x15, 0x17, 0x17]  # two requests, two replies
+    ports = {r.src[1] for r in log.records if r.is_request}
+    assert len(ports) == 1 and 0 not in ports  # our socket's real port
