@@ -18,3 +18,81 @@ def test_import_contracts_hold():
         pytest.fail("lint-imports (import-linter) is not installed; install the test extra")
     r = subprocess.run([exe], cwd=REPO, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_the_contract_alone_fails_on_an_indirect_qt_import(tmp_path):
+    """A Qt-free package reaching Qt through another module (here kctool.tasks → kctool.ui.i18n
+    → PySide6) breaks the contract; no runtime import test is needed to notice."""
+    exe = shutil.which("lint-imports") or str(Path(sys.executable).parent / "lint-imports")
+    shutil.copytree(REPO / "kctool", tmp_path / "kctool",
+                    ignore=shutil.ignore_patterns("__pycache__", "resources"))
+    shutil.copy(REPO / "pyproject.toml", tmp_path / "pyproject.toml")
+    (tmp_path / "kctool" / "tasks" / "probe.py").write_text(
+        "def language():\n    from kctool.ui import i18n  # Qt, one module away\n\n    return i18n.lang()\n",
+        encoding="utf-8")
+    env = {"PYTHONPATH": str(tmp_path), "PATH": str(Path(sys.executable).parent) + ":/usr/bin:/bin",
+           "HOME": str(tmp_path)}
+    r = subprocess.run([exe], cwd=tmp_path, capture_output=True, text=True, timeout=180, env=env)
+    assert r.returncode != 0, r.stdout
+    assert "kctool.tasks is not allowed to import PySide6" in r.stdout
+    assert "kctool.tasks.probe -> kctool.ui.i18n" in r.stdout
+
+
+def _cycles(graph, modules) -> list[list[str]]:  # noqa: ANN001
+    """Strongly connected groups of more than one module (Tarjan), among `modules`."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    on: set[str] = set()
+    out: list[list[str]] = []
+    counter = [0]
+
+    def visit(v: str) -> None:
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in graph.find_modules_directly_imported_by(v):
+            if w not in modules:
+                continue
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for m in sorted(modules):
+        if m not in index:
+            visit(m)
+    return out
+
+
+@pytest.mark.parametrize("package", ["kctool.tasks", "kctool.presets", "kctool.maps", "kctool.protocol.commands",
+                                     "kctool.sim", "kctool.session"])
+def test_no_import_circles(package):
+    """Function-level imports count (grimp sees them): a lazy import is no way out of a circle."""
+    grimp = pytest.importorskip("grimp")
+    graph = grimp.build_graph("kctool", exclude_type_checking_imports=True)
+    modules = {m for m in graph.modules if m == package or m.startswith(package + ".")}
+    modules.discard(package)  # a package's __init__ re-exports its modules; that is no circle
+    assert _cycles(graph, modules) == []
+
+
+def test_the_cycle_finder_finds_a_cycle():
+    class G:
+        edges = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}
+
+        def find_modules_directly_imported_by(self, m):  # noqa: ANN001
+            return self.edges.get(m, set())
+
+    assert _cycles(G(), {"a", "b", "c", "d"}) == [["a", "b", "c"]]
