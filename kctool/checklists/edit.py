@@ -12,6 +12,7 @@ from pathlib import Path
 
 from kctool.checklists.errors import ChecklistError, Problem
 from kctool.checklists.loader import loads_checklist
+from kctool.fileio import atomic_write_text
 
 
 def preset_step_text(folder: str, name: str) -> str:
@@ -25,8 +26,6 @@ def append_preset_step(path: str | Path, folder: str, name: str, *, presets=None
 
     Raises `ChecklistError` — and leaves the file as it was — when the result would not load:
     the file is already invalid, or ``steps:`` is not its last key."""
-    from kctool.presets.store import atomic_write
-
     p = Path(path)
     old = p.read_text(encoding="utf-8-sig")
     text = old + ("" if old.endswith("\n") or not old else "\n") + preset_step_text(folder, name)
@@ -41,4 +40,4 @@ def append_preset_step(path: str | Path, folder: str, name: str, *, presets=None
     if not appended:
         raise ChecklistError([Problem(str(p), None, "", "the step cannot be appended: 'steps:' must be the "
                                                          "file's last key")])
-    atomic_write(p, text)
+    atomic_write_text(p, text)

@@ -18,15 +18,14 @@ from pathlib import Path
 from typing import Any
 
 from kctool import __version__
+from kctool.fileio import atomic_write_text
 from kctool.checklists.expect import got_text
 from kctool.checklists.results import PacketRecord, RunReport, StepResult, StepState
 from kctool.protocol.jsonify import plain
 
 
 def _atomic(path: Path | str, text: str) -> None:
-    from kctool.presets.store import atomic_write
-
-    atomic_write(Path(path), text)
+    atomic_write_text(path, text)
 
 
 def _when(t: float | None) -> str:

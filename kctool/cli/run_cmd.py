@@ -168,12 +168,14 @@ def _run(args, checklist, profile, site: dict, presets) -> int:
     s = report.summary
     print(f"{'PASSED' if s.ok else 'FAILED'}: {s.passed} passed, {s.failed} failed, {s.skipped} skipped"
           + (f", {s.pending} not run" if s.pending else ""))
-    if args.junit:
-        write_junit(report, args.junit)
-        print(f"JUnit: {args.junit}")
-    if args.report:
-        write_report(report, args.report)
-        print(f"report: {args.report}")
+    for path, write in ((args.junit, write_junit), (args.report, write_report)):
+        if not path:
+            continue
+        try:
+            write(report, path)
+        except OSError as exc:
+            raise InputFileError(f"cannot write it: {exc.strerror or exc}", path=path) from None
+        print(f"{'JUnit' if write is write_junit else 'report'}: {path}")
     if args.pcap:
         print(f"capture: {args.pcap}")
     return 0 if s.ok else EXIT_FAILED

@@ -78,3 +78,12 @@ def test_pcap_holds_every_datagram_of_the_run(sim_server, write, tmp_path, capsy
     assert codes == [0x15, 0x15, 0x17, 0x17]  # two requests, two replies
     ports = {r.src[1] for r in log.records if r.is_request}
     assert len(ports) == 1 and 0 not in ports  # our socket's real port
+
+
+def test_a_report_that_cannot_be_written_is_one_sentence(sim_server, write, tmp_path, capsys):
+    path = write("c.yaml", "checklist: c\nsteps:\n  - send: run_status\n")
+    host, port = sim_server.addresses[0]
+    out = path / "r.html"  # under a file, not a folder
+    assert main(["run", str(path), "--host", host, "--port", str(port), "--report", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert f"kctool: error: {out}: cannot write it:" in err.strip().splitlines()[-1]
