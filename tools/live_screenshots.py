@@ -44,9 +44,9 @@ def shoot(app, out: Path, lang: str, size: tuple[int, int], tmp: Path) -> None:
     window.resize(*size)
     window.show()
     parts = controller.live
+    pump(800)  # the window laid out, as a user sees it before plotting
     for code, path in ((0x17, "battery"), (0x17, "x"), (0x17, "task_status")):
         parts.plots.plot_field(code, path)
-    parts.strip.poll_check.setChecked(True)  # 0x17 once a second for the 0x17 series
     window.select_command(0x16, {"operation": 0, "point_id": "2"})
     window.workbench.send()
     pump(1500)

@@ -1730,7 +1730,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     <name>PlotDock</name>
     <message>
         <source>Plot preset “{name}” saved</source>
-        <extracomment>redraw period (ms): 20 frames a second at most, only when something changed</extracomment>
+        <extracomment>redraw period (ms): 20 frames a second at most, only when something changed the dock asks for this much height (px) when a series is plotted</extracomment>
         <translation>曲线预设“{name}”已保存</translation>
     </message>
     <message>
@@ -1746,12 +1746,12 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>{n} 分钟</translation>
     </message>
     <message>
-        <source>▶ Resume</source>
-        <translation>▶ 继续</translation>
+        <source>Resume</source>
+        <translation>继续</translation>
     </message>
     <message>
-        <source>⏸ Pause</source>
-        <translation>⏸ 暂停</translation>
+        <source>Pause</source>
+        <translation>暂停</translation>
     </message>
     <message>
         <source>Stop the plots moving; values keep recording</source>

@@ -46,6 +46,8 @@ class _Track:
         self.view = view
         self.axis = axis
         self.enum = series.ref.is_enum
+        self._shown_codes: tuple | None = None
+        self._seen: tuple = ()
         pen = pg.mkPen(colour, width=2 if self.enum else 1.5)
         self.curve = pg.PlotDataItem(pen=pen, name=series.ref.label(i18n.lang()))
         if not self.enum:
@@ -56,16 +58,29 @@ class _Track:
         axis.setTextPen(pg.mkPen(colour))
         self.label()
         if self.enum:
-            codes = [c.code for c in series.ref.meta.choices]
-            view.setYRange(min(codes) - 0.5, max(codes) + 0.5, padding=0)
             view.setMouseEnabled(y=False)
 
     def label(self) -> None:
-        lang = i18n.lang()
-        ref = self.series.ref
-        self.axis.setLabel(ref.label(lang), units=None if self.enum else (ref.unit() or None))
+        """Enum lanes get their choices as tick labels; names and units are in the dock's series
+        list, in the axis' colour (a rotated axis title is unreadable in a short plot)."""
         if self.enum:
-            self.axis.setTicks([[(c.code, (c.zh if lang == "zh" else c.en)) for c in ref.meta.choices]])
+            self._shown_codes = None  # labels again in the new language
+            self._lane_codes(tuple(self._seen))
+
+    def _lane_codes(self, seen: tuple) -> None:
+        """Label (and fit) the lane to the states the window shows: all of a long table in a
+        short lane would be unreadable. With nothing seen yet, every declared state."""
+        if seen == self._shown_codes:
+            return
+        self._shown_codes = seen
+        lang = i18n.lang()
+        choices = self.series.ref.meta.choices
+        shown = [c for c in choices if c.code in seen] if seen else list(choices)
+        codes = [c.code for c in shown] + [int(v) for v in seen if self.series.ref.meta.choice(int(v)) is None]
+        self.axis.setTicks([[(c.code, c.zh if lang == "zh" else c.en) for c in shown]
+                            + [(v, str(v)) for v in codes[len(shown):]]])
+        if codes:
+            self.view.setYRange(min(codes) - 0.5, max(codes) + 0.5, padding=0.05)
 
     def draw(self, now: float, window_s: float) -> None:
         t, v = self.series.ring.window(now - window_s, now)
@@ -75,6 +90,8 @@ class _Track:
                 t = np.concatenate(([now - window_s], t))
                 v = np.concatenate(([before], v))
             x, y = step_arrays(t - now, v, until=0.0)
+            self._seen = tuple(sorted({int(c) for c in np.unique(v).tolist()})) if v.size else ()
+            self._lane_codes(self._seen)
         else:
             x, y = t - now, v
         self.curve.setData(x, y)
@@ -191,8 +208,8 @@ class PlotCanvas(pg.GraphicsLayoutWidget):
     def retranslate(self, *_args) -> None:
         for tr in self.tracks:
             tr.label()
-        if self.plots:
-            self.plots[-1].setLabel("bottom", self.tr("time (s, 0 = newest)"))
+        if self.plots:  # no axis title (a row of height a short dock cannot spare): a tooltip
+            self.setToolTip(self.tr("time (s, 0 = newest)"))
 
     # cursor -----------------------------------------------------------------------------------
     def _on_mouse_moved(self, event) -> None:

@@ -17,7 +17,7 @@ from typing import Any
 
 from PySide6.QtCore import QBuffer, QIODevice, Qt, QTimer, Signal
 from PySide6.QtWidgets import (
-    QComboBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem, QMenu, QSplitter, QStackedWidget,
+    QComboBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem, QMenu, QSizePolicy, QSplitter, QStackedWidget, QStyle,
     QToolButton, QVBoxLayout, QWidget,
 )
 
@@ -34,6 +34,8 @@ from kctool.ui.plots.xy import XYPlot
 #: redraw period (ms): 20 frames a second at most, only when something changed
 FRAME_MS = 50
 KEY_ROLE = Qt.ItemDataRole.UserRole + 1
+#: the dock asks for this much height (px) when a series is plotted
+MIN_HEIGHT = 260
 
 
 class PlotDock(QWidget):
@@ -68,7 +70,7 @@ class PlotDock(QWidget):
     def _tool(self, checkable: bool = False) -> QToolButton:
         b = QToolButton()
         b.setCheckable(checkable)
-        b.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextOnly)
+        b.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
         b.setAutoRaise(True)
         self.bar.addWidget(b)
         return b
@@ -117,7 +119,7 @@ class PlotDock(QWidget):
         self.more_menu = QMenu(self)
         self.more_menu.aboutToShow.connect(lambda: self.actions_.fill_more_menu(self.more_menu))
         self.more_button.setMenu(self.more_menu)
-        self.bar.addStretch(1)
+        self.bar.addSpacing(8)
 
         self.canvas = PlotCanvas()
         self.canvas.readout.connect(self.on_canvas_readout)
@@ -133,7 +135,7 @@ class PlotDock(QWidget):
         self.series_list.setObjectName("plotSeriesList")
         self.series_list.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
         self.series_list.customContextMenuRequested.connect(self.on_series_list_menu)
-        self.series_list.setMinimumWidth(120)
+        self.series_list.setMinimumWidth(170)
         split = QSplitter(Qt.Orientation.Horizontal)
         split.addWidget(self.stack)
         split.addWidget(self.series_list)
@@ -144,12 +146,14 @@ class PlotDock(QWidget):
         self.readout_label = QLabel()
         self.readout_label.setObjectName("plotReadout")
         self.readout_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.readout_label.setMinimumWidth(40)
+        self.readout_label.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
+        self.bar.addWidget(self.readout_label, 1)  # the cursor readout, in the toolbar's row
         lay = QVBoxLayout(self)
         lay.setContentsMargins(2, 2, 2, 2)
         lay.setSpacing(2)
         lay.addLayout(self.bar)
         lay.addWidget(split, 1)
-        lay.addWidget(self.readout_label)
 
     # series -----------------------------------------------------------------------------------
     def plot_field(self, code: int, path: str) -> bool:
@@ -187,7 +191,7 @@ class PlotDock(QWidget):
         self.series_list.clear()
         lang = i18n.lang()
         for i, s in enumerate(series):
-            item = QListWidgetItem(s.ref.label(lang))
+            item = QListWidgetItem(_list_text(s, lang))
             item.setToolTip(s.key)
             item.setData(KEY_ROLE, s.key)
             item.setForeground(Qt.GlobalColor.black)
@@ -212,6 +216,9 @@ class PlotDock(QWidget):
         if dock is not None:
             dock.show()
             dock.raise_()
+            window = dock.parentWidget()
+            if hasattr(window, "resizeDocks") and dock.height() < MIN_HEIGHT:  # room for the plots
+                window.resizeDocks([dock], [MIN_HEIGHT + 40], Qt.Orientation.Vertical)
 
     # state ------------------------------------------------------------------------------------
     def set_window(self, seconds: int) -> None:
@@ -346,7 +353,9 @@ class PlotDock(QWidget):
         for i, s in enumerate(WINDOWS_S):
             self.window_combo.setItemText(i, self.tr("{n} s").format(n=s) if s < 60
                                           else self.tr("{n} min").format(n=s // 60))
-        self.pause_button.setText(self.tr("▶ Resume") if self.paused else self.tr("⏸ Pause"))
+        self.pause_button.setText(self.tr("Resume") if self.paused else self.tr("Pause"))
+        self.pause_button.setIcon(self.style().standardIcon(
+            QStyle.StandardPixmap.SP_MediaPlay if self.paused else QStyle.StandardPixmap.SP_MediaPause))
         self.pause_button.setToolTip(self.tr("Stop the plots moving; values keep recording"))
         self.clear_button.setText(self.tr("Clear"))
         self.clear_button.setToolTip(self.tr("Drop every recorded sample; the series stay"))
@@ -372,7 +381,7 @@ class PlotDock(QWidget):
             item = self.series_list.item(i)
             s = self.live.store.series.get(item.data(KEY_ROLE))
             if s is not None:
-                item.setText(s.ref.label(lang))
+                item.setText(_list_text(s, lang))
 
     # slots ------------------------------------------------------------------------------------
     def on_live_sampled(self) -> None:
@@ -413,6 +422,11 @@ class PlotDock(QWidget):
         menu.addAction(self.tr("Remove from the plot"), lambda k=item.data(KEY_ROLE): self.remove_series(k))
         menu.exec(self.series_list.viewport().mapToGlobal(pos))
 
+
+
+def _list_text(s, lang: str) -> str:
+    unit = s.ref.unit()
+    return s.ref.label(lang) + (f" [{unit}]" if unit else "")
 
 
 def _swatch(colour: str):

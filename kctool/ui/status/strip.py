@@ -4,7 +4,7 @@ Mode, localisation and confidence, task status and target, battery and charging,
 blocked / e-stop, and the age of the newest value — from what the session already receives
 (`LiveValues.status`); nothing is sent unless "Poll" is on (0x17 once a second, tagged
 ``("status", "poll")``). States that need attention get a colour *and* a sign and words
-("⛔ E-STOP", "⚠ blocked"), never colour alone. A new error event flashes the strip and shows
+("✖ E-STOP", "⚠ blocked"), never colour alone. A new error event flashes the strip and shows
 its meaning. Right-click a value: "Plot this field".
 """
 
@@ -135,7 +135,7 @@ class StatusStrip(QWidget):
         bat_text = "—" if bat is None else f"{bat.value * 100:.0f} %"
         charging = st.is_charging()
         low = st.battery_low()
-        self._set("battery", ("🪫 " if low else "") + self.tr("Battery: {v}").format(v=bat_text)
+        self._set("battery", ("⚠ " if low else "") + self.tr("Battery: {v}").format(v=bat_text)
                   + (" · " + self.tr("charging") if charging else "") + (" · " + self.tr("low") if low else ""),
                   "warn" if low else "")
         spd = st.get("speed")
@@ -144,7 +144,7 @@ class StatusStrip(QWidget):
             from kctool.protocol.events import describe_event
 
             why = ", ".join(describe_event(c, lang) for c in st.estop)
-            self._set("safety", "⛔ " + self.tr("E-STOP"), "bad", why)
+            self._set("safety", "✖ " + self.tr("E-STOP"), "bad", why)
         elif st.is_blocked():
             self._set("safety", "⚠ " + self.tr("blocked"), "bad")
         else:

@@ -68,8 +68,6 @@ def test_plot_drive_pause_export_and_events(qtbot, demo, tmp_path):
     assert window.docks["plots"].isVisible()
     battery, x, lane = plots.canvas.tracks
     assert lane.enum and not x.enum
-    ticks = [label for _code, label in lane.axis._tickLevels[0]]
-    assert "heading to the target" in ticks and "completed" in ticks
 
     send(qtbot, window, 0x16, NAV_BODY)
     assert window.workbench.reply_panel.packet().exec_code == 0
@@ -87,9 +85,11 @@ def test_plot_drive_pause_export_and_events(qtbot, demo, tmp_path):
     assert drawn_x is not None and np.ptp(drawn_x) > 0.5
     steps = lane.curve.getData()[1]
     assert {2.0, 4.0} <= set(steps.tolist())
+    ticks = [label for _code, label in lane.axis._tickLevels[0]]  # the lane names the states it shows
+    assert "heading to the target" in ticks and "completed" in ticks
 
     qtbot.mouseClick(plots.pause_button, Qt.MouseButton.LeftButton)
-    assert plots.paused and plots.pause_button.text() == "▶ Resume"
+    assert plots.paused and plots.pause_button.text() == "Resume"
     frozen = x.curve.getData()[0].copy()
     recorded = len(x.series.ring)
     qtbot.waitUntil(lambda: len(x.series.ring) > recorded + 2, timeout=3000)  # recording goes on
@@ -129,7 +129,7 @@ def test_plot_drive_pause_export_and_events(qtbot, demo, tmp_path):
     assert strip.flashing
     assert strip.labels["event"].isVisible() and "user emergency stop" in strip.labels["event"].text()
     qtbot.waitUntil(lambda: "E-STOP" in strip.labels["safety"].text(), timeout=3000)
-    assert strip.labels["safety"].text().startswith("⛔")  # a sign and a word, not colour alone
+    assert strip.labels["safety"].text().startswith("✖")  # a sign and a word, not colour alone
     qtbot.mouseClick(dialog.clear_event_button, Qt.MouseButton.LeftButton)
     qtbot.waitUntil(lambda: next(r for r in events.rows() if r[2] == "0x2004")[1] != "active", timeout=5000)
     qtbot.waitUntil(lambda: "E-STOP" not in strip.labels["safety"].text(), timeout=3000)

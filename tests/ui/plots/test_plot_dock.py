@@ -70,7 +70,7 @@ def test_pause_keeps_recording_and_window_and_clear(qtbot, dock, live):
     feed(live, 10)
     assert len(live.store.series["0x17:x"].ring) == n + 10
     dock.on_timer_timeout()
-    assert dock.pause_button.text() == "▶ Resume"
+    assert dock.pause_button.text() == "Resume"
     dock.set_paused(False)
     dock.set_window(10)
     dock.redraw()
@@ -152,7 +152,7 @@ def test_publishes_udp_json_to_loopback(qtbot, dock, live):
 def test_chinese_labels(qtbot, dock, live):
     dock.plot_field(0x17, "task_status")
     i18n.set_language("zh")
-    assert dock.pause_button.text() == "⏸ 暂停"
+    assert dock.pause_button.text() == "暂停"
     assert dock.series_list.item(0).text() == "0x17 当前任务状态"
     ticks = [t for _c, t in dock.canvas.tracks[0].axis._tickLevels[0]]
     assert "完成" in ticks

@@ -52,12 +52,12 @@ def test_values_and_attention(qtbot, strip):
     qtbot.waitUntil(lambda: strip.labels["mode"].text() == "Mode: manual", timeout=1000)
     t = {k: lab.text() for k, lab in strip.labels.items()}
     assert t["localisation"].startswith("⚠ Localisation: failed")
-    assert t["battery"] == "🪫 Battery: 10 % · low" and t["safety"] == "⚠ blocked"
+    assert t["battery"] == "⚠ Battery: 10 % · low" and t["safety"] == "⚠ blocked"
     assert strip.labels["safety"].property("attention") == "bad"
     assert strip.labels["battery"].property("attention") == "warn"
     live.feed(reply(0xAF, {"abnormal_events": [{"event_code": 0x2004, "level": 2}]}))
     qtbot.waitUntil(lambda: "E-STOP" in strip.labels["safety"].text(), timeout=1000)
-    assert strip.labels["safety"].text() == "⛔ E-STOP" and "user emergency stop" in strip.labels["safety"].toolTip()
+    assert strip.labels["safety"].text() == "✖ E-STOP" and "user emergency stop" in strip.labels["safety"].toolTip()
     assert strip.flashing and "0x2004 user emergency stop" in strip.labels["event"].text()
 
 
