@@ -9,7 +9,7 @@ or leaves, unknown curve types or postures, arcs drawn straight, repeated QR ids
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Literal
 
 from kctool.maps.geometry import geometry_of
@@ -20,6 +20,9 @@ Severity = Literal["error", "warning"]
 
 #: Embedded endpoint copies further than this (metres) from their point are reported.
 COORD_TOLERANCE = 1e-4
+#: Issues listed per code; the rest are counted in one closing line ("and 999,990 more of this
+#: kind"), so a map with a million bad points gives a readable report in bounded memory.
+MAX_PER_KIND = 20
 
 
 @dataclass(frozen=True, slots=True)
@@ -29,6 +32,8 @@ class Issue:
     message: str
     line: int | None = None
     element: str | None = None
+    #: the closing "and N more of this kind" line of a capped code
+    summary: bool = False
 
     def format(self, path: str | None = None) -> str:
         where = f"{path or '<map>'}:{self.line}: " if self.line else f"{path or '<map>'}: "
@@ -37,8 +42,17 @@ class Issue:
 
 @dataclass(frozen=True, slots=True)
 class ValidationReport:
+    """`issues`: at most `MAX_PER_KIND` of each code, each capped code closed by one line saying
+    how many more there are; `suppressed`: code → how many were left out (`count` adds them)."""
+
     path: str | None
     issues: tuple[Issue, ...]
+    suppressed: dict[str, int] = field(default_factory=dict, compare=False)
+
+    def count(self, code: str) -> int:
+        """How many issues of `code` the map has, listed or not."""
+        listed = sum(1 for i in self.issues if i.code == code and not i.summary)
+        return listed + self.suppressed.get(code, 0)
 
     @property
     def errors(self) -> tuple[Issue, ...]:
@@ -59,11 +73,18 @@ class ValidationReport:
         return [i.format(self.path) for i in self.issues]
 
 
-def validate(site: SiteMap) -> ValidationReport:
+def validate(site: SiteMap, *, max_per_kind: int | None = MAX_PER_KIND) -> ValidationReport:
+    """Check `site`; `max_per_kind` None lists every issue."""
     issues: list[Issue] = []
+    counts: dict[str, int] = {}
+    severity: dict[str, Severity] = {}
 
     def add(sev: Severity, code: str, msg: str, obj: object = None, element: str | None = None
             ) -> None:
+        n = counts[code] = counts.get(code, 0) + 1
+        if max_per_kind is not None and n > max_per_kind:
+            severity[code] = "error" if "error" in (sev, severity.get(code)) else sev
+            return  # counted, not built: a 1e6-point map must not make 1e6 Issue objects
         issues.append(Issue(sev, code, msg, getattr(obj, "line", None), element))
 
     _duplicates(site, add)
@@ -73,7 +94,11 @@ def validate(site: SiteMap) -> ValidationReport:
     _reachability(site, add)
     _qr_ids(site, add)
     issues.sort(key=lambda i: (i.line is None, i.line or 0))
-    return ValidationReport(site.path, tuple(issues))
+    suppressed = {code: n - max_per_kind for code, n in counts.items()
+                  if max_per_kind is not None and n > max_per_kind}
+    for code, more in suppressed.items():
+        issues.append(Issue(severity[code], code, f"… and {more:,} more of this kind", None, None, summary=True))
+    return ValidationReport(site.path, tuple(issues), suppressed)
 
 
 def _duplicates(site: SiteMap, add) -> None:  # noqa: ANN001
