@@ -154,12 +154,14 @@ def same_value(expected: Any, shown: str) -> bool:
             return False
         return got.rstrip(b"\0") == bytes(expected).rstrip(b"\0")
     if isinstance(expected, float):
+        # Wireshark prints a FLOAT with 6 significant digits and a DOUBLE with 15 (%g)
+        if shown in (format(expected, ".6g"), format(expected, ".15g")):
+            return True
         try:
             got = float(shown)
         except ValueError:
             return False
-        # Wireshark prints a FLOAT with 6 significant digits (a DOUBLE with 15): half a unit of the 6th
-        return (math.isnan(got) and math.isnan(expected)) or math.isclose(got, expected, rel_tol=5e-6, abs_tol=1e-9)
+        return math.isclose(got, expected, rel_tol=5e-6, abs_tol=1e-9)
     if isinstance(expected, int):
         try:
             return int(shown, 0) == expected

@@ -253,10 +253,14 @@ local function NUM(tvb, tree, f, off, stop, code)
 end
 
 local function TEXT(tvb, tree, f, off, stop, n)
+  -- zero-padded ASCII: the item covers the text up to its first zero byte (TvbRange:stringz()
+  -- reads past the range when the text fills it, so the bytes are scanned here)
   need(off, n, stop)
-  local r = tvb(off, n); local s = r:stringz()
-  tree:add(f, r, s)
-  return off + n, s
+  local used = 0
+  while used < n and tvb(off + used, 1):uint() ~= 0 do used = used + 1 end
+  local r = tvb(off, used > 0 and used or n)
+  tree:add(f, r)
+  return off + n, used > 0 and r:string() or ""
 end
 
 local function BYTES(tvb, tree, f, off, stop, n)
