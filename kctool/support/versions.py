@@ -1,8 +1,8 @@
 """Version information for ``kctool --version``, Help ▸ About and the support bundle.
 
-Qt-free: the PySide6 version is read from the installed distribution's metadata (or the
-``PySide6`` package's ``__version__`` in a frozen build); PySide6 wheels ship the Qt of the same
-version, and the GUI adds the Qt it actually runs (``qVersion()``) where it has it.
+Qt-free: the PySide6 version is read from the installed distribution's metadata (a frozen build
+carries it); PySide6 wheels ship the Qt of the same version, and Help ▸ About shows the Qt it
+actually runs (``qVersion()``).
 The build date is written into ``kctool/resources/build-info.json`` by ``packaging/build.py``;
 outside a release build it is "development".
 """
@@ -37,15 +37,8 @@ def dist_version(name: str) -> str | None:
 
 
 def pyside_version() -> str | None:
-    found = dist_version("PySide6-Essentials") or dist_version("PySide6")
-    if found:
-        return found
-    try:
-        import PySide6  # noqa: PLC0415 - the package only, not Qt's modules
-
-        return getattr(PySide6, "__version__", None)
-    except ImportError:
-        return None
+    """From the distribution's metadata (the frozen build carries it: packaging/kctool.spec)."""
+    return dist_version("PySide6-Essentials") or dist_version("PySide6")
 
 
 def build_info() -> dict:

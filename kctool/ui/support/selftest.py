@@ -1,12 +1,13 @@
 """``kctool --demo --self-test``: open the window, wait for its first paint, print what loaded
 and exit — 0 when the map, both translations (ours and Qt's qtbase_zh_CN) and the built-in
-simulator are there, 1 otherwise. Used by the installed-wheel test and the frozen build's smoke
+simulator are there, 1 otherwise. The report line also goes to ``$KCTOOL_SELF_TEST_REPORT`` when
+set (a windowed Windows build has no stdout). Used by the installed-wheel test and the frozen build's smoke
 test, where "it opens" must be proven without a person looking."""
 
 from __future__ import annotations
 
 import json
-import sys
+import os
 
 from PySide6.QtCore import QEvent, QLibraryInfo, QObject, QTimer, QTranslator
 from PySide6.QtWidgets import QApplication
@@ -61,9 +62,12 @@ class _FirstPaint(QObject):
 
     def finish(self, timed_out: bool = False) -> None:
         result = {"painted": False, "ok": False} if timed_out else report(self.window, self.controller)
-        print("self-test: " + json.dumps(result, ensure_ascii=False), flush=True)
-        if sys.stdout is not None:
-            sys.stdout.flush()
+        line = "self-test: " + json.dumps(result, ensure_ascii=False)
+        print(line, flush=True)
+        report_to = os.environ.get("KCTOOL_SELF_TEST_REPORT")  # a windowed build has no stdout
+        if report_to:
+            with open(report_to, "w", encoding="utf-8") as f:
+                f.write(line + "\n")
         QApplication.exit(0 if result["ok"] else 1)
 
 
