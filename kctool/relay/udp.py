@@ -21,11 +21,21 @@ RECV_SIZE = 65535
 TICK = 0.25  # s: the loop wakes at least this often (subscription expiry)
 
 
+def _resolved(pair) -> Pair:
+    """Host names looked up once (replies are matched to the vehicle's address, not its name)."""
+    listen, up = (pair.listen, pair.upstream) if isinstance(pair, Pair) else pair
+    try:
+        host = socket.gethostbyname(up[0])
+    except OSError as exc:
+        raise KctoolError(f"relay: cannot resolve {up[0]!r}: {exc.strerror or exc}") from None
+    return Pair((listen[0] or "0.0.0.0", listen[1]), (host, up[1]))
+
+
 class UdpRelay:
     def __init__(self, pairs: list[Pair] | list[tuple], *, on_event: Callable[[object], None] | None = None,
                  bind_host: str | None = None, core: RelayCore | None = None,
                  clock: Callable[[], float] = time.time) -> None:
-        self.core = core or RelayCore(pairs)
+        self.core = core or RelayCore([_resolved(p) for p in pairs])
         self.on_event = on_event
         self.clock = clock
         self.bind_host = bind_host

@@ -123,3 +123,25 @@ def test_cli_relay_fail_on_findings_exit_code_and_json(sim, tmp_path):
     assert any(o.get("finding") == "too-fast" and o.get("side") == "dispatcher" for o in objs)
     assert any(o.get("side") == "vehicle" and o.get("direction") == "reply" and "rtt_ms" in o for o in objs)
     assert objs[-1]["summary"]["findings"][0]["finding"] == "too-fast"
+
+
+def test_the_vehicle_given_by_name_is_looked_up_once(sim):
+    events = []
+    r = UdpRelay([(("127.0.0.1", 0), ("localhost", sim.addresses[0][1]))], on_event=events.append).start()
+    try:
+        assert r.core.pairs[0].upstream == ("127.0.0.1", sim.addresses[0][1])
+        c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        c.bind(("127.0.0.1", 0))
+        c.settimeout(2)
+        c.sendto(p.encode_request(0x17, sequence=3), r.addresses[0])
+        assert p.decode(c.recvfrom(65535)[0]).header["sequence"] == 3
+        c.close()
+    finally:
+        r.stop()
+        r.close()
+
+
+def test_a_taken_port_is_one_sentence(sim):
+    from kctool.errors import KctoolError
+    with pytest.raises(KctoolError, match=r"relay: cannot listen on 127.0.0.1:\d+"):
+        UdpRelay([(sim.addresses[0], sim.addresses[0])])
