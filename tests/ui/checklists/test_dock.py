@@ -217,3 +217,17 @@ def test_first_drive_step_by_step_with_its_prompt_and_the_report(qtbot, fast_app
     dock.save_report(out)
     page = out.read_text(encoding="utf-8")
     assert "PASSED — 10 passed, 0 failed" in page and "on point 2, smooth" in page
+
+
+def test_esc_in_the_prompt_is_stop(qtbot, app, tmp_path):
+    _window, _controller, dock = app
+    path = tmp_path / "dock.yaml"
+    path.write_text(TEXT, encoding="utf-8")
+    dock.open_file(path)
+    qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
+    qtbot.waitUntil(dock.prompt.isVisible, timeout=5000)
+    dock.comment_edit.setFocus()
+    qtbot.keyClick(dock.comment_edit, Qt.Key.Key_Escape)
+    qtbot.waitUntil(lambda: not dock.driver.busy, timeout=2000)
+    assert states(dock) == [StepState.PASSED, StepState.FAILED, StepState.SKIPPED]
+    assert not dock.prompt.isVisible() and dock.run_button.isEnabled()
