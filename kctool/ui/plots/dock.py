@@ -121,6 +121,10 @@ class PlotDock(QWidget):
         self.more_button.setMenu(self.more_menu)
         self.bar.addSpacing(8)
 
+        self._build_body()
+
+    def _build_body(self) -> None:
+        """The plots (or the hint, or XY) beside the series list, under the toolbar row."""
         self.canvas = PlotCanvas()
         self.canvas.readout.connect(self.on_canvas_readout)
         self.xy = XYPlot()
