@@ -300,18 +300,28 @@ class MapGeometry:
         cached = self._paths.get(step)
         if cached is not None:
             return cached
-        k = len(self.kind)
+        out = self.sample(None, step, max_segments)
+        self._paths[step] = out
+        return out
+
+    def sample(self, curves: np.ndarray | None, step: float = 0.1, max_segments: int = 256) -> CurvePaths:
+        """The curves with indices `curves` (all if None) sampled as `paths` does, not cached:
+        the canvas tessellates one tile of curves at a time. `curve_index` holds the indices
+        into the whole map's curves."""
+        sel = np.arange(len(self.kind)) if curves is None else np.asarray(curves, dtype=np.int64)
+        k = len(sel)
         nseg = np.ones(k, dtype=np.int64)
-        curved = self.kind != LINE
+        curved = self.kind[sel] != LINE
         with np.errstate(invalid="ignore"):
-            want = np.ceil(np.nan_to_num(self.lengths[curved]) / step)
+            want = np.ceil(np.nan_to_num(self.lengths[sel][curved]) / step)
         nseg[curved] = np.clip(want, 1, max_segments).astype(np.int64)
         npts = nseg + 1
         offsets = np.zeros(k + 1, dtype=np.int64)
         np.cumsum(npts, out=offsets[1:])
         total = int(offsets[-1])
-        cidx = np.repeat(np.arange(k), npts)
-        t = (np.arange(total) - offsets[:-1][cidx]) / nseg[cidx]
+        local = np.repeat(np.arange(k), npts)
+        t = (np.arange(total) - offsets[:-1][local]) / nseg[local]
+        cidx = sel[local]
         kind = self.kind[cidx]
         xy = np.empty((total, 2))
         p = self.control
@@ -330,9 +340,7 @@ class MapGeometry:
         xy[m, 1] = self.center[ci, 1] + self.radius[ci] * np.sin(ang)
         connect = np.ones(total, dtype=bool)
         connect[offsets[1:] - 1] = False
-        out = CurvePaths(xy[:, 0].copy(), xy[:, 1].copy(), connect, offsets, cidx)
-        self._paths[step] = out
-        return out
+        return CurvePaths(xy[:, 0].copy(), xy[:, 1].copy(), connect, offsets, cidx)
 
     def nearest_point(self, x: float, y: float) -> tuple[Point, float] | None:
         """The closest point to (x, y) and its distance in metres; None on an empty map."""

@@ -18,17 +18,20 @@ Never one item per element. Each layer is one QGraphicsItem that paints many ele
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QPointF, QRectF, Qt
+from PySide6.QtCore import QPointF, QRectF, Qt, QTimer
 from PySide6.QtGui import (
-    QBrush, QColor, QFont, QFontMetricsF, QImage, QPainter, QPainterPath, QPen, QPolygonF, QStaticText,
-    QTransform,
+    QBrush, QColor, QFont, QFontMetricsF, QImage, QPainter, QPainterPath, QPen, QPixmap, QPolygonF,
+    QStaticText, QTransform,
 )
+from pyqtgraph.graphicsItems.ScatterPlotItem import renderSymbol
 
 from kctool.maps import Area, ExamineArea, MapGeometry
+from kctool.maps.geometry import ARC, BEZIER
 from kctool.ui.map import style
 
 EMPTY = QRectF()
@@ -107,15 +110,26 @@ class _Tile:
 
 
 class CurveLayer(MapLayer):
-    """The curves selected by a mask, one pen (e.g. normal, or red dashed for forbidden)."""
+    """The curves selected by a mask, one pen (e.g. normal, or red dashed for forbidden).
+
+    Curves are grouped into spatial tiles; each (tile, level of detail) is tessellated into one
+    QPainterPath the first time a frame shows it, then reused: entering a finer scale band
+    costs the tiles in view, once. A frame builds at most `BUILD_MS` of new tiles; tiles left
+    for later are drawn from a coarser level already built and refined on the next frame, so
+    the first zoom-in does not stall on tessellation.
+    """
 
     #: Sampling steps (m) of the levels of detail, coarse to fine.
     LEVELS = (2.0, 0.5, 0.12, 0.03)
     #: Target segment length on screen (px); the coarsest level at or below it is drawn.
     SEGMENT_PX = 2.5
-    CURVES_PER_TILE = 600
-    #: Up to this many vertices in a frame: antialiased, wider lines.
-    FINE_VERTICES = 12_000
+    CURVES_PER_TILE = 250
+    #: Up to this many vertices in a frame: wider lines. Qt's raster engine strokes cosmetic
+    #: pens of width 1 (aliased or antialiased) in a fast path; wider ones go through the
+    #: general stroker at ~13 µs a vertex (measured: 10k vertices 130 ms at 1.3 px, 0.3 ms at 1 px).
+    FINE_VERTICES = 1_500
+    #: New tessellation per frame (ms); the rest waits for the next frame.
+    BUILD_MS = 6.0
 
     def __init__(self, colour_spec: str, *, dashed: bool = False) -> None:
         super().__init__()
@@ -123,9 +137,11 @@ class CurveLayer(MapLayer):
         self._dashed = dashed
         self._geo: MapGeometry | None = None
         self._mask = np.zeros(0, dtype=bool)
-        self._levels: dict[float, list[_Tile]] = {}
+        self._tile_curves: list[np.ndarray] = []  # curve indices per tile
+        self._tile_rects: list[QRectF] = []
+        self._built: dict[float, dict[int, _Tile]] = {}  # level → tile number → tessellated tile
         self._whole: dict[float, _Tile] = {}
-        self._tile_of_curve = np.zeros(0, dtype=np.int64)
+        self._refine_pending = False
         self.last_level: float | None = None
         self.last_vertices = 0
 
@@ -140,8 +156,9 @@ class CurveLayer(MapLayer):
     def set_curves(self, geo: MapGeometry | None, mask: np.ndarray | None = None) -> None:
         """Draw the curves of `geo` where `mask` (bool per curve) is true."""
         self._geo = geo
-        self._levels.clear()
+        self._built.clear()
         self._whole.clear()
+        self._tile_curves, self._tile_rects = [], []
         if geo is None or len(geo.site.curves) == 0:
             self._mask = np.zeros(0, dtype=bool)
             self._set_rect(QRectF())
@@ -165,31 +182,57 @@ class CurveLayer(MapLayer):
         with np.errstate(invalid="ignore"):
             ix = np.clip(((mx - box.left()) / max(box.width(), 1e-9) * side).astype(np.int64), 0, side - 1)
             iy = np.clip(((my - box.top()) / max(box.height(), 1e-9) * side).astype(np.int64), 0, side - 1)
-        self._tile_of_curve = np.where(mask, ix * side + iy, -1)
+        tile_of_curve = np.where(mask, ix * side + iy, -1)
+        order = np.argsort(tile_of_curve, kind="stable")
+        order = order[tile_of_curve[order] >= 0]
+        keys = tile_of_curve[order]
+        cuts = np.flatnonzero(np.diff(keys)) + 1
+        self._tile_curves = np.split(order, cuts)
+        # a tile's extent from its coarse samples (+ the finer levels' deviation, at most ~0.5 m)
+        pt_tile = tile_of_curve[coarse.curve_index]
+        for curves in self._tile_curves:
+            m = (pt_tile == tile_of_curve[curves[0]]) & finite
+            self._tile_rects.append(_box(coarse.x[m], coarse.y[m], 0.5))
         self._set_rect(box)
 
+    def _tile(self, step: float, k: int) -> _Tile:
+        """Tile `k` tessellated at `step` (built once, then kept)."""
+        built = self._built.setdefault(step, {})
+        tile = built.get(k)
+        if tile is None:
+            assert self._geo is not None
+            px = self._geo.sample(self._tile_curves[k], step)
+            conn = px.connect.copy()
+            if conn.size:
+                conn[-1] = False
+            tile = built[k] = _Tile(self._tile_rects[k], path_from_arrays(px.x, px.y, conn), len(px.x))
+        return tile
+
     def _level(self, step: float) -> list[_Tile]:
-        tiles = self._levels.get(step)
-        if tiles is not None or self._geo is None:
-            return tiles or []
-        px = self._geo.paths(step)
-        sel = self._mask[px.curve_index]
-        tile = self._tile_of_curve[px.curve_index[sel]]
-        order = np.argsort(tile, kind="stable")
-        x, y = px.x[sel][order], px.y[sel][order]
-        conn = px.connect[sel][order]
-        tile = tile[order]
-        tiles = []
-        bounds = np.searchsorted(tile, np.unique(tile))
-        edges = list(bounds) + [len(tile)]
-        for a, b in zip(edges, edges[1:]):
-            tx, ty, tc = x[a:b], y[a:b], conn[a:b].copy()
-            tc[-1] = False
-            tiles.append(_Tile(_box(tx, ty, 0.5), path_from_arrays(tx, ty, tc), b - a))
-        self._levels[step] = tiles
-        # The whole level as one path too: zoomed out, one drawPath beats a hundred.
-        self._whole[step] = _Tile(self._rect, path_from_arrays(x, y, conn), len(x))
-        return tiles
+        """Every tile at `step`, built now if needed (the whole-map frames and tests use it)."""
+        if self._geo is None:
+            return []
+        return [self._tile(step, k) for k in range(len(self._tile_curves))]
+
+    def _whole_path(self, step: float) -> _Tile:
+        """The whole level as one path: zoomed out, one drawPath beats a hundred."""
+        whole = self._whole.get(step)
+        if whole is None:
+            path = QPainterPath()
+            vertices = 0
+            for t in self._level(step):
+                path.addPath(t.path)
+                vertices += t.vertices
+            whole = self._whole[step] = _Tile(self._rect, path, vertices)
+        return whole
+
+    def _fallback(self, step: float, k: int) -> _Tile | None:
+        """Tile `k` at the nearest coarser level already built, if any."""
+        for s in reversed(self.LEVELS[: self.LEVELS.index(step)]):
+            tile = self._built.get(s, {}).get(k)
+            if tile is not None:
+                return tile
+        return None
 
     def level_for(self, scale: float) -> float:
         want = self.SEGMENT_PX / max(scale, 1e-9)
@@ -198,24 +241,46 @@ class CurveLayer(MapLayer):
                 return step
         return self.LEVELS[-1]
 
+    def _tiles_for_frame(self, step: float, view: QRectF | None) -> list[_Tile]:
+        visible = [k for k, r in enumerate(self._tile_rects) if view is None or r.intersects(view)]
+        if len(visible) > 8 and len(visible) > len(self._tile_rects) // 2:
+            return [self._whole_path(step)]
+        built = self._built.get(step, {})
+        deadline = time.perf_counter() + self.BUILD_MS / 1000.0
+        out, later, fresh = [], False, 0
+        for k in visible:
+            tile = built.get(k)
+            if tile is None:
+                coarser = self._fallback(step, k)
+                # at least one new tile a frame, so refining always gets there
+                if coarser is None or not fresh or time.perf_counter() < deadline:
+                    tile = self._tile(step, k)
+                    fresh += 1
+                else:
+                    tile, later = coarser, True
+            out.append(tile)
+        if later and not self._refine_pending:  # refine once the event loop is free
+            self._refine_pending = True
+            QTimer.singleShot(0, self._refine)
+        return out
+
+    def _refine(self) -> None:
+        self._refine_pending = False
+        self.update()
+
     def paint(self, p: QPainter, *args: object) -> None:
         if self._geo is None or not self._mask.any():
             return
         scale = device_scale(p)
         step = self.level_for(scale)
-        view = self.viewRect()
-        every = self._level(step)
-        tiles = [t for t in every if view is None or t.rect.intersects(view)]
-        if len(tiles) > 8 and len(tiles) > len(every) // 2:
-            tiles = [self._whole[step]]
+        tiles = self._tiles_for_frame(step, self.viewRect())
         vertices = int(sum(t.vertices for t in tiles))
         self.last_level, self.last_vertices = step, vertices
-        # Qt's raster engine has a fast path only for aliased one-pixel cosmetic pens; wider
-        # or antialiased lines go through the general stroker, ~50x slower. Only a frame with
-        # few vertices gets the nicer pen.
+        # One-pixel lines, antialiased, always (the fast path); wider ones only for a frame
+        # with few vertices (see FINE_VERTICES).
         fine = vertices <= self.FINE_VERTICES
         width = min(3.0, max(1.3, 0.06 * scale)) if fine else 1.0
-        p.setRenderHint(QPainter.RenderHint.Antialiasing, bool(fine))
+        p.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         pen = cosmetic_pen(self._colour, width, dashed=self._dashed)
         if not fine:
             pen.setCapStyle(Qt.PenCapStyle.FlatCap)
@@ -228,8 +293,6 @@ class CurveLayer(MapLayer):
 # -- direction arrows ---------------------------------------------------------------------------
 class ArrowLayer(MapLayer):
     """An arrowhead at the middle of each curve long enough on screen, pointing start → end."""
-
-    SAMPLING = 0.12
 
     def __init__(self, colour_spec: str, forbidden_spec: str) -> None:
         super().__init__()
@@ -260,28 +323,30 @@ class ArrowLayer(MapLayer):
         coarse = geo.paths(CurveLayer.LEVELS[0])
         ok = np.isfinite(coarse.x) & np.isfinite(coarse.y)
         self._set_rect(_box(coarse.x[ok], coarse.y[ok], margin=1.0))
+        self._midpoints()  # ~tens of ms for 60k curves: at load, not in the first frame with arrows
 
     def _midpoints(self) -> None:
-        """Position and direction halfway along every curve, from the sampled polylines."""
+        """Position and travel direction halfway along every curve, in closed form per kind
+        (line, cubic Bézier at t = ½, arc at half its sweep): no tessellation, so the first
+        frame that shows arrows does not wait for one."""
         assert self._geo is not None
-        px = self._geo.paths(self.SAMPLING)
-        n = px.offsets[1:] - px.offsets[:-1]
-        j0 = px.offsets[:-1] + (n - 1) // 2
-        j1 = np.minimum(j0 + 1, px.offsets[1:] - 1)
-        x0, y0, x1, y1 = px.x[j0], px.y[j0], px.x[j1], px.y[j1]
-        odd = (n - 1) % 2 == 1  # an odd number of segments: the middle is inside segment j0
-        mid = np.stack([np.where(odd, (x0 + x1) / 2, x0), np.where(odd, (y0 + y1) / 2, y0)], 1)
-        d = np.stack([x1 - x0, y1 - y0], axis=1)
+        geo = self._geo
+        p = geo.control
+        mid = (p[:, 0] + p[:, 3]) / 2
+        d = p[:, 3] - p[:, 0]
+        bz = geo.kind == BEZIER
+        mid[bz] = (p[bz, 0] + 3 * p[bz, 1] + 3 * p[bz, 2] + p[bz, 3]) / 8
+        d[bz] = p[bz, 3] + p[bz, 2] - p[bz, 1] - p[bz, 0]  # B'(½), up to a factor ¾
+        arc = (geo.kind == ARC) & np.isfinite(geo.center).all(axis=1) & (geo.radius > 0)
+        ang = geo.start_angle[arc] + geo.sweep[arc] / 2
+        mid[arc] = geo.center[arc] + geo.radius[arc, None] * np.stack([np.cos(ang), np.sin(ang)], 1)
+        d[arc] = np.sign(geo.sweep[arc])[:, None] * np.stack([-np.sin(ang), np.cos(ang)], 1)
         norm = np.hypot(d[:, 0], d[:, 1])
         with np.errstate(invalid="ignore", divide="ignore"):
             d = d / norm[:, None]
         self._mid, self._dir = mid, d
         self._ok = np.isfinite(mid).all(axis=1) & np.isfinite(d).all(axis=1) & (norm > 0)
-        # A two-way road is two curves over one line: their arrows go side by side (each on
-        # its right), not on top of each other.
-        ends = self._geo.site.curves_by_ends
-        self._twoway = np.fromiter(((c.end_id, c.start_id) in ends for c in self._geo.site.curves),
-                                   dtype=bool, count=len(self._geo.site.curves))
+        self._twoway = _reversed_exists(geo.site.curves)
 
     def paint(self, p: QPainter, *args: object) -> None:
         self.last_count = 0
@@ -334,30 +399,50 @@ class ArrowLayer(MapLayer):
         p.restore()
 
 
+def _reversed_exists(curves) -> np.ndarray:  # noqa: ANN001 - a tuple of Curve
+    """Per curve: does a curve from its end to its start exist? (a two-way road is two curves
+    over one line: their arrows go side by side, each on its right, not on top of each other)"""
+    k = len(curves)
+    s = np.fromiter((c.start.point_id for c in curves), dtype=np.int64, count=k)
+    e = np.fromiter((c.end.point_id for c in curves), dtype=np.int64, count=k)
+    if not k:
+        return np.zeros(0, dtype=bool)
+    lo = min(int(s.min()), int(e.min()))
+    span = max(int(s.max()), int(e.max())) - lo + 1
+    if span >= 1 << 31:  # ids too spread for one int64 key: compare pairs as Python tuples
+        fwd = set(zip(s.tolist(), e.tolist()))
+        return np.fromiter(((b, a) in fwd for a, b in zip(s.tolist(), e.tolist())), dtype=bool, count=k)
+    s, e = s - lo, e - lo
+    return np.isin(e * span + s, s * span + e)
+
+
 # -- points -------------------------------------------------------------------------------------
-class _PassiveScatter(pg.ScatterPlotItem):
-    """A scatter that leaves clicks and hovers to the view box (picking is done there)."""
-
-    def mouseClickEvent(self, ev) -> None:  # noqa: N802, ANN001 - pyqtgraph hook
-        ev.ignore()
-
-    def hoverEvent(self, ev) -> None:  # noqa: N802, ANN001
-        pass
+def _fragments():  # noqa: ANN202
+    """pyqtgraph's array of QPainter.PixmapFragment (what its ScatterPlotItem draws with), or
+    None where this pyqtgraph has none."""
+    try:
+        from pyqtgraph.Qt.internals import PrimitiveArray
+    except ImportError:
+        return None
+    return PrimitiveArray(QPainter.PixmapFragment, 10)
 
 
 class PointLayer(MapLayer):
     """The points of one class. Symbols while at most `style.DOTS_ABOVE` are in view, else dots.
 
-    `update_lod(view_rect)` is called by the view on every range change (not from paint, since
-    switching the child scatter on and off schedules repaints).
+    Symbols are one pre-rendered sprite stamped at each point in view with a single
+    ``drawPixmapFragments`` call (no per-point item: switching from dots to symbols costs
+    nothing but that frame's stamps). `update_lod(view_rect)` is called by the view on every
+    range change.
     """
 
     def __init__(self, symbol: str, size: float, fill: str, outline: str) -> None:
         super().__init__()
         self._symbol, self._size, self._fill, self._outline = symbol, size, fill, outline
         self.xy = np.zeros((0, 2))
-        self._poly = QPolygonF()
-        self._scatter: _PassiveScatter | None = None
+        self._sprite: QPixmap | None = None
+        self._sprite_dpr = 0.0
+        self._frags = _fragments()
         self.mode = "symbols"
 
     @property
@@ -367,25 +452,8 @@ class PointLayer(MapLayer):
     def set_points(self, xy: np.ndarray) -> None:
         xy = np.asarray(xy, dtype=float).reshape(-1, 2)
         self.xy = xy[np.isfinite(xy).all(axis=1)]
-        self._poly = pg.functions.create_qpolygonf(len(self.xy))
-        if len(self.xy):
-            pg.functions.ndarray_from_qpolygonf(self._poly)[:] = self.xy
-        if self._scatter is not None:
-            self._scatter.setParentItem(None)
-            if self._scatter.scene() is not None:
-                self._scatter.scene().removeItem(self._scatter)
-            self._scatter = None
         self.mode = ""
         self._set_rect(_box(self.xy[:, 0], self.xy[:, 1], 0.5) if len(self.xy) else QRectF())
-
-    def _ensure_scatter(self) -> _PassiveScatter:
-        if self._scatter is None:
-            self._scatter = _PassiveScatter(
-                x=self.xy[:, 0], y=self.xy[:, 1], symbol=self._symbol, size=self._size,
-                brush=pg.mkBrush(colour(self._fill)), pen=pg.mkPen(colour(self._outline), width=1.2),
-                pxMode=True, antialias=True, useCache=True)
-            self._scatter.setParentItem(self)
-        return self._scatter
 
     def in_view(self, rect: QRectF | None) -> int:
         if not len(self.xy):
@@ -394,17 +462,46 @@ class PointLayer(MapLayer):
 
     def update_lod(self, rect: QRectF | None) -> None:
         mode = "dots" if self.in_view(rect) > style.DOTS_ABOVE else "symbols"
-        if mode == self.mode:
+        if mode != self.mode:
+            self.mode = mode
+            self.update()
+
+    def _sprite_for(self, dpr: float) -> QPixmap:
+        if self._sprite is None or self._sprite_dpr != dpr:
+            img = renderSymbol(self._symbol, self._size, pg.mkPen(colour(self._outline), width=1.2),
+                               pg.mkBrush(colour(self._fill)), dpr=dpr)
+            self._sprite, self._sprite_dpr = QPixmap.fromImage(img), dpr
+        return self._sprite
+
+    def _paint_symbols(self, p: QPainter) -> None:
+        dev = p.device()
+        dpr = float(dev.devicePixelRatioF()) if dev is not None else 1.0
+        margin = self._size / max(device_scale(p), 1e-9)
+        sel = rect_mask(self.xy[:, 0], self.xy[:, 1], self.viewRect(), margin)
+        if not sel.any():
             return
-        self.mode = mode
-        if mode == "symbols" and len(self.xy):
-            self._ensure_scatter().setVisible(True)
-        elif self._scatter is not None:
-            self._scatter.setVisible(False)
-        self.update()
+        dx, dy = to_device(p, self.xy[sel, 0], self.xy[sel, 1])
+        sprite = self._sprite_for(dpr)
+        p.save()
+        p.resetTransform()
+        if self._frags is not None:
+            self._frags.resize(len(dx))
+            f = self._frags.ndarray()
+            f[:, 0], f[:, 1] = dx, dy
+            f[:, 2:6] = (0, 0, sprite.width(), sprite.height())
+            f[:, 6:10] = (1 / dpr, 1 / dpr, 0.0, 1.0)
+            p.drawPixmapFragments(*self._frags.drawargs(), sprite)
+        else:  # no batched fragments in this pyqtgraph: one drawPixmap a point
+            w, h = sprite.width() / dpr, sprite.height() / dpr
+            for x, y in zip(dx.tolist(), dy.tolist()):
+                p.drawPixmap(QPointF(x - w / 2, y - h / 2), sprite)
+        p.restore()
 
     def paint(self, p: QPainter, *args: object) -> None:
-        if self.mode != "dots" or not len(self.xy):
+        if not len(self.xy) or self.mode not in ("dots", "symbols"):
+            return
+        if self.mode == "symbols":
+            self._paint_symbols(p)
             return
         # Many points: rasterise them with numpy into one image the size of the viewport.
         # (QPainter.drawPoints with a pen wider than 1 px costs ~10 ms for 50k points; this
