@@ -58,6 +58,7 @@ class ChecklistDock(QWidget):
         lay.addWidget(self.prompt)
         lay.addWidget(split, 1)
         window.stop_requested.connect(self.on_window_stop_requested)
+        controller.profile_changed.connect(self.on_controller_profile_changed)
         i18n.language().changed.connect(self.retranslate)
         self.retranslate()
 
@@ -352,6 +353,12 @@ class ChecklistDock(QWidget):
     def on_window_stop_requested(self) -> None:
         self.prompt.hide()
         self.driver.stop(self.tr("STOP"))
+
+    def on_controller_profile_changed(self, _profile) -> None:
+        """Another vehicle: a run never goes on against a target it did not start with."""
+        if self.driver.busy:
+            self.prompt.hide()
+            self.driver.stop(self.tr("the vehicle profile changed"))
 
     def on_report_button_clicked(self) -> None:
         default = str((self.path.with_suffix(".html")) if self.path else "report.html")

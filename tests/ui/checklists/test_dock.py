@@ -231,3 +231,17 @@ def test_esc_in_the_prompt_is_stop(qtbot, app, tmp_path):
     qtbot.waitUntil(lambda: not dock.driver.busy, timeout=2000)
     assert states(dock) == [StepState.PASSED, StepState.FAILED, StepState.SKIPPED]
     assert not dock.prompt.isVisible() and dock.run_button.isEnabled()
+
+
+def test_a_run_never_goes_on_against_another_vehicle(qtbot, app, tmp_path):
+    _window, controller, dock = app
+    path = tmp_path / "dock.yaml"
+    path.write_text(TEXT, encoding="utf-8")
+    dock.open_file(path)
+    qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
+    qtbot.waitUntil(dock.prompt.isVisible, timeout=5000)
+    prof = ConnectionProfile.single("127.0.0.1", 9, timeout_ms=200)
+    controller.profiles.select(controller.profiles.add("site", "vehicle 8", prof))
+    assert not dock.driver.busy and not dock.prompt.isVisible()
+    assert states(dock) == [StepState.PASSED, StepState.FAILED, StepState.SKIPPED]
+    assert dock.run.results[1].message == "aborted: the vehicle profile changed"
