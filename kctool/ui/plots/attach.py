@@ -63,5 +63,6 @@ def attach_live(window: Any, controller: Any, settings: Any) -> LiveParts:
     if log is not None:
         log.detail.plot_requested.connect(plots.plot_field)
     plots.message.connect(lambda text: window.statusBar().showMessage(text, 8000))
+    controller.profile_changed.connect(live.forget_vehicle)
     controller.on_shutdown(live.detach)
     return LiveParts(live, plots, events, strip, bar)

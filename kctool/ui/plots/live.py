@@ -79,6 +79,17 @@ class LiveValues(QObject):
             if self.events.new_errors:
                 self.new_errors.emit(list(self.events.new_errors))
 
+    def forget_vehicle(self, *_args: Any) -> None:
+        """Another vehicle (profile): its status starts empty and the old one's events end
+        here (they are no longer observed); recorded series stay for comparison."""
+        from kctool.live.status import VehicleStatus
+
+        self.status = VehicleStatus()
+        now = self.now()
+        if self.events.update([], now, now + self.store.wall_offset):
+            self.events_changed.emit(list(self.events.changed))
+        self.status_changed.emit()
+
     # slots ------------------------------------------------------------------------------------
     def on_bridge_reply_received(self, _exchange: Any, packet: Any, _rtt: float) -> None:
         self.feed(packet)

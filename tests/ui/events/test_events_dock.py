@@ -35,3 +35,15 @@ def test_rows_appear_clear_count_and_export(qtbot, tmp_path):
     i18n.set_language("zh")
     assert dock.rows()[0][4] == "用户急停" and dock.rows()[0][3] == "错误"
     assert dock.table.horizontalHeaderItem(4).text() == "含义"
+
+
+def test_another_vehicle_starts_with_an_empty_status_and_ends_the_old_events(qtbot):
+    live = LiveValues(100)
+    dock = EventsDock(live)
+    qtbot.addWidget(dock)
+    live.feed(agv((0x2004, 2)))
+    live.feed(p.decode(p.encode_reply(0x17, {"mode": 1})))
+    assert live.status.get("mode") is not None and live.events.active
+    live.forget_vehicle()
+    assert live.status.get("mode") is None and not live.events.active
+    assert dock.rows()[0][1] != "active"
