@@ -10,7 +10,7 @@ from __future__ import annotations
 from functools import lru_cache
 from typing import Any
 
-from kctool.dissector.model import PROTO, Builder, Group, Leaf, Node, Variant, abbr_base
+from kctool.dissector.model import PROTO, Builder, Leaf, Node, Variant, abbr_base
 from kctool.protocol import Packet
 from kctool.protocol.header import Header
 

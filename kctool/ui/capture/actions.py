@@ -34,7 +34,6 @@ class CaptureActions(QObject):
         self._endpoints: dict[int, tuple[bytes, tuple, tuple]] = {}
         self.source = CaptureSource(self)  # imports
         self.source.connect_views(log=dock)
-        self.source.delivered.connect(self.on_source_delivered)
         self.replay: ReplayController | None = None
         self.replay_window = None
         self.relay_dialog = None
@@ -138,9 +137,6 @@ class CaptureActions(QObject):
             text += " · " + self.tr("{n} other packets skipped").format(n=log.skipped_total)
         self.dock.status_label.setText(text)
         return log
-
-    def on_source_delivered(self, _rec) -> None:
-        pass
 
     def on_import_action_triggered(self) -> None:
         path, _ = QFileDialog.getOpenFileName(self.dock, self.tr("Import capture"), "", self._filter())
