@@ -186,7 +186,12 @@ def _printer(checklist):
 
     marks = {StepState.PASSED: "PASS", StepState.FAILED: "FAIL", StepState.SKIPPED: "SKIP"}
 
+    live = sys.stdout.isatty()
+
     def show(index: int, r) -> None:
+        if r.state is StepState.RUNNING and live:  # a drive can take minutes: say what runs
+            print(f"{r.step.number:>5} …{'':12}{r.step.title}", end="\r", flush=True)
+            return
         if r.state not in marks:
             return
         print(f"{r.step.number:>5} {marks[r.state]} {r.elapsed:7.2f} s  {r.step.title}", flush=True)
@@ -206,7 +211,7 @@ def _terminal_ask(non_interactive: bool):
     def ask(op) -> Answer:
         if non_interactive:
             return Answer(False, "not answered: --non-interactive")
-        print(f"      ? {op.text}", flush=True)
+        print(f"\r      ? {op.text}", flush=True)
         try:
             while True:
                 verdict = input("        pass or fail [p/f]: ").strip().lower()
