@@ -46,10 +46,10 @@ _plain = plain  # the one bytes-to-hex rule: kctool.protocol.jsonify.plain
 
 
 def hexdump(data: bytes | None) -> str:
+    """16 bytes a line, each line led by its offset (the datagram's, as the hex view shows it)."""
     if data is None:
         return "—"
-    h = data.hex(" ")
-    return "\n".join(h[i:i + 48] for i in range(0, len(h), 48))  # 16 bytes a line
+    return "\n".join(f"{i:04X}  {data[i:i + 16].hex(' ')}" for i in range(0, len(data), 16)) or "(empty)"
 
 
 def heading_rows(rep: RunReport) -> list[tuple[str, str]]:
@@ -80,7 +80,8 @@ table{border-collapse:collapse;margin:.4em 0} td,th{border:1px solid #bbb;paddin
 .passed{border-left:6px solid #2e7d32} .failed{border-left:6px solid #c62828}
 .skipped,.pending{border-left:6px solid #9e9e9e}
 .state{font-weight:bold;text-transform:uppercase} .passed .state{color:#2e7d32} .failed .state{color:#c62828}
-pre{font:12px/1.3 "DejaVu Sans Mono",Consolas,monospace;margin:0;white-space:pre-wrap}
+pre{font:12px/1.3 "DejaVu Sans Mono",Consolas,monospace;margin:.2em 0 0;white-space:pre-wrap}
+.packet{margin:.4em 0;padding:.3em .5em;background:#f7f7f7;border:1px solid #ddd;break-inside:avoid}
 .ok{color:#2e7d32} .bad{color:#c62828;font-weight:bold} .muted{color:#666}
 @media print{body{margin:1cm} .step{border-color:#666}}
 @page{size:A4;margin:1.2cm}
@@ -92,15 +93,20 @@ def _e(text: Any) -> str:
 
 
 def _packets_html(packets: list[PacketRecord], total: int) -> str:
+    """Each exchange: a line saying what it was, then request and reply as hex dumps, one under
+    the other (16 bytes a line fits an A4 page; side by side would wrap)."""
     if not packets:
         return ""
-    rows = "".join(f"<tr><td>{_e(p.command)}<br><span class=muted>seq {p.sequence} · {_e(p.outcome)}"
-                   f"{'' if p.rtt_ms is None else f' · {p.rtt_ms:.1f} ms'}</span></td>"
-                   f"<td><pre>{_e(hexdump(p.sent))}</pre></td><td><pre>{_e(hexdump(p.reply))}</pre></td></tr>"
-                   for p in packets)
+    out = []
+    for p in packets:
+        rtt = "" if p.rtt_ms is None else f" · {p.rtt_ms:.1f} ms"
+        out.append(f"<div class=packet><b>{_e(p.command)}</b> <span class=muted>seq {p.sequence} · "
+                   f"{_e(p.outcome)}{rtt}</span><pre>request ({len(p.sent)} B)\n{_e(hexdump(p.sent))}\n"
+                   + (f"reply ({len(p.reply)} B)\n{_e(hexdump(p.reply))}" if p.reply is not None else "no reply")
+                   + "</pre></div>")
     more = (f"<p class=muted>{total} exchange(s); the first and the last {len(packets) - 1} are shown.</p>"
             if total > len(packets) else "")
-    return f"<table><tr><th>exchange</th><th>request (hex)</th><th>reply (hex)</th></tr>{rows}</table>{more}"
+    return "".join(out) + more
 
 
 def step_html(r: StepResult) -> str:
@@ -190,8 +196,9 @@ def _packets_md(packets: list[PacketRecord], total: int) -> list[str]:
     out: list[str] = []
     for p in packets:
         rtt = "" if p.rtt_ms is None else f", {p.rtt_ms:.1f} ms"
-        out += ["", f"{p.command}, seq {p.sequence}: {p.outcome}{rtt}", "", "```", "request " + p.sent.hex(" "),
-                "reply   " + (p.reply.hex(" ") if p.reply is not None else "—"), "```"]
+        out += ["", f"{p.command}, seq {p.sequence}: {p.outcome}{rtt}", "", "```", f"request ({len(p.sent)} B)",
+                hexdump(p.sent), f"reply ({len(p.reply)} B)" if p.reply is not None else "no reply"]
+        out += ([hexdump(p.reply)] if p.reply is not None else []) + ["```"]
     if total > len(packets):
         out += ["", f"_{total} exchange(s); the first and the last {len(packets) - 1} are shown._"]
     return out

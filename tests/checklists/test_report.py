@@ -54,7 +54,7 @@ def test_markdown_has_the_same_facts(report):
     assert "| 3 | Impossible battery | failed |" in md
     assert "Answer: **pass** — “the fork moved up <fast>”" in md
     assert "| battery > 2 | 0.9 | ✗ |" in md
-    assert "request 89 dc 0d b1" in md
+    assert "request (28 B)\n0000  89 dc 0d b1" in md
 
 
 def test_junit_has_a_case_per_step(report):
