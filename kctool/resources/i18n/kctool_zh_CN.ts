@@ -435,6 +435,10 @@
         <translation>停车</translation>
     </message>
     <message>
+        <source>the vehicle profile changed</source>
+        <translation>车辆配置已切换</translation>
+    </message>
+    <message>
         <source>Save report</source>
         <translation>保存报告</translation>
     </message>
