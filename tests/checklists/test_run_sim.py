@@ -261,3 +261,22 @@ def test_packaged_examples_by_name_and_by_the_readme_path(capsys, tmp_path, monk
     assert "First drive: 10 step(s)" in captured.out and "using the packaged example" in captured.err
     assert main(["run", "demo:nope"]) == 2
     assert "known: demo:first-drive, demo:qr-task, demo:variables-check" in capsys.readouterr().err
+
+
+def test_task_steps_upload_dispatch_orders_too(sim_server, write, tmp_path, capsys):
+    """A saved kctool-order file goes out as 0xAE; the simulator drives it (0xAF until idle)."""
+    from kctool.maps import load_map
+    from kctool.resources import resource_path
+    from kctool.tasks import OrderBuilder
+    from kctool.tasks.jsonfile import dumps_order
+
+    site = load_map(resource_path("maps", "demo-warehouse.xmap"))
+    (tmp_path / "order.json").write_text(dumps_order(OrderBuilder(site).new_order([1, 2])), encoding="utf-8")
+    path = write("o.yaml", "checklist: o\nsteps:\n  - send: switch_mode\n    set: {mode: manual}\n"
+                           "  - send: relocate\n    set: {x: 5, y: 0, angle: 0}\n"
+                           "  - poll: run_status\n    every: 0.1\n    until: {localisation_state: 3}\n"
+                           "  - send: confirm_position\n  - send: switch_mode\n    set: {mode: automatic}\n"
+                           "  - task: order.json\n"
+                           "  - poll: agv_status\n    every: 0.2\n    timeout: 20\n    until: {location.last_point_id: 2, running.agv_state: 0}\n")
+    assert run_cli(sim_server, path) == 0
+    assert "6 PASS" in " ".join(capsys.readouterr().out.split())
