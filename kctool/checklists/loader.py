@@ -222,6 +222,11 @@ class _Loader:
         for field_path, spec in raw.items():
             line = raw.line_of(field_path)
             fp = str(field_path)
+            unknown = [v for v in names_in(spec) if v not in known]
+            for var in unknown:
+                self.add(path, line, f"{where}.{fp}", f"unknown variable '${{{var}}}'{did_you_mean(var, known)}")
+            if unknown:
+                continue
             if fp != S.EXEC and cmd is not None:
                 msg = _reply_path_problem(cmd, reply, fp)
                 if msg:
@@ -241,6 +246,10 @@ class _Loader:
                         continue
                     value = substitute(value, known) if not any(known.get(v) is _LATER for v in names_in(value)) \
                         and all(v in known for v in names_in(value)) else value
+                    if isinstance(value, str) and names_in(value):
+                        # a value saved earlier in the run: its type is checked when the step runs
+                        out.append(Condition(fp, op, value, float(tol) if tol is not None else 1e-6, spec.line_of(op)))
+                        continue
                     if op in ("in", "not_in") and not isinstance(value, list):
                         self.add(path, spec.line_of(op), f"{where}.{fp}", f"'{op}' takes a list, got {value!r}")
                         continue

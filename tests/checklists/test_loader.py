@@ -139,3 +139,9 @@ def test_task_files_and_presets_are_checked(write, tmp_path):
     assert "no preset 'Site A/go to 3'; did you mean 'Site A/go to 2'?" in str(err)
     cl = load_checklist(write("p.yaml", HEAD + "  - preset: Site A/go to 2\n"), presets=store)
     assert cl.steps[0].command.code == 0x16
+
+
+def test_variables_in_conditions_are_checked_too(write):
+    err, _ = problems(write, HEAD + "  - send: position\n    save: {px: x}\n  - send: run_status\n"
+                      "    expect:\n      x: {approx: '${pxx}', tol: 0.1}\n")
+    assert str(err).endswith("c.yaml:7: step 2 expect.x: unknown variable '${pxx}'; did you mean 'px'?")
