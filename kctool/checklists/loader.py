@@ -307,8 +307,14 @@ class _Loader:
             self.add(path, item.line_of("include"), where, f"include {item['include']} includes itself (a cycle)")
             return
         own = item.get("variables") or {}
-        given = {**known, **{k: substitute(v, known) if all(x in known and known[x] is not _LATER for x in names_in(v))
-                             else v for k, v in own.items()}}
+        given = dict(known)
+        for k, v in own.items():
+            used = names_in(v)
+            for var in (x for x in used if x not in known):
+                self.add(path, own.line_of(k) if isinstance(own, YMap) else item.line, f"{where} variables.{k}",
+                         f"unknown variable '${{{var}}}'{did_you_mean(var, known)}")
+            # a value saved earlier in the run is known when the included steps run, not now
+            given[k] = _LATER if any(known.get(x) is _LATER or x not in known for x in used) else substitute(v, known)
         sub = self.load(target, given, number_prefix=f"{number}.", chain=chain)
         if sub is None:
             return
