@@ -4,7 +4,8 @@
 
 `pyside6-lupdate` keeps existing translations and marks new strings "unfinished"; translate those
 in Qt Linguist (``pyside6-linguist kctool/resources/i18n/kctool_zh_CN.ts``) or by hand, then run this again
-so `pyside6-lrelease` writes the .qm the application loads. Commit both files.
+so `pyside6-lrelease` writes the .qm the application loads. Commit both files. The protocol labels'
+catalogue (`kctool_protocol_zh_CN.ts`) is regenerated from the declarations each time.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parent.parent
 TS = REPO / "kctool" / "resources" / "i18n" / "kctool_zh_CN.ts"
 QM = TS.with_suffix(".qm")
+PROTOCOL_TS = TS.with_name("kctool_protocol_zh_CN.ts")
 
 
 def tool(name: str) -> str:
@@ -33,6 +35,13 @@ def main() -> int:
                     "-ts", str(TS.relative_to(REPO))], cwd=REPO, check=True)
     subprocess.run([tool("pyside6-lrelease"), str(TS.relative_to(REPO)), "-qm", str(QM.relative_to(REPO))],
                    cwd=REPO, check=True)
+    # the protocol labels (context "protocol"), generated from the declarations' Chinese
+    sys.path.insert(0, str(REPO))
+    from kctool.protocol.labels import catalogue_ts
+
+    PROTOCOL_TS.write_text(catalogue_ts("zh_CN"), encoding="utf-8")
+    subprocess.run([tool("pyside6-lrelease"), str(PROTOCOL_TS.relative_to(REPO)), "-qm",
+                    str(PROTOCOL_TS.with_suffix(".qm").relative_to(REPO))], cwd=REPO, check=True)
     return 0
 
 

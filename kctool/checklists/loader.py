@@ -222,11 +222,6 @@ class _Loader:
         for field_path, spec in raw.items():
             line = raw.line_of(field_path)
             fp = str(field_path)
-            unknown = [v for v in names_in(spec) if v not in known]
-            for var in unknown:
-                self.add(path, line, f"{where}.{fp}", f"unknown variable '${{{var}}}'{did_you_mean(var, known)}")
-            if unknown:
-                continue
             if fp != S.EXEC and cmd is not None:
                 msg = _reply_path_problem(cmd, reply, fp)
                 if msg:
@@ -246,10 +241,6 @@ class _Loader:
                         continue
                     value = substitute(value, known) if not any(known.get(v) is _LATER for v in names_in(value)) \
                         and all(v in known for v in names_in(value)) else value
-                    if isinstance(value, str) and names_in(value):
-                        # a value saved earlier in the run: its type is checked when the step runs
-                        out.append(Condition(fp, op, value, float(tol) if tol is not None else 1e-6, spec.line_of(op)))
-                        continue
                     if op in ("in", "not_in") and not isinstance(value, list):
                         self.add(path, spec.line_of(op), f"{where}.{fp}", f"'{op}' takes a list, got {value!r}")
                         continue
@@ -307,14 +298,8 @@ class _Loader:
             self.add(path, item.line_of("include"), where, f"include {item['include']} includes itself (a cycle)")
             return
         own = item.get("variables") or {}
-        given = dict(known)
-        for k, v in own.items():
-            used = names_in(v)
-            for var in (x for x in used if x not in known):
-                self.add(path, own.line_of(k) if isinstance(own, YMap) else item.line, f"{where} variables.{k}",
-                         f"unknown variable '${{{var}}}'{did_you_mean(var, known)}")
-            # a value saved earlier in the run is known when the included steps run, not now
-            given[k] = _LATER if any(known.get(x) is _LATER or x not in known for x in used) else substitute(v, known)
+        given = {**known, **{k: substitute(v, known) if all(x in known and known[x] is not _LATER for x in names_in(v))
+                             else v for k, v in own.items()}}
         sub = self.load(target, given, number_prefix=f"{number}.", chain=chain)
         if sub is None:
             return

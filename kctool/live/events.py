@@ -25,7 +25,7 @@ CSV_FIELDS = ("appeared", "cleared", "code", "level", "meaning_zh", "meaning_en"
 def level_text(level: int, lang: str = "en") -> str:
     for c in EVENT_LEVELS:
         if c.code == level:
-            return c.zh if lang == "zh" else c.en
+            return c.label(lang)
     return str(level)
 
 

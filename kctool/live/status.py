@@ -61,7 +61,7 @@ class Item:
     def text(self, lang: str = "en") -> str:
         if self.meta.choices:
             c = self.meta.choice(int(self.value))
-            return c.zh if (c and lang == "zh") else c.en if c else f"{int(self.value)}"
+            return c.label(lang) if c else f"{int(self.value)}"
         return f"{self.value:g}"
 
 

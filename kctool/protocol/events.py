@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from kctool.protocol import labels
 from kctool.protocol.meta import choices
 
 EVENT_LEVELS = choices({0x00: ("信息", "info"), 0x01: ("警告", "warning"), 0x02: ("错误", "error")})
@@ -87,8 +88,8 @@ def describe_event(code: int, lang: str = "en") -> str:
     """A label for any event code: its own name where known, else its kind from the ranges."""
     for c in EVENT_CODES:
         if c.code == code:
-            return c.zh if lang == "zh" else c.en
+            return c.label(lang)
     for lo, hi, zh, en in EVENT_RANGES:
         if lo <= code <= hi:
-            return f"{zh}事件 0x{code:04X}" if lang == "zh" else f"{en} event 0x{code:04X}"
+            return labels.phrase(labels.EVENT_OF_KIND, lang, kind=labels.text(zh, en, lang), code=f"{code:04X}")
     return f"0x{code:04X}"

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from kctool.protocol import labels
 from kctool.protocol.codec import Packet, decode
 from kctool.protocol.diagnostics import Span
 from kctool.protocol.meta import FieldMeta
@@ -34,7 +35,7 @@ def value_text(meta: FieldMeta, value: object, lang: str = "en") -> str:
     shown = f"0x{value:02X}" if isinstance(value, int) and meta.hex else value
     if isinstance(value, int) and meta.choices:
         c = meta.choice(value)
-        label = (c.zh if lang == "zh" else c.en) if c else ("未定义" if lang == "zh" else "undefined")
+        label = c.label(lang) if c else labels.phrase(labels.UNDEFINED, lang)
         return f"{shown} ({label})"
     if meta.hex and isinstance(value, int):
         return str(shown)

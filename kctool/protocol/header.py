@@ -20,6 +20,7 @@ Little-endian throughout. The data area follows at 0x1C.
 
 from __future__ import annotations
 
+from kctool.protocol import labels
 from kctool.protocol import types as T
 from kctool.protocol.meta import CodeTable, choices
 
@@ -78,5 +79,5 @@ Header = T.struct(
 def exec_meaning(code: int, lang: str = "en") -> str:
     for c in EXEC_CODES:
         if c.code == code:
-            return c.zh if lang == "zh" else c.en
-    return "未定义的执行码" if lang == "zh" else "undefined execution code"
+            return c.label(lang)
+    return labels.phrase(labels.UNDEFINED_EXEC, lang)

@@ -17,7 +17,7 @@ def enum_value(meta: FieldMeta, v: Any, lang: str = "en") -> Any:
     if not meta.choices or not isinstance(v, int):
         return v
     c = meta.choice(v)
-    return {"code": v, "label": (c.zh if lang == "zh" else c.en) if c else None}
+    return {"code": v, "label": c.label(lang) if c else None}
 
 
 def _bytes(v: Any) -> Any:

@@ -12,6 +12,8 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
 
+from kctool.protocol import labels
+
 
 @dataclass(frozen=True)
 class Choice:
@@ -20,6 +22,9 @@ class Choice:
     code: int
     zh: str
     en: str
+
+    def label(self, lang: str = "en") -> str:
+        return labels.text(self.zh, self.en, lang)
 
 
 class FieldKind(enum.Enum):
@@ -50,10 +55,10 @@ class FieldMeta:
     extra: dict[str, Any] = field(default_factory=dict, compare=False, hash=False)
 
     def label(self, lang: str = "en") -> str:
-        return self.zh if lang == "zh" else self.en
+        return labels.text(self.zh, self.en, lang)
 
     def help(self, lang: str = "en") -> str:
-        return self.help_zh if lang == "zh" else self.help_en
+        return labels.text(self.help_zh, self.help_en, lang)
 
     def choice(self, code: int) -> Choice | None:
         for c in self.choices:
@@ -90,7 +95,7 @@ class CodeTable(enum.IntEnum):
         return obj
 
     def label(self, lang: str = "en") -> str:
-        return self.zh if lang == "zh" else self.en
+        return labels.text(self.zh, self.en, lang)
 
     @classmethod
     def choices(cls, *members: "CodeTable") -> tuple[Choice, ...]:

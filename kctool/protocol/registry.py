@@ -15,6 +15,7 @@ from typing import Any
 import construct as cs
 
 from kctool.errors import LocalProtocolError
+from kctool.protocol import labels
 
 
 class ServiceGroup(enum.Enum):
@@ -31,7 +32,7 @@ class ServiceGroup(enum.Enum):
         self.key, self.zh, self.en = key, zh, en
 
     def label(self, lang: str = "en") -> str:
-        return self.zh if lang == "zh" else self.en
+        return labels.text(self.zh, self.en, lang)
 
 
 class Effect(enum.Enum):
@@ -124,7 +125,10 @@ class Command:
         return f"0x{self.code:02X}"
 
     def name(self, lang: str = "en") -> str:
-        return self.zh if lang == "zh" else self.en
+        return labels.text(self.zh, self.en, lang)
+
+    def help(self, lang: str = "en") -> str:
+        return labels.text(self.help_zh, self.help_en, lang)
 
     def layout(self, message_type: int) -> cs.Struct | None:
         return self.request if message_type == 0 else self.reply

@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from kctool.protocol import labels
 from kctool.protocol.commands.dispatch import ActionState, ActionStatus, AgvState, RunningStatus
 from kctool.protocol.events import describe_event
 from kctool.protocol.schema import schema_of
@@ -32,7 +33,7 @@ def label(table: dict[int, tuple[str, str]], code: int, lang: str = "en") -> str
     zh_en = table.get(code)
     if zh_en is None:
         return f"0x{code:02X}"
-    return zh_en[0] if lang == "zh" else zh_en[1]
+    return labels.text(*zh_en, lang)
 
 
 @dataclass

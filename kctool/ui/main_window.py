@@ -161,14 +161,15 @@ class MainWindow(QMainWindow):
         self.language_menu = self.view_menu.addMenu("")
         self.language_group = QActionGroup(self)
         self.language_actions: dict[str, QAction] = {}
-        for code, label in (("en", "English"), ("zh", "中文（简体）")):
+        for code, label in i18n.available_languages().items():  # one per catalogue file
             a = QAction(label, self, checkable=True)
             a.setData(code)
             a.triggered.connect(lambda _checked=False, c=code: self.set_language(c))
             self.language_group.addAction(a)
             self.language_menu.addAction(a)
             self.language_actions[code] = a
-        self.language_actions[i18n.lang()].setChecked(True)
+        if i18n.lang() in self.language_actions:
+            self.language_actions[i18n.lang()].setChecked(True)
 
         self.help_menu = mb.addMenu("")
         self.about_action = QAction(self)
@@ -375,7 +376,7 @@ class MainWindow(QMainWindow):
         code = i18n.lang()
         if code in self.language_actions:
             self.language_actions[code].setChecked(True)
-        self.status_label.setText("中文" if code == "zh" else "English")
+        self.status_label.setText(i18n.language_name(code))
 
     # slots ------------------------------------------------------------------------------------
 

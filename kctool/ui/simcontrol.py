@@ -263,10 +263,10 @@ class SimulatorDialog(QDialog):
         self.event_combo.setObjectName("simEventCode")
         for c in EVENT_CODES:
             if c.code:
-                self.event_combo.addItem(f"0x{c.code:04X} {c.zh if lang == 'zh' else c.en}", c.code)
+                self.event_combo.addItem(f"0x{c.code:04X} {c.label(lang)}", c.code)
         self.level_combo = QComboBox()
         for c in EVENT_LEVELS:
-            self.level_combo.addItem(c.zh if lang == "zh" else c.en, c.code)
+            self.level_combo.addItem(c.label(lang), c.code)
         self.level_combo.setCurrentIndex(self.level_combo.count() - 1)
         self.raise_event_button = QPushButton(self.tr("Raise"))
         self.raise_event_button.clicked.connect(lambda: self.control.raise_event(

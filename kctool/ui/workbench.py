@@ -273,7 +273,7 @@ class Workbench(QWidget):
         self.command_meta.setText(
             f"<span style='color:{colour}; font-weight:600'>● {text}</span> &nbsp;·&nbsp; "
             f"{cmd.group.label(lang)} &nbsp;·&nbsp; <code>{cmd.key}</code> &nbsp;·&nbsp; §{cmd.section}")
-        help_text = cmd.help_zh if lang == "zh" and cmd.help_zh else cmd.help_en
+        help_text = cmd.help(lang)
         self.command_help.setText(help_text)
         self.command_help.setVisible(bool(help_text))
 

@@ -139,19 +139,3 @@ def test_task_files_and_presets_are_checked(write, tmp_path):
     assert "no preset 'Site A/go to 3'; did you mean 'Site A/go to 2'?" in str(err)
     cl = load_checklist(write("p.yaml", HEAD + "  - preset: Site A/go to 2\n"), presets=store)
     assert cl.steps[0].command.code == 0x16
-
-
-def test_variables_in_conditions_are_checked_too(write):
-    err, _ = problems(write, HEAD + "  - send: position\n    save: {px: x}\n  - send: run_status\n"
-                      "    expect:\n      x: {approx: '${pxx}', tol: 0.1}\n")
-    assert str(err).endswith("c.yaml:7: step 2 expect.x: unknown variable '${pxx}'; did you mean 'px'?")
-
-
-def test_an_include_may_pass_on_a_value_saved_earlier(write):
-    write("move.yaml", "checklist: move\nsteps:\n  - send: relocate\n    set: {x: '${to_x}'}\n")
-    outer = write("o.yaml", HEAD + "  - send: position\n    save: {px: x}\n  - include: move.yaml\n"
-                                   "    variables: {to_x: '${px}'}\n")
-    cl = load_checklist(outer)
-    assert cl.steps[1].scope == {"to_x": "${px}"} and cl.steps[1].number == "2.1"
-    err, _ = problems(write, HEAD + "  - include: move.yaml\n    variables: {to_x: '${nope}'}\n")
-    assert "step 1 variables.to_x: unknown variable '${nope}'" in str(err)

@@ -76,7 +76,7 @@ class CommandTreeModel(QStandardItemModel):
                 code_item, name_item = item.child(r, 0), item.child(r, 1)
                 cmd: Command = code_item.data(COMMAND_ROLE)
                 name_item.setText(cmd.name(lang))
-                help_text = cmd.help_zh if lang == "zh" and cmd.help_zh else cmd.help_en
+                help_text = cmd.help(lang)
                 tip = f"<b>{cmd.hex} {cmd.name(lang)}</b><br>{cmd.key} · §{cmd.section} · " \
                       f"{effect_names[cmd.effect]}"
                 if help_text:

@@ -20,13 +20,13 @@ from PySide6.QtCore import QCoreApplication, QObject, Qt, Signal
 from PySide6.QtWidgets import QDialog, QDialogButtonBox, QLabel, QScrollArea, QVBoxLayout, QWidget
 
 from kctool.errors import LocalProtocolError
-from kctool.protocol import REGISTRY
+from kctool.protocol import REGISTRY, ExecCode
 from kctool.session.events import Exchange, ExchangeState, UnmatchedReply
 from kctool.session.profile import DEFAULT_PORT, NAVIGATION_PORT, ConnectionProfile, Endpoint
 from kctool.ui.connection.network import LocalAddress
 
 OK, WARN, FAIL = "ok", "warn", "fail"
-WRONG_AUTH = 0xFF
+WRONG_AUTH = ExecCode.AUTH
 #: probe commands, in order of preference (all read-only, no request body)
 PROBES = (0x17, 0xAF, 0xF2, 0xE2)
 

@@ -30,6 +30,7 @@ from kctool.errors import LocalProtocolError
 from kctool.protocol import types as T
 from kctool.protocol.fieldpath import parse_value
 from kctool.protocol.meta import FieldMeta
+from kctool.protocol import labels
 from kctool.protocol.schema import FieldInfo
 from kctool.ui import i18n
 
@@ -123,8 +124,8 @@ class NumberEditor(_EditorMixin, QDoubleSpinBox):
 def choice_text(code: int, meta: FieldMeta, lang: str) -> str:
     c = meta.choice(code)
     if c is None:
-        return f"{code}: " + ("未定义" if lang == "zh" else "undefined")
-    return f"{code}: {c.zh if lang == 'zh' else c.en}"
+        return f"{code}: " + labels.phrase(labels.UNDEFINED, lang)
+    return f"{code}: {c.label(lang)}"
 
 
 class EnumEditor(_EditorMixin, QComboBox):

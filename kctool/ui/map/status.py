@@ -84,5 +84,5 @@ def task_status_text(code: int | None, lang: str = "en") -> str:
         return ""
     for choice in TASK_STATUS:
         if choice.code == code:
-            return choice.zh if lang == "zh" else choice.en
+            return choice.label(lang)
     return f"status {code}"

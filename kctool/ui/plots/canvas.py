@@ -77,7 +77,7 @@ class _Track:
         choices = self.series.ref.meta.choices
         shown = [c for c in choices if c.code in seen] if seen else list(choices)
         codes = [c.code for c in shown] + [int(v) for v in seen if self.series.ref.meta.choice(int(v)) is None]
-        self.axis.setTicks([[(c.code, c.zh if lang == "zh" else c.en) for c in shown]
+        self.axis.setTicks([[(c.code, c.label(lang)) for c in shown]
                             + [(v, str(v)) for v in codes[len(shown):]]])
         if codes:
             self.view.setYRange(min(codes) - 0.5, max(codes) + 0.5, padding=0.05)

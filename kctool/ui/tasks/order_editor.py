@@ -70,7 +70,7 @@ def _choice_label(choices, code: int) -> str:
     lang = i18n.lang()
     for c in choices:
         if c.code == code:
-            return c.zh if lang == "zh" else c.en
+            return c.label(lang)
     return f"0x{code:02X}"
 
 

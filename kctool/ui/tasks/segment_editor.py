@@ -30,6 +30,7 @@ from PySide6.QtWidgets import (
 
 from kctool import protocol as p
 from kctool.errors import KctoolError
+from kctool.protocol import labels
 from kctool.protocol.commands.magnetic import MagneticControl
 from kctool.protocol.commands.qr import QrControl
 from kctool.protocol.diagnostics import Severity
@@ -158,7 +159,7 @@ class TaskEditor(QWidget):
         self.save_button.setText(tr("Save…"))
         self.load_button.setText(tr("Load…"))
         self.preset_button.setText(tr("Save as preset…"))
-        self.progress.setFormat(("数据包 %v/%m" if i18n.lang() == "zh" else "packet %v/%m"))
+        self.progress.setFormat(tr("packet %v/%m"))
         for ed in self.lists.values():
             ed.retranslate()
         self._build_params()
@@ -241,8 +242,8 @@ class TaskEditor(QWidget):
         data = p.encode_request(self.task.kind.command, packets[index], sequence=sequence)
         self.packet_view.set_packet(data, p.decode(data, explain=True))
         r = ranges[index]
-        title = (f"数据包 {index + 1}/{len(packets)} · 任务段 {r.start + 1}–{r.stop}" if i18n.lang() == "zh"
-                 else f"packet {index + 1}/{len(packets)} · segments {r.start + 1}–{r.stop}")
+        title = tr("packet {n}/{total} · segments {first}–{last}").format(
+            n=index + 1, total=len(packets), first=r.start + 1, last=r.stop)
         self.packet_view.set_title(title)
         return index
 
@@ -251,8 +252,8 @@ class TaskEditor(QWidget):
         try:
             t = self.task.totals()
             sizes = ", ".join(str(b) for b in t.packet_bytes) or "—"
-            text = (f"{t.segments} segment(s) · {t.packets} packet(s) · bytes per packet: {sizes}"
-                    if i18n.lang() != "zh" else f"{t.segments} 段 · {t.packets} 包 · 每包字节数: {sizes}")
+            text = tr("{segments} segment(s) · {packets} packet(s) · bytes per packet: {sizes}").format(
+                segments=t.segments, packets=t.packets, sizes=sizes)
         except KctoolError as e:
             text = str(e)
         if self.task.tagmarks is not None:
@@ -358,7 +359,7 @@ class TaskEditor(QWidget):
         self.cancel_button.setEnabled(False)
         text = result.message
         if result.exec_code is not None:
-            meaning = result.meaning_zh if i18n.lang() == "zh" else result.meaning_en
+            meaning = labels.text(result.meaning_zh, result.meaning_en, i18n.lang())
             text = f"0x{result.exec_code:02X} {meaning} — {result.message}"
         ok = result.state is UploadState.DONE
         self.status_label.setStyleSheet("" if ok else "color: #c62828;")

@@ -35,6 +35,9 @@ MARKED = (
     QT_TRANSLATE_NOOP("TaskEditor", "Magnetic task"),
     QT_TRANSLATE_NOOP("TaskEditor", "Tasks"),
     QT_TRANSLATE_NOOP("TaskEditor", "Task command"),
+    QT_TRANSLATE_NOOP("TaskEditor", "packet %v/%m"),
+    QT_TRANSLATE_NOOP("TaskEditor", "packet {n}/{total} · segments {first}–{last}"),
+    QT_TRANSLATE_NOOP("TaskEditor", "{segments} segment(s) · {packets} packet(s) · bytes per packet: {sizes}"),
 )
 
 

@@ -10,6 +10,7 @@ from PySide6.QtCore import Qt, Signal
 from PySide6.QtWidgets import QLabel, QStackedWidget, QVBoxLayout, QWidget
 
 from kctool.protocol.codec import Packet
+from kctool.protocol.header import ExecCode
 from kctool.ui import i18n
 from kctool.ui.reply.panel import ReplyPanel
 from kctool.ui.traffic.model import Direction, TrafficLogModel, TrafficRow
@@ -105,7 +106,7 @@ class PacketDetail(QWidget):
         if row.direction is Direction.SENT and row.attempt > 1:
             head.append(self.tr("attempt {n}").format(n=row.attempt))
         if row.exec_code is not None:
-            colour = "#1b5e20" if row.exec_code == 0 else "#b71c1c"
+            colour = "#1b5e20" if row.exec_code == ExecCode.OK else "#b71c1c"
             head.append(f"<span style='color:{colour}'><b>" + self.tr("exec 0x{code:02X}").format(
                 code=row.exec_code) + f" · {_esc(packet.exec_meaning(i18n.lang()))}</b></span>")
         if row.rtt is not None:
