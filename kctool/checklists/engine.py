@@ -22,14 +22,14 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Generator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from kctool.checklists.expect import CheckResult, check, field_value
 from kctool.checklists.model import Checklist, Condition, Step
 from kctool.checklists.results import Answer, PacketRecord, RunInfo, RunReport, StepResult, StepState
 from kctool.checklists.schema import EXEC
-from kctool.checklists.variables import request_body, substitute
+from kctool.checklists.variables import names_in, request_body, substitute
 from kctool.errors import KctoolError
 from kctool.protocol.registry import Command
 from kctool.session.events import Exchange, ExchangeState
@@ -235,7 +235,7 @@ class ChecklistRun:
         if res.state is not ExchangeState.ANSWERED:
             return StepState.FAILED, _no_reply(res)
         conds = expect if any(c.path == EXEC for c in expect) else [Condition(EXEC, "eq", 0)] + list(expect)
-        r.checks = check(conds, res.reply)
+        r.checks = check(self._resolved(conds, r.step), res.reply)
         bad = r.failed_checks
         if bad:
             return StepState.FAILED, "; ".join(f"expected {c.expected}, got {c.got_text}" for c in bad)
@@ -254,7 +254,7 @@ class ChecklistRun:
                 return StepState.FAILED, f"refused: {res.reason}"
             if res.state is ExchangeState.ANSWERED:
                 last = res
-                r.checks = check(s.until, res.reply)
+                r.checks = check(self._resolved(s.until, s), res.reply)
                 if not r.failed_checks:
                     self._save(r, res)
                     return StepState.PASSED, f"met after {r.exchanges} request(s)"
@@ -296,6 +296,13 @@ class ChecklistRun:
             why = "; ".join(str(d) for d in res.dropped) or "its command is gone"
             return StepState.FAILED, f"preset {r.step.preset} no longer fits the protocol: {why}"
         return (yield from self._send_and_check(r, res.command, res.body, r.step.expect))
+
+    def _resolved(self, conditions: list[Condition], step: Step) -> list[Condition]:
+        """Conditions with the values of variables saved earlier in this run put in."""
+        if not any(names_in(c.value) for c in conditions):
+            return conditions
+        scope = self._scope(step)
+        return [replace(c, value=substitute(c.value, scope)) if names_in(c.value) else c for c in conditions]
 
     def _save(self, r: StepResult, ex: Exchange) -> None:
         for var, path in r.step.save.items():

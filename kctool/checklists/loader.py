@@ -218,39 +218,50 @@ class _Loader:
             self.add(path, raw.line_of(top) if top in raw else raw.line, f"{where} set" + (f".{top}" if top else ""), str(exc))
 
     def _conditions(self, path: Path, raw: YMap, cmd: Command | None, reply, where: str, known: dict) -> list[Condition]:
-        out = []
+        out: list[Condition] = []
         for field_path, spec in raw.items():
-            line = raw.line_of(field_path)
-            fp = str(field_path)
-            if fp != S.EXEC and cmd is not None:
-                msg = _reply_path_problem(cmd, reply, fp)
-                if msg:
-                    self.add(path, line, f"{where}.{fp}", msg)
-                    continue
+            line, fp = raw.line_of(field_path), str(field_path)
+            here = f"{where}.{fp}"
+            unknown = [v for v in names_in(spec) if v not in known]
+            for var in unknown:
+                self.add(path, line, here, f"unknown variable '${{{var}}}'{did_you_mean(var, known)}")
+            msg = "" if fp == S.EXEC or cmd is None else _reply_path_problem(cmd, reply, fp)
+            if msg:
+                self.add(path, line, here, msg)
+            if unknown or msg:
+                continue
             if isinstance(spec, YMap):
-                ops = {k: v for k, v in spec.items()}
-                for k in ops:
-                    if k not in S.OPERATORS:
-                        self.add(path, spec.line_of(k), f"{where}.{fp}", f"unknown condition '{k}'{did_you_mean(k, S.OPERATORS)} "
-                                 f"(conditions: {', '.join(S.OPERATORS)})")
-                tol = ops.pop("tol", None)
-                if tol is not None and "approx" not in ops:
-                    self.add(path, spec.line_of("tol"), f"{where}.{fp}", "'tol' goes with 'approx'")
-                for op, value in ops.items():
-                    if op not in S.OPERATORS:
-                        continue
-                    value = substitute(value, known) if not any(known.get(v) is _LATER for v in names_in(value)) \
-                        and all(v in known for v in names_in(value)) else value
-                    if op in ("in", "not_in") and not isinstance(value, list):
-                        self.add(path, spec.line_of(op), f"{where}.{fp}", f"'{op}' takes a list, got {value!r}")
-                        continue
-                    if op in ("gt", "ge", "lt", "le", "approx") and (isinstance(value, bool) or not isinstance(value, (int, float))):
-                        self.add(path, spec.line_of(op), f"{where}.{fp}", f"'{op}' takes a number, got {value!r}")
-                        continue
-                    out.append(Condition(fp, op, value, float(tol) if tol is not None else 1e-6, spec.line_of(op)))
+                out.extend(self._operators(path, spec, fp, here, known))
             else:
-                out.append(Condition(fp, "eq", substitute(spec, known) if all(
-                    v in known and known[v] is not _LATER for v in names_in(spec)) else spec, line=line))
+                out.append(Condition(fp, "eq", _now(spec, known), line=line))
+        return out
+
+    def _operators(self, path: Path, spec: YMap, fp: str, here: str, known: dict) -> list[Condition]:
+        """``{gt: 0.2}``, ``{in: [2, 4]}``, ``{approx: 5.0, tol: 0.05}`` for one field."""
+        for k in spec:
+            if k not in S.OPERATORS:
+                self.add(path, spec.line_of(k), here, f"unknown condition '{k}'{did_you_mean(k, S.OPERATORS)} "
+                         f"(conditions: {', '.join(S.OPERATORS)})")
+        tol = spec.get("tol", 1e-6)
+        if "tol" in spec:
+            if "approx" not in spec:
+                self.add(path, spec.line_of("tol"), here, "'tol' goes with 'approx'")
+            if isinstance(tol, bool) or not isinstance(tol, (int, float)) or not tol >= 0:
+                self.add(path, spec.line_of("tol"), here, f"'tol' takes a number of 0 or more, got {tol!r}")
+                tol = 1e-6
+        out = []
+        for op, value in spec.items():
+            if op not in S.OPERATORS or op == "tol":
+                continue
+            value = _now(value, known)
+            later = isinstance(value, str) and bool(names_in(value))  # saved earlier: checked when it runs
+            if not later and op in ("in", "not_in") and not isinstance(value, list):
+                self.add(path, spec.line_of(op), here, f"'{op}' takes a list, got {value!r}")
+            elif not later and op in ("gt", "ge", "lt", "le", "approx") and (
+                    isinstance(value, bool) or not isinstance(value, (int, float))):
+                self.add(path, spec.line_of(op), here, f"'{op}' takes a number, got {value!r}")
+            else:
+                out.append(Condition(fp, op, value, float(tol), spec.line_of(op)))
         return out
 
     def _save(self, path: Path, raw: YMap, step: Step, reply, where: str, known: dict) -> None:
@@ -298,8 +309,14 @@ class _Loader:
             self.add(path, item.line_of("include"), where, f"include {item['include']} includes itself (a cycle)")
             return
         own = item.get("variables") or {}
-        given = {**known, **{k: substitute(v, known) if all(x in known and known[x] is not _LATER for x in names_in(v))
-                             else v for k, v in own.items()}}
+        given = dict(known)
+        for k, v in own.items():
+            used = names_in(v)
+            for var in (x for x in used if x not in known):
+                self.add(path, own.line_of(k) if isinstance(own, YMap) else item.line, f"{where} variables.{k}",
+                         f"unknown variable '${{{var}}}'{did_you_mean(var, known)}")
+            # a value saved earlier in the run is known when the included steps run, not now
+            given[k] = _LATER if any(known.get(x) is _LATER or x not in known for x in used) else substitute(v, known)
         sub = self.load(target, given, number_prefix=f"{number}.", chain=chain)
         if sub is None:
             return
@@ -310,6 +327,15 @@ class _Loader:
             cl.steps.append(s)
         for k in self.saved.get(id(sub), []):  # what the include saves is visible after it
             known[k] = _LATER
+
+
+def _now(value: Any, known: dict) -> Any:
+    """`value` with the variables known at load time put in; left as written when one of them is
+    saved by an earlier step (it is put in when the step runs)."""
+    used = names_in(value)
+    if any(v not in known or known[v] is _LATER for v in used):
+        return value
+    return substitute(value, known) if used else value
 
 
 def _reply_path_problem(cmd: Command, reply, path: str) -> str:

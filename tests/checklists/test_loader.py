@@ -86,6 +86,8 @@ def test_condition_operators_are_checked(write):
     assert "unknown condition 'gtt'; did you mean 'gt'?" in text
     assert "'in' takes a list, got 4" in text
     assert "'tol' goes with 'approx'" in text
+    err, _ = problems(write, HEAD + "  - send: run_status\n    expect:\n      x: {approx: 1, tol: wide}\n")
+    assert "'tol' takes a number of 0 or more, got 'wide'" in str(err)
 
 
 def test_variables_must_be_defined_before_use(write):
@@ -139,3 +141,19 @@ def test_task_files_and_presets_are_checked(write, tmp_path):
     assert "no preset 'Site A/go to 3'; did you mean 'Site A/go to 2'?" in str(err)
     cl = load_checklist(write("p.yaml", HEAD + "  - preset: Site A/go to 2\n"), presets=store)
     assert cl.steps[0].command.code == 0x16
+
+
+def test_variables_in_conditions_are_checked_too(write):
+    err, _ = problems(write, HEAD + "  - send: position\n    save: {px: x}\n  - send: run_status\n"
+                      "    expect:\n      x: {approx: '${pxx}', tol: 0.1}\n")
+    assert str(err).endswith("c.yaml:7: step 2 expect.x: unknown variable '${pxx}'; did you mean 'px'?")
+
+
+def test_an_include_may_pass_on_a_value_saved_earlier(write):
+    write("move.yaml", "checklist: move\nsteps:\n  - send: relocate\n    set: {x: '${to_x}'}\n")
+    outer = write("o.yaml", HEAD + "  - send: position\n    save: {px: x}\n  - include: move.yaml\n"
+                                   "    variables: {to_x: '${px}'}\n")
+    cl = load_checklist(outer)
+    assert cl.steps[1].scope == {"to_x": "${px}"} and cl.steps[1].number == "2.1"
+    err, _ = problems(write, HEAD + "  - include: move.yaml\n    variables: {to_x: '${nope}'}\n")
+    assert "step 1 variables.to_x: unknown variable '${nope}'" in str(err)

@@ -280,3 +280,14 @@ def test_task_steps_upload_dispatch_orders_too(sim_server, write, tmp_path, caps
                            "  - poll: agv_status\n    every: 0.2\n    timeout: 20\n    until: {location.last_point_id: 2, running.agv_state: 0}\n")
     assert run_cli(sim_server, path) == 0
     assert "6 PASS" in " ".join(capsys.readouterr().out.split())
+
+
+def test_conditions_may_use_values_saved_earlier_in_the_run(sim_server, write, capsys):
+    path = write("s.yaml", "checklist: s\nsteps:\n  - send: position\n    save: {px: x, here: point_id}\n"
+                           "  - send: run_status\n    expect: {x: {approx: '${px}', tol: 0.001}}\n"
+                           "  - poll: position\n    timeout: 1\n    until: {point_id: '${here}'}\n"
+                           "  - send: run_status\n    expect: {x: {gt: '${px}'}}\n")
+    assert run_cli(sim_server, path) == 1
+    out = capsys.readouterr().out
+    assert " ".join(out.split()).count("PASS") == 3
+    assert "expected x > 5.0, got 5" in out  # the saved value, put in when the step ran
