@@ -1,28 +1,27 @@
-"""Codec speed against hand-written ``struct`` code for the same layouts, measured in the same run.
+"""Codec speed against hand-written ``struct`` code for the same layouts, interleaved in one run.
 
-    python3 bench/codec.py           # table
-    python3 bench/codec.py --json    # the same results as JSON
+    python3 bench/codec.py [--quick] [--json]
 
-Cases (issue targets: fixed layouts <= 1.5x hand-written struct, variable ones <= 3x):
+Each line states its goal and prints PASS or MISS (issue 18 §1/§6):
 
-  0x17 decode   RunStatusReply (188-byte data area), ``p.decode(datagram)``
-  0xAF decode   AgvStatusReply: 3 task points, 2 task paths, 2 abnormal events, 2 action states,
-                1 info, ``p.decode(datagram)``
-  0xF5 encode   LongQrTaskRequest with 30 QrLandmark segments given as dicts,
-                ``p.encode_request(0xF5, body, sequence=1)``
+  0x17 decode, field-style 192-byte reply (188-byte table + 4 zero padding bytes, as controllers
+       send), ``p.decode(datagram)``                                        ≤ 1.5x struct
+  0x17 decode, the spec's own example (192 bytes, localisation method 0, reserved 01 00,
+       big-endian data_length): three findings reported                    ≤ 2x struct
+  0xAF decode, AgvStatusReply with 3+2+2+2+1 table entries                  ≤ 3x struct
+  0xF5 encode, 30 segments given as dicts (ours checks every range)         ≤ 3x struct
+  0xF5 encode, 1 segment (the fixed per-call overhead)                      ≤ 3x struct
+  0xF5 encode, 30 segments, ``unchecked=True``                              info
 
 The baselines are what a competent hand-written decoder/encoder does with precompiled
-``struct.Struct`` objects: decoders check the header length and data_length, unpack the header
-once and the body once per fixed run, build the same dicts (same keys, same nesting: counts and
-the info ``size`` included, reserved bytes left out, ASCII text cut at NUL and decoded), and the
-bench checks that both sides produce equal values (equal bytes for the encoder) and warns if not.
-The baselines do NOT do what our side also does: enum/range checks with diagnostics, reserved-byte
-checks, the Packet object. The 0xF5 baseline is a plain pack with NO range checks (our default
-encode checks every ranged/enumerated field); our ``unchecked=True`` encode is reported on an
-extra, informational line.
+``struct.Struct`` objects: one unpack of the header and of each fixed run, header and body built
+as dict literals (same keys, same nesting, reserved bytes left out, ASCII cut at NUL and decoded);
+they check nothing (no enum/range/reserved checks, no findings, no Packet object). The bench
+verifies that both sides produce equal values (equal bytes for the encoders) and warns if not.
+The 0xF5 baseline is a plain pack with no range checks.
 
-Timing: ``timeit`` (gc disabled), loop count from ``autorange`` (>= 0.2 s per repeat), 7 repeats;
-µs/op is the MIN of the repeats (the median is shown too).
+Timing: ``_harness.interleaved`` — blocks of ~5 ms of ours and of the baseline alternate, 40
+rounds (12 with --quick); the ratio is of the minima, the median ratio is shown beside it.
 """
 
 from __future__ import annotations
@@ -33,14 +32,13 @@ import platform
 import statistics
 import struct
 import sys
-import timeit
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from kctool import protocol as p  # noqa: E402
+from _harness import QUICK, header, interleaved, verdict  # noqa: E402
 
-REPEATS = 7
+from kctool import protocol as p  # noqa: E402
 
 # --------------------------------------------------------------------------------------------
 # Sample data, encoded by our codec (the F5 baseline's bytes are compared with ours).
@@ -75,34 +73,29 @@ LONG_QR_TASK = dict(
 # Hand-written struct baselines.
 
 HEADER = struct.Struct("<16sBBHBBBxH2x")
-HEADER_NAMES = ("auth_code", "version", "message_type", "sequence", "service", "command", "exec_code",
-                "data_length")
 HEADER_SIZE = HEADER.size  # 28
 
 
 def _split_header(data: bytes) -> dict:
-    if len(data) < HEADER_SIZE:
-        raise ValueError("short datagram")
-    h = dict(zip(HEADER_NAMES, HEADER.unpack_from(data, 0)))
-    if h["data_length"] != len(data) - HEADER_SIZE:
-        raise ValueError("data_length mismatch")
-    return h
+    """The header as a dict literal; like the body baselines, it checks nothing."""
+    a, v, m, q, s, c, e, n = HEADER.unpack_from(data, 0)
+    return {"auth_code": a, "version": v, "message_type": m, "sequence": q, "service": s, "command": c,
+            "exec_code": e, "data_length": n}
 
 
 RUN_STATUS_S = struct.Struct("<5d4BI4d2BH4x3d2B2xI64sf")
-RUN_STATUS_NAMES = (
-    "temperature", "x", "y", "angle", "battery", "blocked", "charging", "mode", "map_load_state", "target_id",
-    "speed", "turn_speed", "voltage", "current", "task_status", "localisation_method", "map_version",
-    "mileage", "run_time", "total_run_time", "localisation_state", "traffic_controlled", "map_count",
-    "map_name", "confidence",
-)
 
 
 def struct_decode_0x17(data: bytes):
-    header = _split_header(data)
-    body = dict(zip(RUN_STATUS_NAMES, RUN_STATUS_S.unpack_from(data, HEADER_SIZE)))
-    body["map_name"] = body["map_name"].split(b"\0", 1)[0].decode("ascii")
-    return header, body
+    (t, x, y, a, bat, blk, chg, mode, mls, tid, spd, tsp, vol, cur, ts, lm, mv, mil, rt, trt, ls, tc, mc,
+     name, conf) = RUN_STATUS_S.unpack_from(data, HEADER_SIZE)
+    body = {"temperature": t, "x": x, "y": y, "angle": a, "battery": bat, "blocked": blk, "charging": chg,
+            "mode": mode, "map_load_state": mls, "target_id": tid, "speed": spd, "turn_speed": tsp,
+            "voltage": vol, "current": cur, "task_status": ts, "localisation_method": lm, "map_version": mv,
+            "mileage": mil, "run_time": rt, "total_run_time": trt, "localisation_state": ls,
+            "traffic_controlled": tc, "map_count": mc, "map_name": name.split(b"\0", 1)[0].decode("ascii"),
+            "confidence": conf}
+    return _split_header(data), body
 
 
 AGV_FIXED = struct.Struct("<3Bx" "3f3IB7x" "3f3B5x" "2I2B2x")  # counts, location, running, task head
@@ -177,81 +170,91 @@ def struct_encode_0xF5(body: dict, sequence: int) -> bytes:
 # Measuring.
 
 
-def measure(fn) -> dict:
-    t = timeit.Timer(fn)
-    number, _ = t.autorange()
-    runs = [r / number * 1e6 for r in t.repeat(REPEATS, number)]
-    return {"min": min(runs), "median": statistics.median(runs), "loops": number}
+def spec_0x17_example() -> bytes:
+    """The spec's §5.5 reply, bytes as printed (tests/protocol/spec_examples.py)."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests" / "protocol"))
+    from spec_examples import example_bytes
+
+    return example_bytes("5.5-reply")
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n", 1)[0])
     ap.add_argument("--json", action="store_true", help="print the results as JSON")
+    ap.add_argument("--quick", action="store_true", help="fewer rounds (development)")
     args = ap.parse_args(argv)
 
     d17 = p.encode_reply(0x17, RUN_STATUS, sequence=1)
+    spec17 = spec_0x17_example()
     dAF = p.encode_reply(0xAF, AGV_STATUS, sequence=1)
+    one_seg = dict(LONG_QR_TASK, total_segments=1, segments=LONG_QR_TASK["segments"][:1])
     warnings: list[str] = []
 
-    def check_decode(key: str, data: bytes, baseline) -> None:
+    def check_decode(key: str, data: bytes, baseline, expect: tuple[str, ...] = ()) -> None:
         pk = p.decode(data)
-        if pk.diagnostics:
-            warnings.append(f"{key}: our decoder reports {[str(d) for d in pk.diagnostics]}")
+        got = tuple(d.code for d in pk.diagnostics)
+        if got != expect:
+            warnings.append(f"{key}: our decoder reports {[str(d) for d in pk.diagnostics]}, expected {expect}")
         h, b = baseline(data)
         if h != pk.header:
             warnings.append(f"{key}: header dicts differ: ours {pk.header!r} struct {h!r}")
         if b != pk.body:
             warnings.append(f"{key}: body dicts differ:\n  ours   {pk.body!r}\n  struct {b!r}")
 
+    if len(d17) != HEADER_SIZE + 192:
+        warnings.append(f"0x17: our reply is {len(d17) - HEADER_SIZE} data bytes, not the field's 192")
     check_decode("0x17 decode", d17, struct_decode_0x17)
+    check_decode("0x17 spec example", spec17, struct_decode_0x17,
+                 ("big-endian-length", "enum-unknown", "reserved-nonzero"))
     check_decode("0xAF decode", dAF, struct_decode_0xAF)
-    ours_f5 = p.encode_request(0xF5, LONG_QR_TASK, sequence=1)
-    if struct_encode_0xF5(LONG_QR_TASK, 1) != ours_f5:
-        warnings.append("0xF5 encode: the struct baseline's bytes differ from ours")
-    if len(ours_f5) != HEADER_SIZE + 16 + 30 * 16:
-        warnings.append(f"0xF5 encode: {len(ours_f5)} bytes, expected {HEADER_SIZE + 16 + 30 * 16}")
+    for body, n in ((LONG_QR_TASK, 30), (one_seg, 1)):
+        ours_f5 = p.encode_request(0xF5, body, sequence=1)
+        if struct_encode_0xF5(body, 1) != ours_f5:
+            warnings.append(f"0xF5 encode ({n}): the struct baseline's bytes differ from ours")
+        if len(ours_f5) != HEADER_SIZE + 16 + n * 16:
+            warnings.append(f"0xF5 encode ({n}): {len(ours_f5)} bytes, expected {HEADER_SIZE + 16 + n * 16}")
 
     cases = [
-        ("0x17 decode (RunStatusReply, 188 B)", 1.5,
+        ("0x17 decode, field-style 192-byte reply", 1.5,
          lambda: p.decode(d17), lambda: struct_decode_0x17(d17)),
+        ("0x17 decode, the spec's example (3 findings)", 2.0,
+         lambda: p.decode(spec17), lambda: struct_decode_0x17(spec17)),
         ("0xAF decode (AgvStatusReply, 3+2+2+2+1)", 3.0,
          lambda: p.decode(dAF), lambda: struct_decode_0xAF(dAF)),
-        ("0xF5 encode (30 segments, ours checked)", 3.0,
+        ("0xF5 encode, 30 segments, checked", 3.0,
          lambda: p.encode_request(0xF5, LONG_QR_TASK, sequence=1), lambda: struct_encode_0xF5(LONG_QR_TASK, 1)),
-        ("0xF5 encode (ours unchecked=True), info", None,
+        ("0xF5 encode, 1 segment (fixed overhead)", 3.0,
+         lambda: p.encode_request(0xF5, one_seg, sequence=1), lambda: struct_encode_0xF5(one_seg, 1)),
+        ("0xF5 encode, 30 segments, unchecked=True", None,
          lambda: p.encode_request(0xF5, LONG_QR_TASK, sequence=1, unchecked=True),
          lambda: struct_encode_0xF5(LONG_QR_TASK, 1)),
     ]
     results = []
     for name, target, ours, base in cases:
-        o, s = measure(ours), measure(base)
-        ratio = o["min"] / s["min"]
+        pair = interleaved(ours, base)
+        ratio = pair.ratio_min
         results.append({
-            "case": name, "ours_us": round(o["min"], 3), "struct_us": round(s["min"], 3),
-            "ours_median_us": round(o["median"], 3), "struct_median_us": round(s["median"], 3),
-            "ratio": round(ratio, 2), "target": target,
+            "case": name, "ours_us": min(pair.subject) * 1e6, "struct_us": min(pair.baseline) * 1e6,
+            "ours_median_us": statistics.median(pair.subject) * 1e6,
+            "struct_median_us": statistics.median(pair.baseline) * 1e6,
+            "ratio": round(ratio, 2), "ratio_median": round(pair.ratio_median, 2), "target": target,
             "met": None if target is None else ratio <= target,
         })
 
     if args.json:
-        print(json.dumps({
-            "python": platform.python_version(), "statistic": f"min of {REPEATS} repeats, µs/op",
-            "f5_baseline": "plain struct pack, no range checks",
-            "results": results, "warnings": warnings,
-        }, indent=2, ensure_ascii=False))
+        print(json.dumps({"python": platform.python_version(), "statistic": "min (and median) of interleaved "
+                          "blocks, µs/op", "results": results, "warnings": warnings}, indent=2, ensure_ascii=False))
     else:
+        header("kctool codec vs hand-written struct (µs per call)")
         w = max(len(r["case"]) for r in results)
-        print(f"kctool codec vs hand-written struct — Python {platform.python_version()}, "
-              f"µs/op = min of {REPEATS} timeit repeats (median in brackets)")
-        print(f"{'case':<{w}} | {'ours µs':>16} | {'struct µs':>14} | {'ratio':>6} | target | met?")
-        print(f"{'-' * w}-+-{'-' * 16}-+-{'-' * 14}-+-{'-' * 6}-+--------+-----")
+        print(f"{'case':<{w}} | {'ours µs min (med)':>17} | {'struct µs min (med)':>19} | {'ratio (med)':>12} | goal  |")
         for r in results:
             tgt = "-" if r["target"] is None else f"≤{r['target']:g}×"
-            met = "-" if r["met"] is None else ("yes" if r["met"] else "NO")
             print(f"{r['case']:<{w}} | {r['ours_us']:7.2f} ({r['ours_median_us']:6.2f}) | "
-                  f"{r['struct_us']:5.2f} ({r['struct_median_us']:5.2f}) | {r['ratio']:5.2f}× | {tgt:>6} | {met}")
-        print("0xF5 baseline: plain struct pack, NO range checks; ours checks ranges/codes unless unchecked=True.")
-        print("Decode baselines: header+body dicts equal to ours, no enum/range/reserved checks, no Packet.")
+                  f"{r['struct_us']:8.2f} ({r['struct_median_us']:7.2f}) | {r['ratio']:5.2f}× ({r['ratio_median']:4.2f}) | "
+                  f"{tgt:>5} | {verdict(r['met'])}")
+        print("Baselines: header and body as dict literals from one unpack each, no checks, no Packet; "
+              "0xF5: plain pack, no range checks.")
     for msg in warnings:
         print(f"WARNING: {msg}", file=sys.stderr)
     return 0

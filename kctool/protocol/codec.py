@@ -252,9 +252,13 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
     elif mtype == REQUEST or mtype == REPLY:
         layout = cmd.reply if mtype else cmd.request
         plan = None if layout is None or spans is not None else compile_layout(layout)
-        if plan is not None and plan.fast_value is not None and plan.fixed_size == area_len:
-            # the common case, a fixed area read in place; findings for fields that fail their checks go to diags
-            packet.body = plan.fast_value(data, HEADER_SIZE, 0, diags, "body.")
+        fast = None if plan is None else plan.fast_value
+        pad = -1 if fast is None else area_len - plan.fixed_size  # the padding a reply may declare
+        if pad == 0 or (pad > 0 and mtype and pad == cmd.reply_padding
+                        and data.count(0, HEADER_SIZE + area_len - pad, HEADER_SIZE + area_len) == pad):
+            # the common case, a fixed area (and its zero padding) read in place; findings for
+            # fields that fail their checks go to diags
+            packet.body = fast(data, HEADER_SIZE, 0, diags, "body.")
         else:
             _decode_body(packet, cmd, layout, plan, exec_code, data, area_len, explain)
         if mtype == REPLY and cmd.reply_hook is not None and cmd.reply is not None:

@@ -41,7 +41,7 @@ def both(data: bytes, **kw):
 
 def same(a: p.Packet, b: p.Packet) -> None:
     assert a.header == b.header
-    assert a.body == b.body
+    assert repr(a.body) == repr(b.body)  # (repr: a mutated float may be NaN, never equal to itself)
     assert list(a.body) == list(b.body)  # keys in wire order both ways
     assert a.diagnostics == b.diagnostics
     assert a.derived == b.derived

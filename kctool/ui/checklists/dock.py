@@ -272,6 +272,10 @@ class ChecklistDock(QWidget):
             return
         r = self.run.results[i]
         it = self.tree.topLevelItem(i)
+        try:  # a name using a value saved earlier in the run reads right once it is saved
+            it.setText(COL_STEP, substitute(r.step.title, {**self.run.variables, **r.step.scope}))
+        except KeyError:
+            it.setText(COL_STEP, r.step.title)
         it.setText(COL_STATE, self.state_text(r.state))
         it.setForeground(COL_STATE, QBrush(QColor(STATE_COLOURS[r.state])))
         it.setText(COL_TIME, f"{r.elapsed:.2f} s" if r.state in (StepState.PASSED, StepState.FAILED) else "")

@@ -1,0 +1,85 @@
+"""Shared measuring for the benches: subject and baseline interleaved in small blocks, min and
+median of several rounds, a goal per line and PASS/MISS.
+
+On a shared machine the load swings by 2x within seconds. Timing the baseline for a second and
+then the subject for a second compares two different machines; alternating blocks of a few
+milliseconds each, many times, gives both the same conditions, and the minimum over blocks is
+the figure least disturbed by other processes (the median is printed beside it).
+
+    python3 bench/<name>.py --quick    # fewer rounds, for development
+"""
+
+from __future__ import annotations
+
+import gc
+import os
+import statistics
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+QUICK = "--quick" in sys.argv or os.environ.get("KCTOOL_BENCH_QUICK") == "1"
+
+
+@dataclass
+class Pair:
+    """Per-operation seconds of each block, subject and baseline."""
+
+    subject: list[float]
+    baseline: list[float]
+
+    @property
+    def ratio_min(self) -> float:
+        return min(self.subject) / min(self.baseline)
+
+    @property
+    def ratio_median(self) -> float:
+        return statistics.median(self.subject) / statistics.median(self.baseline)
+
+
+def _block(fn: Callable[[], object], n: int) -> float:
+    t = time.perf_counter()
+    for _ in range(n):
+        fn()
+    return (time.perf_counter() - t) / n
+
+
+def _calibrate(fn: Callable[[], object], block_s: float) -> int:
+    n = 1
+    while True:
+        t = _block(fn, n) * n
+        if t >= block_s / 4 or n >= 1 << 20:
+            return max(1, int(n * block_s / max(t, 1e-9)))
+        n *= 4
+
+
+def interleaved(subject: Callable[[], object], baseline: Callable[[], object], *, rounds: int | None = None,
+                block_s: float = 0.005) -> Pair:
+    """Alternate blocks (~`block_s` each) of `subject` and `baseline`, `rounds` times each,
+    gc paused; the first round of each is a warm-up and not kept."""
+    rounds = rounds or (12 if QUICK else 40)
+    ns, nb = _calibrate(subject, block_s), _calibrate(baseline, block_s)
+    s, b = [], []
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        for i in range(rounds + 1):
+            ts, tb = _block(subject, ns), _block(baseline, nb)
+            if i:
+                s.append(ts)
+                b.append(tb)
+    finally:
+        if was:
+            gc.enable()
+    return Pair(s, b)
+
+
+def verdict(ok: bool | None) -> str:
+    return "info" if ok is None else ("PASS" if ok else "MISS")
+
+
+def header(title: str) -> None:
+    print(title)
+    print(f"(min and median over interleaved blocks; {'--quick' if QUICK else 'full'} run, Python "
+          f"{sys.version.split()[0]}, {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f})")
