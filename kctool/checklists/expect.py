@@ -111,11 +111,12 @@ def holds(cond: Condition, got: Any) -> bool:
         return _equal(got, want)
     if op == "ne":
         return not _equal(got, want)
-    if op == "in":
-        return any(_equal(got, w) for w in want)
-    if op == "not_in":
-        return not any(_equal(got, w) for w in want)
-    g, w = _num(got), _num(want)
+    if op in ("in", "not_in"):
+        if not isinstance(want, (list, tuple)):  # a saved variable that turned out not to be a list
+            return False
+        found = any(_equal(got, w) for w in want)
+        return found if op == "in" else not found
+    g, w = _num(got), _as_number(want)
     if g is None or w is None or math.isnan(g):
         return False
     if op == "approx":

@@ -30,6 +30,8 @@ CASES = [
     (POSITION, Condition("advanced_area_ids[9]", "eq", 0), False),
     (STATUS, Condition("nonexistent", "eq", 0), False),
     (STATUS, Condition("battery", "gt", "x"), False),
+    (STATUS, Condition("task_status", "in", 2), False),  # a saved value that is not a list
+    (STATUS, Condition("battery", "gt", "0.2"), True),  # a saved value kept as text
 ]
 
 

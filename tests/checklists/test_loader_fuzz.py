@@ -39,3 +39,21 @@ def test_any_text_loads_or_names_its_problems(text):
         loads_checklist(text)
     except ChecklistError as exc:
         assert str(exc)
+
+
+OPS = ["eq", "ne", "in", "not_in", "gt", "ge", "lt", "le", "approx", "tol", "gtt"]
+FIELDS = ["x", "battery", "task_status", "map_name", "exec", "advanced_area_ids[0]", "nope"]
+
+
+@settings(max_examples=150, deadline=None)
+@given(kind=st.sampled_from(["send", "poll"]), key=st.sampled_from(["expect", "until", "save", "set"]),
+       conds=st.dictionaries(st.sampled_from(FIELDS), st.one_of(values, st.dictionaries(st.sampled_from(OPS), values,
+                                                                                       max_size=3)), max_size=3))
+def test_any_condition_on_a_real_reply_loads_or_names_its_problems(kind, key, conds):
+    step = {kind: "run_status", key: conds}
+    if kind == "poll" and key != "until":
+        step["until"] = {"x": 1}
+    try:
+        loads_checklist(yaml.safe_dump({"checklist": "c", "steps": [step]}, allow_unicode=True))
+    except ChecklistError as exc:
+        assert exc.problems
