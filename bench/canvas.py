@@ -1,13 +1,17 @@
 """Map canvas benchmark: load-to-first-frame and frame time while panning and zooming the
 synthetic 50k-point / 60k-curve map, offscreen.
 
-    python3 bench/canvas.py            # add --quick for a 6k-point map
+    python3 bench/canvas.py [--quick]   # --quick: a 6k-point map, 1 round
 
 Each frame is a programmatic range change followed by a full repaint of the widget into a
-pixmap (``QWidget.grab``, which runs pyqtgraph's own paint path). "ratio" divides by the same
-measurement on a baseline made in the same run: a bare pyqtgraph PlotWidget with the map's
-points as one ScatterPlotItem (no curves, no labels), which carries across machines better
-than milliseconds do. Goals from issue 6: ≤ 1 s load-to-first-frame, ≤ 16 ms a frame.
+pixmap (``QWidget.grab``, which runs pyqtgraph's own paint path). The baseline is a bare
+pyqtgraph PlotWidget with the map's points as one ScatterPlotItem (no curves, no labels), timed
+the same way: both are built fresh each round, nothing is warmed up (the first zoom-in, where
+levels of detail are built, is measured), and their frames alternate one by one. Median and
+max are over all frames of all rounds.
+
+Goals (issue 6 and 18 §4): ≤ 1 s load-to-first-frame; every scenario ≤ 16 ms median and
+≤ 50 ms max a frame. Each goal line prints PASS or MISS.
 """
 
 from __future__ import annotations
@@ -32,7 +36,7 @@ from kctool.maps.demo_site import synthetic_site  # noqa: E402
 from kctool.maps.writer import save_map  # noqa: E402
 
 SIZE = (1280, 800)
-GOAL_LOAD, GOAL_FRAME = 1.0, 0.016
+GOAL_LOAD, GOAL_FRAME, GOAL_MAX = 1.0, 0.016, 0.050
 
 
 def scenarios(b) -> dict[str, list[tuple[tuple[float, float], tuple[float, float]]]]:  # noqa: ANN001
@@ -52,43 +56,23 @@ def scenarios(b) -> dict[str, list[tuple[tuple[float, float], tuple[float, float
     return out
 
 
-def frames(widget, vb, ranges) -> list[float]:  # noqa: ANN001
-    out = []
+def frames(pairs, ranges) -> tuple[list[float], list[float]]:  # noqa: ANN001
+    """Frame times of (ours, baseline), alternating frame by frame."""
+    out: tuple[list[float], list[float]] = ([], [])
     for xr, yr in ranges:
-        t = time.perf_counter()
-        vb.setRange(xRange=xr, yRange=yr, padding=0)
-        widget.grab()
-        out.append(time.perf_counter() - t)
+        for k, (widget, vb) in enumerate(pairs):
+            t = time.perf_counter()
+            vb.setRange(xRange=xr, yRange=yr, padding=0)
+            widget.grab()
+            out[k].append(time.perf_counter() - t)
     return out
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="6k points / 7k curves instead of 50k / 60k")
-    args = ap.parse_args(argv)
-    app = QApplication.instance() or QApplication([])
-    n_points, n_curves = (6000, 7000) if args.quick else (50_000, 60_000)
-
-    t = time.perf_counter()
-    site = synthetic_site(n_points, n_curves)
-    t_model = time.perf_counter() - t
-    print(f"synthetic map: {len(site.points)} points, {len(site.curves)} curves "
-          f"(built in {t_model:.2f} s, not counted)")
-
+def fresh(site, xy):  # noqa: ANN001, ANN201
+    """A loaded MapView and a baseline PlotWidget, both shown and painted once."""
     from kctool.ui.map.view import MapView
 
-    # -- baseline: one scatter of the same points -------------------------------------------
-    xy = np.array([(p.x, p.y) for p in site.points])
-    t = time.perf_counter()
-    base = pg.PlotWidget()
-    base.resize(*SIZE)
-    base.setAspectLocked(True)
-    base.addItem(pg.ScatterPlotItem(xy[:, 0], xy[:, 1], size=7, pen=None, brush="#7cc4f8"))
-    base.show()
-    base.grab()
-    base_load = time.perf_counter() - t
-
-    # -- the canvas, from a model in hand ---------------------------------------------------
+    app = QApplication.instance()
     view = MapView()
     view.resize(*SIZE)
     view.show()
@@ -97,11 +81,39 @@ def main(argv: list[str] | None = None) -> int:
     view.load_map(site)  # includes geometry_of (curve shapes, lengths) for the whole map
     view.grab()
     load_model = time.perf_counter() - t
+    t = time.perf_counter()
+    base = pg.PlotWidget()
+    base.resize(*SIZE)
+    base.setAspectLocked(True)
+    base.addItem(pg.ScatterPlotItem(xy[:, 0], xy[:, 1], size=7, pen=None, brush="#7cc4f8"))
+    base.show()
+    base.grab()
+    base_load = time.perf_counter() - t
+    return view, base, load_model, base_load
 
-    # -- and from a file (parse included) ---------------------------------------------------
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="6k points / 7k curves, one round")
+    ap.add_argument("--rounds", type=int, default=None, help="fresh views per scenario (default 3)")
+    args = ap.parse_args(argv)
+    app = QApplication.instance() or QApplication([])
+    n_points, n_curves = (6000, 7000) if args.quick else (50_000, 60_000)
+    rounds = args.rounds or (1 if args.quick else 3)
+
+    t = time.perf_counter()
+    site = synthetic_site(n_points, n_curves)
+    print(f"synthetic map: {len(site.points)} points, {len(site.curves)} curves "
+          f"(built in {time.perf_counter() - t:.2f} s, not counted); {rounds} round(s), load "
+          f"{os.getloadavg()[0]:.2f}")
+    xy = np.array([(p.x, p.y) for p in site.points])
+    b = geometry_of(site).bounds()
+
+    # -- from a file (parse included), once ------------------------------------------------
     import tempfile
 
     from kctool.maps import load_map
+    from kctool.ui.map.view import MapView
 
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "synthetic.xmap"
@@ -118,37 +130,48 @@ def main(argv: list[str] | None = None) -> int:
         load_file = time.perf_counter() - t
         view2.close()
 
-    b = geometry_of(site).bounds()
+    loads, base_loads = [], []
     rows = []
-    vb = view.view_box
-    bvb = base.getPlotItem().getViewBox()
+    extra: dict[str, int] = {}
     for name, ranges in scenarios(b).items():
-        frames(view, vb, ranges[:3])  # warm the level-of-detail caches once
-        frames(base, bvb, ranges[:3])
-        ours = frames(view, vb, ranges)
-        theirs = frames(base, bvb, ranges)
-        rows.append((name, statistics.median(ours), max(ours), statistics.median(theirs)))
-    extra = {"labels drawn (20 m view)": view.labels.last_count,
-             "arrows drawn (20 m view)": view.arrows.last_count}
+        ours_all, base_all = [], []
+        for _ in range(rounds):
+            view, base, load_model, base_load = fresh(site, xy)
+            loads.append(load_model)
+            base_loads.append(base_load)
+            ours, theirs = frames([(view, view.view_box), (base, base.getPlotItem().getViewBox())], ranges)
+            ours_all += ours
+            base_all += theirs
+            if "labels" in name:
+                extra = {"labels drawn (20 m view)": view.labels.last_count,
+                         "arrows drawn (20 m view)": view.arrows.last_count}
+            view.close()
+            base.close()
+            view.deleteLater()
+            base.deleteLater()
+            app.processEvents()
+        rows.append((name, statistics.median(ours_all), max(ours_all), statistics.median(base_all),
+                     max(base_all)))
 
+    load_model, base_load = min(loads), min(base_loads)
     print()
-    print(f"{'load to first frame':34} {'seconds':>9} {'baseline':>9} {'ratio':>7}  goal")
-    print(f"{'  model in hand → frame':34} {load_model:9.3f} {base_load:9.3f} "
-          f"{load_model / base_load:7.2f}  ≤ {GOAL_LOAD:.1f} s  {'ok' if load_model <= GOAL_LOAD else 'MISSED'}")
-    print(f"{'  .xmap file → frame (parse incl.)':34} {load_file:9.3f} {base_load:9.3f} "
-          f"{load_file / base_load:7.2f}  (parse alone {t_parse:.3f} s)")
+    print(f"{'load to first frame':34} {'s min':>7} {'s med':>7} {'baseline':>9}  goal")
+    print(f"{'  model in hand → frame':34} {load_model:7.3f} {statistics.median(loads):7.3f} {base_load:9.3f}  "
+          f"≤ {GOAL_LOAD:.1f} s  {'PASS' if load_model <= GOAL_LOAD else 'MISS'}")
+    print(f"{'  .xmap file → frame (parse incl.)':34} {load_file:7.3f} {'':7} {base_load:9.3f}  "
+          f"info (parse alone {t_parse:.3f} s)")
     print()
-    print(f"{'frame (range change + repaint)':34} {'median ms':>9} {'max ms':>7} {'base ms':>8} {'ratio':>6}  goal")
-    for name, med, worst, basemed in rows:
-        ok = "ok" if med <= GOAL_FRAME else "MISSED"
-        print(f"{'  ' + name:34} {med * 1000:9.1f} {worst * 1000:7.1f} {basemed * 1000:8.1f} "
-              f"{med / basemed:6.2f}  ≤ {GOAL_FRAME * 1000:.0f} ms  {ok}")
+    print(f"{'frame (range change + repaint)':34} {'med ms':>7} {'max ms':>7} {'base med':>9} {'base max':>9}"
+          f" {'ratio':>6}  goal")
+    for name, med, worst, basemed, basemax in rows:
+        ok = med <= GOAL_FRAME and worst <= GOAL_MAX
+        print(f"{'  ' + name:34} {med * 1000:7.1f} {worst * 1000:7.1f} {basemed * 1000:9.1f} {basemax * 1000:9.1f}"
+              f" {med / basemed:6.2f}  ≤ {GOAL_FRAME * 1000:.0f} ms median, ≤ {GOAL_MAX * 1000:.0f} ms max  "
+              f"{'PASS' if ok else 'MISS'}")
     print()
     for k, v in extra.items():
         print(f"{k}: {v}")
     print(f"frame size {SIZE[0]}×{SIZE[1]}, Qt {QApplication.platformName()} platform")
-    view.close()
-    base.close()
     return 0
 
 

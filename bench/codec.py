@@ -36,7 +36,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from _harness import QUICK, header, interleaved, verdict  # noqa: E402
+from _harness import header, interleaved, verdict  # noqa: E402
 
 from kctool import protocol as p  # noqa: E402
 

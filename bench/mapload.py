@@ -1,19 +1,24 @@
 """Map loading benchmark: parse time and peak memory of `kctool.maps.load_map`.
 
-    python3 bench/mapload.py            # field sample (if ../shared exists), demo maps,
-                                        # a 600-point field-like map, the 50k synthetic map
+    python3 bench/mapload.py [--quick]   # field sample (if ../shared exists), demo maps,
+                                         # a 600-point field-like map, the 50k synthetic map
 
-Times are the best of several runs; "ratio" is load_map against a plain hardened lxml parse
-of the same bytes measured in the same run, which carries across machines better than
-seconds do. Peak memory is measured in a fresh child process (RSS high-water mark above the
-state after imports). Goals from issue 3: 50k map <= 1.5 s and <= 400 MB; 600-point field
-map <= 0.15 s.
+The floor is what any loader must pay: lxml's iterparse over the same bytes, with the same
+hardened parser options, reading every attribute of every element (``el.items()``) and freeing
+each top-level element once read. Floor and `load_map` alternate, round after round, in the same
+process; the table shows the minimum (and median) of each and the ratio of the minima. Peak
+memory is measured in a fresh child process (RSS high-water mark above the state after imports).
+
+Goals (issue 18 §2): the 50k map ≤ 1.5x the floor, ≤ 1.5 s on a quiet machine, ≤ 400 MB;
+the 600-point field-like map ≤ 0.15 s. Each goal line prints PASS or MISS.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import resource
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -25,11 +30,32 @@ sys.path.insert(0, str(REPO))
 
 from kctool.maps.demo_site import synthetic_site  # noqa: E402
 from kctool.maps.parser import load_map  # noqa: E402
-from kctool.maps.safexml import _parser  # noqa: E402
+from kctool.maps.safexml import _HARDENED  # noqa: E402
 from kctool.maps.writer import save_map  # noqa: E402
 from kctool.resources import resource_path  # noqa: E402
 
-GOALS = {"synthetic-50k": (1.5, 400.0), "field-like-600": (0.15, None)}
+QUICK = "--quick" in sys.argv
+#: name → (seconds, MB, ratio to the floor); None: no goal
+GOALS = {"synthetic-50k": (1.5, 400.0, 1.5), "field-like-600": (0.15, None, None)}
+
+
+def floor(data: bytes) -> int:
+    """iterparse with the loader's options, every attribute of every element read."""
+    import io
+
+    from lxml import etree
+
+    n = 0
+    root = None
+    for _, el in etree.iterparse(io.BytesIO(data), events=("end",), **_HARDENED):
+        n += len(el.items())
+        parent = el.getparent()
+        if parent is not None and parent.getparent() is None:
+            root = parent
+            el.clear()
+            while el.getprevious() is not None:
+                del root[0]
+    return n
 
 
 def _best(fn, repeat: int) -> float:  # noqa: ANN001
@@ -75,10 +101,9 @@ def _calibrate() -> float:
 
 
 def main() -> int:
-    if len(sys.argv) == 3 and sys.argv[1] == "--child":
+    if len(sys.argv) == 3 and sys.argv[1] == "--child":  # noqa: PLR2004
         _child(sys.argv[2])
         return 0
-    from lxml import etree
 
     tmp = Path(tempfile.mkdtemp(prefix="kctool-bench-"))
     files: list[tuple[str, Path]] = []
@@ -96,27 +121,33 @@ def main() -> int:
     files.append(("synthetic-50k", big))
 
     cal = _calibrate()
-    print(f"python calibration: 1M-iteration loop {cal * 1000:.0f} ms "
-          "(~35-50 ms on a current desktop)")
-    head = (f"{'map':<20} {'MB':>6} {'points':>7} {'curves':>7} {'lxml s':>8} "
-            f"{'load s':>8} {'ratio':>6} {'peak MB':>8}  goal")
+    print(f"python calibration: 1M-iteration loop {cal * 1000:.0f} ms (~35-50 ms on a current desktop); "
+          f"load {os.getloadavg()[0]:.2f}, {'--quick' if QUICK else 'full'} run")
+    head = (f"{'map':<20} {'MB':>6} {'points':>7} {'curves':>7} {'floor s min (med)':>18} "
+            f"{'load s min (med)':>17} {'ratio':>6} {'peak MB':>8}  goal")
     print(head)
     print("-" * len(head))
+    verdicts = []
     for name, path in files:
         data = path.read_bytes()
-        repeat = 3 if len(data) > 10_000_000 else 10
-        base = _best(lambda: etree.fromstring(data, _parser()), repeat)
+        rounds = (2 if QUICK else 4) if len(data) > 10_000_000 else (5 if QUICK else 15)
         site = load_map(path, max_bytes=1 << 31)
-        t = _best(lambda: load_map(path, max_bytes=1 << 31), repeat)
+        base_t, load_t = [], []
+        for _ in range(rounds):  # interleaved: a busy moment hits both alike
+            base_t.append(_best(lambda: floor(data), 1))
+            load_t.append(_best(lambda: load_map(path, max_bytes=1 << 31), 1))
+        base, t = min(base_t), min(load_t)
         peak = _peak_mb(path)
         goal = ""
         if name in GOALS:
-            g_t, g_m = GOALS[name]
-            ok = t <= g_t and (g_m is None or peak <= g_m)
-            goal = f"<= {g_t} s" + (f", <= {g_m:.0f} MB" if g_m else "") + \
-                (" ok" if ok else " MISSED")
+            g_t, g_m, g_r = GOALS[name]
+            ok = t <= g_t and (g_m is None or peak <= g_m) and (g_r is None or t / base <= g_r)
+            goal = (f"≤ {g_t} s" + (f", ≤ {g_m:.0f} MB" if g_m else "") + (f", ≤ {g_r}x floor" if g_r else "")
+                    + f"  {'PASS' if ok else 'MISS'}")
+            verdicts.append(ok)
         print(f"{name:<20} {len(data) / 1e6:6.2f} {len(site.points):7d} {len(site.curves):7d} "
-              f"{base:8.3f} {t:8.3f} {t / base:6.1f} {peak:8.1f}  {goal}")
+              f"{base:8.3f} ({statistics.median(base_t):6.3f}) {t:8.3f} ({statistics.median(load_t):6.3f}) "
+              f"{t / base:6.2f} {peak:8.1f}  {goal}")
     for p in tmp.iterdir():
         p.unlink()
     tmp.rmdir()

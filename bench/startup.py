@@ -1,6 +1,7 @@
 """Startup and traffic-log benchmark (issue 5), offscreen.
 
     python3 bench/startup.py            # add --runs 5 for more cold starts, --quick to skip (c)
+    python3 bench/startup.py --only-c   # only (c), the 100k-row traffic-log part
 
 (a) Cold start to first paint. Each run is a fresh interpreter: the parent notes ``time.time()``
     just before launching it; the child imports, builds the QApplication and the window, shows
@@ -12,7 +13,13 @@
     events (0x17 request/reply pairs) fed through the dock's slots (the batched path), then
     events processed until all rows are in the table and the viewport has painted. Baseline, in
     the same run: a QStandardItemModel in a QTableView, one ``appendRow`` of 8 items per row.
-(c) At the 100k-row cap: background summary cost per row, and the time to apply each filter.
+(c) At the 100k-row cap, before any summary is warm: typing a text filter must never stall the
+    GUI thread for more than 100 ms (issue 18 §5). The longest gap between two turns of the event
+    loop (a zero-delay heartbeat timer) from the filter change until the scan is done is the
+    stall; the baseline, the same way: Qt's own QSortFilterProxyModel filtering a
+    QStandardItemModel that already holds the same 100k summary strings. Then the memory per row
+    (tracemalloc: rows as logged, and once summarised), the background summary cost per row,
+    and each filter's stall with warm summaries. Goal lines print PASS or MISS.
 """
 
 from __future__ import annotations
@@ -125,7 +132,7 @@ def part_a(runs: int) -> None:
     for m, label in modes:
         paints = [r["paint"] for r in results[m]]
         med = statistics.median(paints)
-        goal = "" if m == "bare" else f"≤ {GOAL_START:.1f} s  {'ok' if med <= GOAL_START else 'MISSED'}"
+        goal = "" if m == "bare" else f"≤ {GOAL_START:.1f} s  {'PASS' if med <= GOAL_START else 'MISS'}"
         print(f"    {label:32} {min(paints):7.3f} {med:7.3f} {med / base:6.2f}  {goal}")
     print()
     print("    median breakdown (s from launch)  interpreter  imports      app   window    shown    paint  tick")
@@ -242,7 +249,47 @@ def part_b(app) -> None:
     print()
 
 
+GOAL_STALL = 0.100
+
+
+def _stall(app, start, done) -> tuple[float, float]:  # noqa: ANN001
+    """(longest event-loop gap, total) seconds from `start()` until `done()`, with a heartbeat."""
+    from PySide6.QtCore import QTimer
+
+    beats = []
+    timer = QTimer()
+    timer.setInterval(0)
+    timer.timeout.connect(lambda: beats.append(time.perf_counter()))
+    timer.start()
+    t0 = time.perf_counter()
+    beats.append(t0)
+    start()
+    beats.append(time.perf_counter())
+    while not done():
+        app.processEvents()
+    app.processEvents()
+    beats.append(time.perf_counter())
+    timer.stop()
+    return max(b - a for a, b in zip(beats, beats[1:])), beats[-1] - t0
+
+
+def _baseline_filter(app, summaries: list[str], needle: str) -> tuple[float, float]:  # noqa: ANN001
+    from PySide6.QtCore import QSortFilterProxyModel, Qt
+    from PySide6.QtGui import QStandardItem, QStandardItemModel
+
+    model = QStandardItemModel(0, 1)
+    for text in summaries:
+        model.appendRow(QStandardItem(text))
+    proxy = QSortFilterProxyModel()
+    proxy.setFilterCaseSensitivity(Qt.CaseSensitivity.CaseInsensitive)
+    proxy.setSourceModel(model)
+    proxy.rowCount()
+    return _stall(app, lambda: proxy.setFilterFixedString(needle), lambda: True)
+
+
 def part_c(app) -> None:
+    import tracemalloc
+
     from kctool.ui.traffic import Direction, TrafficLogDock
 
     n = 100_000
@@ -250,27 +297,46 @@ def part_c(app) -> None:
     dock = TrafficLogDock(cap=n)
     dock.resize(1200, 420)
     dock.show()
+    app.processEvents()
+    tracemalloc.start()
+    m0 = tracemalloc.get_traced_memory()[0]
     for ev in events:
         dock.model.append_event(ev)
     dock.model.flush()
-    dock.model._warm_timer.stop()  # noqa: SLF001 — warmed by hand below, timed
+    dock.model._warm_timer.stop()  # noqa: SLF001 — cold: the worst case for a filter
+    m1 = tracemalloc.get_traced_memory()[0]
+    print(f"(c) at the cap ({n:,} rows), summaries cold")
+    needle = "x=12.3"
+    stall, total = _stall(app, lambda: dock.set_filters(text=needle), lambda: not dock.proxy.scanning())
+    print(f"    typing a text filter '{needle}' before warm-up     longest stall {stall * 1000:7.1f} ms, "
+          f"done in {total:5.2f} s ({dock.proxy.rowCount():,} rows)  ≤ {GOAL_STALL * 1000:.0f} ms  "
+          f"{'PASS' if stall <= GOAL_STALL else 'MISS'}")
+    summaries = [dock.model.summary(r) for r in dock.model.rows()]
+    m2 = tracemalloc.get_traced_memory()[0]
+    tracemalloc.stop()
+    b_stall, _ = _baseline_filter(app, summaries, needle)
+    print(f"    baseline: QSortFilterProxyModel over the same 100k strings  stall {b_stall * 1000:7.1f} ms")
+    raw = sum(sys.getsizeof(r.data) for r in dock.model.rows()) / n
+    print(f"    memory per row: {(m1 - m0) / n:6.0f} B as logged + {raw:.0f} B of datagram bytes (shared with "
+          f"the session's event), {(m2 - m1) / n:4.0f} B more once its summary is cached  (info)")
+    dock.set_filters()
+    for row in dock.model.rows():
+        row.summary = None
     t = time.perf_counter()
     dock.model.warm(1e9)
     warm = (time.perf_counter() - t) / n
-    print(f"(c) at the cap ({n:,} rows)")
     print(f"    summary (decode + body_line), background, per row   {warm * 1e6:8.1f} µs "
           f"(≤ 10 % of a core: keeps up with {0.1 / warm:,.0f} rows/s)")
     for label, kw in (("filter: command 0x17", {"command": 0x17}),
                       ("filter: direction received", {"direction": Direction.RECEIVED}),
-                      ("filter: text 'x=12.3' (summary)", {"text": "x=12.3"}),
+                      ("filter: text 'x=12.3' (summary, warm)", {"text": "x=12.3"}),
                       ("filter: text '10.0.0.2' (endpoint)", {"text": "10.0.0.2"}),
                       ("filter: hex bytes '17 00 00'", {"text": "17 00 00"}),
                       ("filter: none", {})):
-        t = time.perf_counter()
-        dock.set_filters(**kw)
-        app.processEvents()
-        dt = time.perf_counter() - t
-        print(f"    {label:52} {dt * 1000:8.1f} ms  ({dock.proxy.rowCount():,} rows)")
+        stall, total = _stall(app, lambda kw=kw: dock.set_filters(**kw), lambda: not dock.proxy.scanning())
+        print(f"    {label:44} stall {stall * 1000:7.1f} ms, done {total * 1000:7.1f} ms "
+              f"({dock.proxy.rowCount():,} rows)  ≤ {GOAL_STALL * 1000:.0f} ms  "
+              f"{'PASS' if stall <= GOAL_STALL else 'MISS'}")
     dock.close()
     print()
 
@@ -279,13 +345,16 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--runs", type=int, default=3, help="cold starts per variant (default 3)")
     ap.add_argument("--quick", action="store_true", help="skip (c), the 100k-row part")
+    ap.add_argument("--only-c", action="store_true", help="only (c), the 100k-row part")
     args = ap.parse_args(argv)
-    part_a(max(1, args.runs))
+    if not args.only_c:
+        part_a(max(1, args.runs))
 
     from PySide6.QtWidgets import QApplication
 
     app = QApplication.instance() or QApplication(["bench"])
-    part_b(app)
+    if not args.only_c:
+        part_b(app)
     if not args.quick:
         part_c(app)
     import PySide6

@@ -76,8 +76,8 @@ def main() -> None:
         print(f"{i:>5} {w:9.3f} {target:9.3f} {w / target:7.3f}")
     print(f"{'floor':>5} {floor:9.3f} {target:9.3f} {floor / target:7.3f}   (68 pacing gaps, zero round trip)")
     print()
-    verdict = "OK" if out["ratio_worst"] <= 1.1 else "OVER GOAL"
-    print(f"worst ratio {out['ratio_worst']:.3f} (goal ≤ 1.10): {verdict}")
+    verdict = "PASS" if out["ratio_worst"] <= 1.1 else "MISS"
+    print(f"worst ratio {out['ratio_worst']:.3f} of 69 × 50 ms (goal ≤ 1.10): {verdict}")
 
 
 if __name__ == "__main__":
