@@ -95,3 +95,24 @@ def test_heuristic_finds_the_protocol_on_other_ports(lua, tmp_path):
     out = subprocess.run([TSHARK, "-X", f"lua_script:{lua}", "-r", str(cap)], capture_output=True, text=True,
                          timeout=120).stdout
     assert "KCTOOL" in out and "0x17 get run status request seq=1" in out
+
+
+@pytest.mark.skipif(TSHARK is None, reason="tshark is not installed (.ci/run installs it)")
+def test_length_mismatch_and_truncation_are_expert_infos(lua, tmp_path):
+    req = p.encode_request(0x11, {"mode": 1}, sequence=4)
+    longer = p.build_datagram(0x11, 0, b"\x01\x00\x00\x00", sequence=5, overrides={"data_length": 2})
+    shorter = p.build_datagram(0x15, 1, b"\x00" * 8, sequence=6, overrides={"data_length": 40})
+    cap = tmp_path / "bad.pcapng"
+    from kctool.capture import open_writer
+    with open_writer(cap) as w:
+        for i, d in enumerate((req, longer, shorter)):
+            w.write(1.0 + i, ("127.0.0.1", 40000), ("127.0.0.1", 17800), d)
+    packets = tshark_json(lua, cap)
+    text = [str(pk["_source"]["layers"]["kctool"]) for pk in packets]
+    assert "data_length" not in text[0].replace("kctool.header.data_length", "")
+    assert "data_length says 2, the datagram carries 4 data byte(s)" in text[1]
+    assert "data_length says 40, only 8 data byte(s) arrived" in text[2]
+    assert "data ends inside a field" in text[2]
+    # kctool's decoder says the same
+    assert [d.code for d in p.decode(longer).diagnostics if d.code == "length-mismatch"]
+    assert [d.code for d in p.decode(shorter).diagnostics if d.code == "length-mismatch"]

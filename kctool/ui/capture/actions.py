@@ -203,4 +203,6 @@ def install(dock: Any, bar: Any) -> CaptureActions:
     """Add the Capture button to the traffic log's bar; the dock keeps it as ``dock.capture``."""
     actions = CaptureActions(dock)
     bar.insertWidget(bar.indexOf(dock.export_button) + 1, actions.button)
+    dock.export_menu.addSeparator()  # Export ▸ pcapng / pcap, beside the CSV entries
+    dock.export_menu.addActions([actions.export_pcapng_action, actions.export_pcap_action])
     return actions

@@ -62,6 +62,7 @@ def test_export_then_import_gives_the_same_datagrams(qtbot, tmp_path, monkeypatc
     out = tmp_path / f"out.{fmt}"
     monkeypatch.setattr(QFileDialog, "getSaveFileName", lambda *a, **k: (str(out), ""))
     action = dock.capture.export_pcapng_action if fmt == "pcapng" else dock.capture.export_pcap_action
+    assert action in dock.export_menu.actions()  # Export ▸ pcapng / pcap, as well as in the Capture menu
     click_action(qtbot, dock, action)
     assert "13 datagrams written" in dock.status_label.text()
     a, b = load_capture(cap).records, load_capture(out).records
