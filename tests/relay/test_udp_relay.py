@@ -145,3 +145,46 @@ def test_a_taken_port_is_one_sentence(sim):
     from kctool.errors import KctoolError
     with pytest.raises(KctoolError, match=r"relay: cannot listen on 127.0.0.1:\d+"):
         UdpRelay([(sim.addresses[0], sim.addresses[0])])
+
+
+def test_subscriptions_through_the_relay_renewed_or_left_to_expire(sim, relay):
+    prof = ConnectionProfile.single("127.0.0.1", relay.addresses[0][1], timeout_ms=500)
+    with BlockingClient(prof) as client:
+        sub = client.session.subscribe([(0xAF, 100, 600)], now=client.clock())
+        client.run_until(lambda: False, limit=1.6)  # the session renews before 600 ms run out
+        assert sub.pushes >= 5
+        client.session.unsubscribe(sub, client.clock())
+        client.run_until(lambda: False, limit=0.2)
+    pushed = [e for e in relay.events if isinstance(e, Passed) and e.record is not None and e.record.pushed]
+    assert len(pushed) >= 5  # the pushes reached the client through its channel
+    assert not [e for e in relay.events if isinstance(e, Finding)]
+    # a dispatcher that subscribes once and never renews
+    c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    c.bind(("127.0.0.1", 0))
+    body = {"subscriptions": [{"command": 0xAF, "interval": 100, "duration": 300}], "uuid": "once"}
+    c.sendto(p.encode_request(0xB1, body, sequence=77), relay.addresses[0])
+    try:
+        assert _wait(lambda: any(isinstance(e, Finding) and e.rule == "subscription-expired" for e in relay.events))
+    finally:
+        c.close()
+    f = next(e for e in relay.events if isinstance(e, Finding) and e.rule == "subscription-expired")
+    assert f.side == "dispatcher" and "uuid='once'" in f.message
+
+
+def test_two_pairs_like_17800_and_17804():
+    srv = SimServer(ports=(0, 0)).start()
+    r = UdpRelay([(("127.0.0.1", 0), srv.addresses[0]), (("127.0.0.1", 0), srv.addresses[1])]).start()
+    try:
+        c = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        c.bind(("127.0.0.1", 0))
+        c.settimeout(2)
+        for i, at in enumerate(r.addresses):
+            c.sendto(p.encode_request(0x17, sequence=10 + i), at)
+            data, addr = c.recvfrom(65535)
+            assert addr == at and p.decode(data).header["sequence"] == 10 + i
+        c.close()
+        assert {ch.pair for ch in r.core.channels} == {0, 1}
+    finally:
+        r.stop()
+        r.close()
+        srv.stop()
