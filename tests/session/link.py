@@ -1,24 +1,35 @@
 """An in-memory network between the session core and a peer, with a fault manipulator
-(drop, duplicate, delay, reorder, corrupt), driven by a fake clock."""
+(drop, duplicate, delay, reorder, corrupt), driven by a fake clock.
+
+The faults are the simulator's own (`kctool.sim.faults.FaultInjector`, one per direction):
+one fault injector in the project, whichever side of the link it sits on.
+"""
 
 from __future__ import annotations
 
 import heapq
 import itertools
-import random
 from collections.abc import Callable
 from dataclasses import dataclass
 
 from kctool import protocol as p
+from kctool.sim.faults import FaultConfig, FaultInjector
+from kctool.sim.outgoing import Outgoing
 
 
 @dataclass
 class Faults:
+    """Probabilities 0..1 and seconds, as the session tests think of them."""
+
     drop: float = 0.0
     duplicate: float = 0.0
     corrupt: float = 0.0
     delay: float = 0.0  # seconds added to every datagram
     jitter: float = 0.0  # random extra delay up to this (reorders datagrams)
+
+    def config(self) -> FaultConfig:
+        return FaultConfig(drop=self.drop * 100, duplicate=self.duplicate * 100, corrupt=self.corrupt * 100,
+                           delay_ms=self.delay * 1000, jitter_ms=self.jitter * 1000)
 
 
 class Link:
@@ -29,23 +40,23 @@ class Link:
         self.session, self.peer = session, peer
         self.peer_addr, self.client_addr = peer_addr, client_addr
         self.faults = faults or Faults()
-        self.rng = random.Random(seed)
+        self.injectors = {to: FaultInjector(self.faults.config(), seed=seed * 2 + k)
+                          for k, to in enumerate(("peer", "client"))}
         self.now = 0.0
         self._q: list = []
         self._n = itertools.count()
         self.events: list = []
 
     def _carry(self, data: bytes, to: str, at: float) -> None:
-        f = self.faults
-        if self.rng.random() < f.drop:
-            return
-        copies = 2 if self.rng.random() < f.duplicate else 1
-        for _ in range(copies):
-            d = bytearray(data)
-            if d and self.rng.random() < f.corrupt:
-                d[self.rng.randrange(len(d))] ^= 1 << self.rng.randrange(8)
-            t = at + f.delay + self.rng.random() * f.jitter
-            heapq.heappush(self._q, (t, next(self._n), to, bytes(d)))
+        """Hand `data` to the fault injector at `at` (a peer's reply delay included)."""
+        for out in self.injectors[to].process([Outgoing(data, to)], at):
+            heapq.heappush(self._q, (at, next(self._n), to, out.data))
+
+    def _release(self) -> None:
+        """Datagrams the injectors held back (delay, jitter, reorder) that are due now."""
+        for to, inj in self.injectors.items():
+            for out in inj.due(self.now):
+                heapq.heappush(self._q, (self.now, next(self._n), to, out.data))
 
     def flush(self) -> None:
         for data, addr in self.session.datagrams_to_send(self.now):
@@ -61,12 +72,15 @@ class Link:
             timer = self.session.get_timer()
             nxt = self._q[0][0] if self._q else None
             ptimer = peer_timer() if peer_timer else None
-            cands = [t for t in (timer, nxt, ptimer) if t is not None]
+            held = [t for t in (inj.next_due() for inj in self.injectors.values()) if t is not None]
+            cands = [t for t in (timer, nxt, ptimer, *held) if t is not None]
             if not cands or min(cands) > until:
                 self.now = until
                 self.flush()
                 return
             self.now = max(self.now, min(cands))
+            self._release()
+            nxt = self._q[0][0] if self._q else None
             if nxt is not None and nxt <= self.now:
                 _, _, to, data = heapq.heappop(self._q)
                 if to == "peer":

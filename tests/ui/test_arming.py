@@ -11,7 +11,7 @@ from apphelpers import app_window_factory
 from PySide6.QtCore import Qt
 
 from kctool import protocol as p
-from kctool.maps import RouteGraph
+from kctool.maps import RouteError, RouteGraph
 from kctool.protocol.registry import Effect
 from kctool.session.profile import ConnectionProfile
 from kctool.tasks import TaskKind
@@ -166,5 +166,5 @@ def _reach(g, a, b) -> bool:
     try:
         g.route(a, b)
         return True
-    except Exception:  # noqa: BLE001 - RouteError or an unknown point
+    except RouteError:  # no route, or a point not on the map
         return False

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from kctool import protocol as p
-from kctool.maps import load_map
+from kctool.maps import RouteError, load_map
 from kctool.protocol import actions as A
 from kctool.resources import resource_path
 from kctool.session.profile import ConnectionProfile
@@ -68,7 +68,7 @@ def _reach(g, a, b) -> bool:
     try:
         g.route(a, b)
         return True
-    except Exception:  # noqa: BLE001 - RouteError or an unknown point
+    except RouteError:  # no route, or a point not on the map
         return False
 
 

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import pytest
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QApplication
 
 from kctool import protocol as p
 from kctool.resources import resource_path
@@ -246,8 +245,9 @@ def test_dock_holds_both_editors(qtbot, bridge):
     assert dock.tabs.count() == 2
     assert dock.tabs.tabText(0) == "QR task"
     i18n.set_language("zh")
-    assert dock.tabs.tabText(1) == "磁导航任务"
-    assert QApplication.instance() is not None
+    assert (dock.tabs.tabText(0), dock.tabs.tabText(1)) == ("二维码任务", "磁导航任务")
+    i18n.set_language("en")
+    assert dock.tabs.tabText(1) == "Magnetic task"
 
 
 def test_the_packet_view_shows_the_packet_under_the_cursor(qtbot, qr):

@@ -17,7 +17,7 @@ import pytest
 from apphelpers import app_window_factory
 from PySide6.QtCore import QPoint, QPointF, Qt
 
-from kctool.maps import RouteGraph
+from kctool.maps import RouteError, RouteGraph
 from kctool.protocol import actions as A
 from kctool.resources import resource_path
 from kctool.tasks import TaskKind, UploadState
@@ -291,7 +291,7 @@ def test_dispatch_order_with_a_fork_lift_is_followed(qtbot, app):
     def reach(b):
         try:
             return len(g.route(start, b).steps) >= 2
-        except Exception:  # noqa: BLE001 - RouteError
+        except RouteError:
             return False
 
     far = next(pt.id for pt in view.site.points if pt.id != start and reach(pt.id))
@@ -366,7 +366,7 @@ def send_order_and_follow(qtbot, controller):
 def _reach(g, a, b) -> bool:
     try:
         return len(g.route(a, b).steps) >= 2
-    except Exception:  # noqa: BLE001 - RouteError
+    except RouteError:
         return False
 
 
