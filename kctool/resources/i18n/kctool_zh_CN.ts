@@ -2007,6 +2007,46 @@ Help ▸ Create support bundle… collects it for support.</source>
         <source>Relaying {a} ⇄ {b}</source>
         <translation>正在中继 {a} ⇄ {b}</translation>
     </message>
+    <message>
+        <source>dispatcher</source>
+        <translation>调度系统</translation>
+    </message>
+    <message>
+        <source>vehicle</source>
+        <translation>车辆</translation>
+    </message>
+    <message>
+        <source>requests faster than 50 ms</source>
+        <translation>请求间隔小于 50 ms</translation>
+    </message>
+    <message>
+        <source>sequence number reused while open</source>
+        <translation>序列号在交互未完成时被重复使用</translation>
+    </message>
+    <message>
+        <source>reply not waited for</source>
+        <translation>未等待应答</translation>
+    </message>
+    <message>
+        <source>subscription not renewed before expiry</source>
+        <translation>订阅到期前未续订</translation>
+    </message>
+    <message>
+        <source>order sequence does not continue</source>
+        <translation>订单序列号不连续</translation>
+    </message>
+    <message>
+        <source>data_length mismatch</source>
+        <translation>data_length 不符</translation>
+    </message>
+    <message>
+        <source>reply to no request</source>
+        <translation>无对应请求的应答</translation>
+    </message>
+    <message>
+        <source>[{side}] {rule}: {detail}</source>
+        <translation>[{side}] {rule}：{detail}</translation>
+    </message>
 </context>
 <context>
     <name>ReplayWindow</name>

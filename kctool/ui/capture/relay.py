@@ -127,8 +127,21 @@ class RelayDialog(QWidget):
         self.to_edit.setEnabled(False)
         self.retranslate()
 
+    def finding_text(self, f: Finding) -> str:
+        """The side and rule in the GUI's language; the detail as the relay core words it."""
+        sides = {"dispatcher": self.tr("dispatcher"), "vehicle": self.tr("vehicle")}
+        rules = {"too-fast": self.tr("requests faster than 50 ms"),
+                 "sequence-reused": self.tr("sequence number reused while open"),
+                 "reply-not-awaited": self.tr("reply not waited for"),
+                 "subscription-expired": self.tr("subscription not renewed before expiry"),
+                 "order-sequence": self.tr("order sequence does not continue"),
+                 "data-length": self.tr("data_length mismatch"),
+                 "unmatched-reply": self.tr("reply to no request")}
+        return self.tr("[{side}] {rule}: {detail}").format(
+            side=sides.get(f.side, f.side), rule=rules.get(f.rule, f.rule), detail=f.message)
+
     def on_session_finding(self, f: Finding) -> None:
-        self.findings.addItem(str(f))
+        self.findings.addItem(self.finding_text(f))
 
     def stop(self) -> None:
         if self.session is None:

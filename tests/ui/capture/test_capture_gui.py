@@ -158,7 +158,7 @@ def test_relay_session_shows_what_passes_and_the_findings(qtbot):
             assert p.decode(c.recvfrom(65535)[0]).ok
         c.close()
         qtbot.waitUntil(lambda: dlg.findings.count() >= 1 and dock.model.total >= 4, timeout=3000)
-        assert "too-fast" in dlg.findings.item(0).text() and "[dispatcher]" in dlg.findings.item(0).text()
+        assert dlg.findings.item(0).text().startswith("[dispatcher] requests faster than 50 ms: 0x17")
         dock.model.flush()
         rows = [r for r in dock.model.rows() if r.direction is not Direction.ANOMALY]
         assert [r.direction for r in rows] == [Direction.SENT, Direction.RECEIVED] * 2 or \
