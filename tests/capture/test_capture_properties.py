@@ -29,9 +29,9 @@ def test_written_datagrams_read_back_exactly(items, name):
                 w.write(t, (sip, sp), (dip, dp), data, comment)
         got = list(CaptureReader(path))
     assert [(g.src, g.dst, g.payload) for g in got] == [((s, sp), (d, dp), data) for _, s, sp, d, dp, data, _ in items]
-    # pcap keeps microseconds, pcapng nanoseconds (then a float of seconds since 1970)
-    tol = 0.5e-6 if name.endswith(".pcap") else 1e-6
-    assert all(abs(g.time - it[0]) <= tol for g, it in zip(got, items))
+    # pcap keeps microseconds (half a µs of rounding), pcapng nanoseconds; then a float of seconds
+    # since 1970, good to about 0.5 µs in this century
+    assert all(abs(g.time - it[0]) <= 1.0e-6 for g, it in zip(got, items))
     if name.endswith("pcapng"):
         assert [g.comment for g in got] == [it[6] for it in items]
 
