@@ -35,6 +35,8 @@ log = logging.getLogger("kctool.sim")
 FAILED = ExecCode.FAILED
 #: real seconds between motion updates while something moves (for next_timer)
 TICK = 0.05
+#: distinct authorisation codes counted one by one (status, log); more are counted together
+AUTH_KEPT = 16
 #: at most this much simulated time per update (a paused debugger must not run a marathon)
 MAX_SIM_STEP = 3600.0
 
@@ -60,6 +62,7 @@ class Simulator:
         self.ignored = 0
         #: authorisation codes seen in requests (code -> count), and the last one
         self.auth_seen: dict[bytes, int] = {}
+        self.auth_others = 0
         self.last_auth: bytes | None = None
         self._logged: set[str] = set()
 
@@ -151,16 +154,28 @@ class Simulator:
         return self.faults.process([Outgoing(reply, addr, via)], now)
 
     def _see_auth(self, h: dict, addr: Any) -> None:
+        """Count the authorisation codes requests carry; each new one is logged (at most
+        AUTH_KEPT of them: a flood of random codes must not fill memory or the log)."""
         code = h["auth_code"]
-        n = self.auth_seen.get(code)
-        self.auth_seen[code] = 1 if n is None else n + 1
         self.last_auth = code
-        if n is None:
-            ok = self.config.accept_any_auth or code == self.config.auth_code
-            log.warning("auth code %s first seen from %s: %s", code.hex(), addr,
-                        "accepted (--accept-any-auth)" if self.config.accept_any_auth
-                        else ("accepted" if ok else f"refused with exec 0x{WRONG_AUTH:02X} "
-                              f"(the simulator's code is {self.config.auth_code.hex()})"))
+        n = self.auth_seen.get(code)
+        if n is not None:
+            self.auth_seen[code] = n + 1
+            return
+        if len(self.auth_seen) >= AUTH_KEPT:
+            self.auth_others += 1
+            if self.auth_others == 1:
+                log.warning("more than %d different auth codes seen; further new codes are counted, not logged",
+                            AUTH_KEPT)
+            return
+        self.auth_seen[code] = 1
+        if self.config.accept_any_auth:
+            verdict = "accepted (--accept-any-auth)"
+        elif code == self.config.auth_code:
+            verdict = "accepted"
+        else:
+            verdict = f"refused with exec 0x{WRONG_AUTH:02X} (the simulator's code is {self.config.auth_code.hex()})"
+        log.warning("auth code %s first seen from %s: %s", code.hex(), addr, verdict)
 
     def _answer(self, data: bytes, addr: Any, via: Any, now: float) -> bytes | None:
         any_auth = self.config.accept_any_auth
@@ -305,5 +320,6 @@ class Simulator:
             "subscriptions": len(self.controller.subscriptions),
             "auth": "any" if self.config.accept_any_auth else self.config.auth_code.hex(),
             "auth_seen": ",".join(f"{c.hex()}x{n}" for c, n in self.auth_seen.items()) or "none",
+            "auth_other_codes": self.auth_others,
             "received": self.received, "answered": self.answered, "ignored": self.ignored,
         }

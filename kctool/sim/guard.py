@@ -23,8 +23,9 @@ somewhere else either).
 
 from __future__ import annotations
 
-import copy
+import io
 import math
+import pickle
 import re
 from typing import Any
 
@@ -85,25 +86,61 @@ def request_problem(packet: p.Packet) -> str | None:
 class _Snapshot:
     __slots__ = ("vehicle", "controller")
 
-    def __init__(self, vehicle: dict, controller: dict) -> None:
-        self.vehicle, self.controller = vehicle, controller
+    def __init__(self, data: bytes, shared: dict) -> None:
+        self.vehicle, self.controller = data, shared  # the pickled state, the objects kept by reference
+
+
+def _map_memo(site: Any) -> dict:
+    """deepcopy memo entries for the map: its points, curves and curve shapes are shared, never
+    copied (tasks refer to them; they do not change). Built once per map."""
+    memo = getattr(site, "_guard_memo", None)
+    if memo is None:
+        shared: list = [site, site.site, site.geometry, *site.site.points, *site.site.curves]
+        shared += [site.geometry.shape(i) for i in range(len(site.site.curves))]
+        memo = {id(o): o for o in shared}
+        site._guard_memo = memo
+    return memo
+
+
+class _Pickler(pickle.Pickler):
+    """Pickles the state, keeping the live vehicle, controller and map objects by reference."""
+
+    def __init__(self, file, shared: dict) -> None:
+        super().__init__(file, protocol=pickle.HIGHEST_PROTOCOL)
+        self.shared = shared
+
+    def persistent_id(self, obj: Any) -> int | None:
+        return id(obj) if id(obj) in self.shared else None
+
+
+class _Unpickler(pickle.Unpickler):
+    def __init__(self, file, shared: dict) -> None:
+        super().__init__(file)
+        self.shared = shared
+
+    def persistent_load(self, pid: int) -> Any:
+        return self.shared[pid]
 
 
 def snapshot(controller: Any) -> _Snapshot:
-    """A deep copy of the controller's and the vehicle's state, restorable in place (objects
-    inside keep pointing at the live vehicle, controller and map)."""
+    """A copy of the controller's and the vehicle's state, restorable in place (objects
+    inside keep pointing at the live vehicle, controller and map). Pickled: several times
+    faster than copy.deepcopy for the simulator's object graphs."""
     v = controller.vehicle
-    memo = {id(v): v, id(controller): controller, id(v.site): v.site}
-    vd, cd = copy.deepcopy((v.__dict__, controller.__dict__), memo)
-    return _Snapshot(vd, cd)
+    shared = dict(_map_memo(v.site))
+    shared[id(v)], shared[id(controller)] = v, controller
+    buf = io.BytesIO()
+    _Pickler(buf, shared).dump((v.__dict__, controller.__dict__))
+    return _Snapshot(buf.getvalue(), shared)
 
 
 def restore(controller: Any, snap: _Snapshot) -> None:
+    vd, cd = _Unpickler(io.BytesIO(snap.vehicle), snap.controller).load()
     v = controller.vehicle
     v.__dict__.clear()
-    v.__dict__.update(snap.vehicle)
+    v.__dict__.update(vd)
     controller.__dict__.clear()
-    controller.__dict__.update(snap.controller)
+    controller.__dict__.update(cd)
 
 
 def report_problem(query) -> str | None:
