@@ -127,3 +127,39 @@ def test_other_readers_never_raise_anything_else(tmp_path, reader):
             pass
         except Exception as exc:  # noqa: BLE001 - the point of the test
             pytest.fail(f"{reader} reader, {name!r}: {type(exc).__name__}: {exc}")
+
+
+PROFILE_VARIANTS = {
+    "garbage": "\x00\x01 not json",
+    "nested 100000 deep": "[" * 100_000 + "]" * 100_000,
+    "huge number": '{"format_version": ' + "9" * 5000 + "}",
+    "not an object": "[1, 2]",
+    "version as text": '{"format_version": "1", "profiles": []}',
+    "profiles not a list": '{"format_version": 1, "profiles": "x"}',
+    "a profile of wrong types": '{"format_version": 1, "profiles": [7, {"name": ["x"]}]}',
+}
+
+
+@pytest.mark.parametrize("name", sorted(PROFILE_VARIANTS))
+def test_stored_connection_profiles_never_stop_the_start(tmp_path, qapp, name):
+    """The connection profiles the workbench reads at start (kept in the settings file)."""
+    from kctool.ui.connection.profiles import SIMULATOR_KEY, ProfileStore
+    from kctool.ui.settings import Settings
+
+    settings = Settings(path=tmp_path / "kctool.ini")
+    settings.set("connection/profiles", PROFILE_VARIANTS[name])
+    store = ProfileStore(settings)  # raises nothing
+    assert store.load_problem and len(store.load_problem) < 400
+    assert store.current_key == SIMULATOR_KEY and store.current() is not None
+
+
+def test_one_bad_profile_is_skipped_and_the_rest_load(tmp_path, qapp):
+    from kctool.session.profile import ConnectionProfile
+    from kctool.ui.connection.profiles import ProfileStore
+    from kctool.ui.settings import Settings
+
+    good = ConnectionProfile.single("10.0.0.5", name="agv-1", site="hall").to_dict()
+    settings = Settings(path=tmp_path / "kctool.ini")
+    settings.set("connection/profiles", json.dumps({"format_version": 1, "profiles": [good, 42]}))
+    store = ProfileStore(settings)
+    assert [k for k in store.keys() if "agv-1" in k] and "#2" in store.load_problem

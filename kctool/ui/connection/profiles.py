@@ -21,7 +21,8 @@ from dataclasses import replace
 
 from PySide6.QtCore import QObject, Signal
 
-from kctool.errors import LocalProtocolError
+from kctool.errors import KctoolError, LocalProtocolError
+from kctool.fileio import loads_json
 from kctool.protocol.registry import ServiceGroup
 from kctool.session.profile import ConnectionProfile, Endpoint
 from kctool.ui.settings import Settings
@@ -195,21 +196,32 @@ class ProfileStore(QObject):
         if not text:
             return
         try:
-            doc = json.loads(text)
-            if not isinstance(doc, dict) or doc.get("format_version", 0) > FORMAT_VERSION:
+            doc = loads_json(text)  # InputFileError only: bad syntax, nested too deep, huge numbers
+            version = doc.get("format_version", 0) if isinstance(doc, dict) else None
+            if not isinstance(version, int) or version > FORMAT_VERSION:
                 raise ValueError("unknown format")
             sim = doc.get("simulator")
             if isinstance(sim, dict):
                 self._sim_base = ConnectionProfile.from_dict({**sim, "endpoints": {"laser": "127.0.0.1:17800"}})
-            seen = set()
-            for d in doc.get("profiles", []):
-                p = ConnectionProfile.from_dict(d)
-                if profile_key(p) not in seen and p.name:
-                    seen.add(profile_key(p))
-                    self._profiles.append(p)
-        except (ValueError, TypeError, KeyError, LocalProtocolError) as exc:
+            listed = doc.get("profiles", [])
+            if not isinstance(listed, list):
+                raise ValueError("\"profiles\" is not a list")
+        except (ValueError, TypeError, KeyError, AttributeError, KctoolError) as exc:
             self.load_problem = f"stored connection profiles could not be read ({exc}); starting afresh"
             self._profiles = []
+            return
+        seen, bad = set(), []
+        for i, d in enumerate(listed):  # a bad profile is listed and skipped; the rest load
+            try:
+                p = ConnectionProfile.from_dict(d)
+            except (ValueError, TypeError, KeyError, AttributeError, KctoolError) as exc:
+                bad.append(f"#{i + 1} ({exc})")
+                continue
+            if profile_key(p) not in seen and p.name:
+                seen.add(profile_key(p))
+                self._profiles.append(p)
+        if bad:
+            self.load_problem = f"stored connection profile(s) skipped, unreadable: {', '.join(bad)}"
 
     def _save(self) -> None:
         sim = self._sim_base.to_dict()
