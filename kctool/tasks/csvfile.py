@@ -151,17 +151,33 @@ def parse_segments_csv(kind: TaskKind | int | str, text: str, *, tags: bool = Fa
     kind = resolve_kind(kind)
     layout = _layout(kind, tags)
     cols = columns(layout)
-    by_header: dict[str, Column] = {}
-    for c in cols:
-        by_header[_norm(c.name)] = c
-        by_header.setdefault(_norm(c.zh), c)
     problems: list[FileProblem] = []
 
     def fail() -> TaskFileError:
         return TaskFileError(problems[:MAX_PROBLEMS], path=path)
 
+    header_line, header, rows = _read_rows(text, problems)
+    if problems:
+        raise fail()
+    mapping = _map_header(header, header_line, cols, problems)
+    if problems:
+        raise fail()
+    out: list[dict[str, Any]] = []
+    for start, row in rows:
+        rec = _read_record(layout, header, mapping, start, row, problems)
+        if rec is not None:
+            out.append(rec)
+        if len(problems) >= MAX_PROBLEMS:
+            break
+    if problems:
+        raise fail()
+    return out
+
+
+def _read_rows(text: str, problems: list[FileProblem]) -> tuple[int, list[str], list[tuple[int, list[str]]]]:
+    """(header line, header cells, [(line, cells)]) of the non-blank rows; problems appended."""
     reader = csv.reader(io.StringIO(text.lstrip("\ufeff")), strict=True)
-    line = 0
+    line, header_line = 0, 0
     header: list[str] | None = None
     rows: list[tuple[int, list[str]]] = []
     try:
@@ -170,17 +186,25 @@ def parse_segments_csv(kind: TaskKind | int | str, text: str, *, tags: bool = Fa
             if not any(cell.strip() for cell in row):
                 continue
             if header is None:
-                header = row
-                header_line = start
+                header, header_line = row, start
             else:
                 rows.append((start, row))
     except csv.Error as e:
         problems.append(FileProblem(reader.line_num, None, f"not valid CSV: {e}"))
-        raise fail() from None
+        return 0, [], []
     if header is None:
         problems.append(FileProblem(None, None, "the file is empty; the first row must name the columns"))
-        raise fail()
+        return 0, [], []
+    return header_line, header, rows
 
+
+def _map_header(header: list[str], header_line: int, cols: list[Column],
+                problems: list[FileProblem]) -> list[Column | None]:
+    """The column each header cell names (English name or the spec's Chinese), None for none."""
+    by_header: dict[str, Column] = {}
+    for c in cols:
+        by_header[_norm(c.name)] = c
+        by_header.setdefault(_norm(c.zh), c)
     mapping: list[Column | None] = []
     seen: dict[str, str] = {}
     for h in header:
@@ -194,48 +218,42 @@ def parse_segments_csv(kind: TaskKind | int | str, text: str, *, tags: bool = Fa
             problems.append(FileProblem(header_line, h, f"names the same field as column {seen[c.name]!r}"))
         seen[c.name] = h
         mapping.append(c)
-    if problems:
-        raise fail()
+    return mapping
 
-    out: list[dict[str, Any]] = []
-    for start, row in rows:
-        if len(row) > len(header):
-            extra = [c for c in row[len(header):] if c.strip()]
-            if extra:
-                problems.append(FileProblem(start, None, f"{len(row)} cells but the header has {len(header)} "
-                                                         f"columns (extra: {', '.join(map(repr, extra[:3]))})"))
-                continue
-        rec = default_record(layout)
-        where: dict[str, str] = {}
-        for h, c, cell in zip(header, mapping, row):
-            if c is None:
-                if cell.strip():  # a cell under an unnamed column
-                    problems.append(FileProblem(start, f"column {header.index(h) + 1}",
-                                                f"value {cell!r} under a column with no name"))
-                continue
-            where[c.name] = h
-            where.setdefault(c.field.name, h)  # a bit field's errors name the field, not the bit
-            try:
-                value = _parse_cell(c, cell)
-            except ValueError as e:
-                problems.append(FileProblem(start, h, str(e)))
-                continue
-            if value is _DEFAULT:
-                continue
-            if c.bit is not None:
-                rec[c.field.name][c.bit.name] = value
-            else:
-                rec[c.name] = value
-        for e in record_problems(layout, rec):
-            col = _column_for(e.field, where)
-            msg = str(e)
-            problems.append(FileProblem(start, col, msg))
-        out.append(rec)
-        if len(problems) >= MAX_PROBLEMS:
-            break
-    if problems:
-        raise fail()
-    return out
+
+def _read_record(layout, header: list[str], mapping: list[Column | None], start: int, row: list[str],
+                 problems: list[FileProblem]) -> dict[str, Any] | None:
+    """One row as a record over the defaults, every cell and the codec's verdict checked."""
+    if len(row) > len(header):
+        extra = [c for c in row[len(header):] if c.strip()]
+        if extra:
+            problems.append(FileProblem(start, None, f"{len(row)} cells but the header has {len(header)} "
+                                                     f"columns (extra: {', '.join(map(repr, extra[:3]))})"))
+            return None
+    rec = default_record(layout)
+    where: dict[str, str] = {}
+    for h, c, cell in zip(header, mapping, row):
+        if c is None:
+            if cell.strip():  # a cell under an unnamed column
+                problems.append(FileProblem(start, f"column {header.index(h) + 1}",
+                                            f"value {cell!r} under a column with no name"))
+            continue
+        where[c.name] = h
+        where.setdefault(c.field.name, h)  # a bit field's errors name the field, not the bit
+        try:
+            value = _parse_cell(c, cell)
+        except ValueError as e:
+            problems.append(FileProblem(start, h, str(e)))
+            continue
+        if value is _DEFAULT:
+            continue
+        if c.bit is not None:
+            rec[c.field.name][c.bit.name] = value
+        else:
+            rec[c.name] = value
+    for e in record_problems(layout, rec):
+        problems.append(FileProblem(start, _column_for(e.field, where), str(e)))
+    return rec
 
 
 _DEFAULT = object()
