@@ -141,6 +141,8 @@ def _rect(x0: float, y0: float, x1: float, y1: float) -> tuple[Vec2, ...]:
 
 
 def demo_warehouse() -> SiteMap:
+    """The demo warehouse (see the module docstring). Long on purpose: it reads as the site's
+    plan, ring, aisles, spurs and areas in order, and splitting it would scatter that plan."""
     b = _Builder()
     ring_speed, aisle_speed, spur_speed = 1.0, 0.6, 0.3
     xs = [5.0 * i for i in range(1, 12)]  # 5 … 55
