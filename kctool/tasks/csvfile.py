@@ -53,6 +53,8 @@ class Column:
         return self.bit.meta if self.bit is not None else self.field.meta
 
     def header(self, style: str) -> str:
+        """`style` "zh": the spec's Chinese field name (the vendor tool's column headers, a file
+        format choice, whatever the UI language is); else the codec's field name."""
         return self.zh if style == "zh" else self.name
 
 

@@ -19,7 +19,7 @@ def cell_text(f: FieldInfo, v: Any, lang: str) -> str:
     if f.shape == "number":
         if f.meta.choices and isinstance(v, int):
             c = f.meta.choice(v)
-            return f"{v}: {c.zh if lang == 'zh' else c.en}" if c else str(v)
+            return f"{v}: {c.label(lang)}" if c else str(v)
         if isinstance(v, float):
             return f"{v:.6g}"
         return str(v)

@@ -240,7 +240,7 @@ class PlotCanvas(pg.GraphicsLayoutWidget):
                 text = "—"
             elif tr.enum:
                 c = tr.series.ref.meta.choice(int(v))
-                text = f"{int(v)} ({(c.zh if lang == 'zh' else c.en) if c else '?'})"
+                text = f"{int(v)} ({c.label(lang) if c else '?'})"
             else:
                 text = f"{v:.6g}" + (f" {tr.series.ref.unit()}" if tr.series.ref.unit() else "")
             parts.append(f"{tr.series.ref.label(lang)}: {text}")
