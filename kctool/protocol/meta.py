@@ -35,6 +35,27 @@ class FieldKind(enum.Enum):
 
 
 @dataclass(frozen=True)
+class Required:
+    """A field that selects a target (point id, path ids, variable name) must be given — non-empty
+    text or a non-empty list — always, or only while every sibling field named in `when` holds one
+    of its codes: ``Required.when(operation={0, 4}, mode={0})``. Forms refuse to send without it."""
+
+    conditions: tuple[tuple[str, frozenset[int]], ...] = ()
+
+    @classmethod
+    def when(cls, **conditions: Any) -> "Required":
+        return cls(tuple((name, frozenset(int(c) for c in codes)) for name, codes in conditions.items()))
+
+    def applies(self, siblings: Any) -> bool:
+        """Whether the field is required given its struct's values (a mapping)."""
+        return all(siblings.get(name) in codes for name, codes in self.conditions)
+
+    @staticmethod
+    def missing(value: Any) -> bool:
+        return value is None or (isinstance(value, (str, bytes, list, tuple)) and len(value) == 0)
+
+
+@dataclass(frozen=True)
 class FieldMeta:
     zh: str
     en: str
@@ -52,6 +73,8 @@ class FieldMeta:
     later_edition: bool = False
     #: codes people read in hex (command codes, event codes, action types)
     hex: bool = False
+    #: the field selects a target and must be given (where its command's mode needs it)
+    required: Required | None = None
     extra: dict[str, Any] = field(default_factory=dict, compare=False, hash=False)
 
     def label(self, lang: str = "en") -> str:

@@ -262,15 +262,29 @@ class MainWindow(QMainWindow):
                     name=preset.name, why="; ".join(str(d) for d in res.dropped)), "error")
             return res.dropped
         self.select_command(res.command, res.body)
+        self._show_dropped_values(preset, res.dropped)
         if res.dropped:
             items = "".join(f"<li>{_esc(str(d))}</li>" for d in res.dropped[:8])
             more = "" if len(res.dropped) <= 8 else f"<li>… +{len(res.dropped) - 8}</li>"
             self.workbench.notice.show_notice(
-                self.tr("Preset “{name}” loaded; {n} value(s) no longer fit and were left at their "
-                        "defaults:").format(name=_esc(preset.name), n=len(res.dropped))
+                self.tr("Preset “{name}” loaded; {n} value(s) no longer fit: they are marked in the "
+                        "form and block Send until fixed:").format(name=_esc(preset.name), n=len(res.dropped))
                 + f"<ul style='margin:2px 0 0 -20px'>{items}{more}</ul>", "warning")
         self.statusBar().showMessage(self.tr("Loaded preset “{name}”").format(name=preset.name), 5000)
         return res.dropped
+
+    def _show_dropped_values(self, preset: Preset, dropped: list[Dropped]) -> None:
+        """Put what the preset stored but no longer fits back into its field, where it is marked
+        with its reason and blocks Send — never a default sent in its place unseen."""
+        form = self.workbench.form
+        for d in dropped:
+            raw = _json_at(preset.body, d.path)
+            if raw is _MISSING or isinstance(raw, (dict, list)):
+                continue
+            ed = form.locate(d.path, True)
+            if ed is not None and getattr(ed, "kc_path", None) is not None and hasattr(ed, "set_value") \
+                    and not hasattr(ed, "row_count"):
+                ed.set_value(raw)
 
     def show_sending(self, command: Command, sequence: int | None = None) -> None:
         self.workbench.reply_panel.show_sending(command, sequence)
@@ -412,3 +426,24 @@ class MainWindow(QMainWindow):
 def _esc(text: str) -> str:
     return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
 
+
+_MISSING = object()
+
+
+def _json_at(body, path: str):
+    """The value a preset's JSON body stores at a codec path, or _MISSING."""
+    from kctool.protocol.fieldpath import parse_path
+
+    try:
+        parts = parse_path(path)
+    except Exception:  # noqa: BLE001 - "command", "body": no field path
+        return _MISSING
+    cur = body
+    for part in parts:
+        if isinstance(part, int) and isinstance(cur, list) and 0 <= part < len(cur):
+            cur = cur[part]
+        elif isinstance(part, str) and isinstance(cur, dict) and part in cur:
+            cur = cur[part]
+        else:
+            return _MISSING
+    return cur

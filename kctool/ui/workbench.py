@@ -16,6 +16,7 @@ from kctool.protocol import SPEC_AUTH_CODE
 from kctool.protocol.registry import Command, Effect
 from kctool.ui import i18n
 from kctool.ui.forms import CommandForm
+from kctool.ui.forms.problem_list import ProblemList
 from kctool.ui.hexview.panel import HexPanel
 from kctool.ui.preview import Preview, build_preview
 from kctool.ui.reply.panel import ReplyPanel
@@ -97,6 +98,9 @@ class Workbench(QWidget):
         self.scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAsNeeded)
 
         self.notice = NoticeBar()
+        self.problem_list = ProblemList(self._field_label)
+        self.problem_list.field_activated.connect(self.on_problem_list_field_activated)
+        self._problems: list[tuple[str, str]] = []
 
         self.error_label = QLabel()
         self.error_label.setObjectName("errorLabel")
@@ -143,6 +147,7 @@ class Workbench(QWidget):
         line.setObjectName("separator")
         ll.addWidget(line)
         ll.addWidget(self.scroll, 1)
+        ll.addWidget(self.problem_list)
         ll.addWidget(self.notice)
         ll.addWidget(send_frame)
 
@@ -194,6 +199,7 @@ class Workbench(QWidget):
         self.send_button.setText(self.tr("Send"))
         self.send_button.setToolTip(self.tr("Send the request (Ctrl+Enter)"))
         self.hex_panel.set_title(self.tr("Request"))
+        self.problem_list.retranslate()
         self._update_header()
         self._update_send_state()
 
@@ -282,12 +288,17 @@ class Workbench(QWidget):
         pv = self._preview
         if self._command is None:
             reason = self.tr("Select a command first")
-        elif pv is not None and pv.data is None:
-            reason = pv.error
         elif not self._connected[0]:
             reason = self._connected[1] or self.tr("Not connected")
         elif self._command.effect in self._armed_effects and not self._armed[0]:
             reason = self._armed[1] or self.tr("Motion commands are disarmed")
+        elif self._problems:
+            path, msg = self._problems[0]
+            first = f"{path}: {msg}" if path else msg
+            reason = first if len(self._problems) == 1 else self.tr("{first} (and {n} more invalid field(s))").format(
+                first=first, n=len(self._problems) - 1)
+        elif pv is not None and pv.data is None:
+            reason = pv.error
         changed = reason != self._block_reason
         self._block_reason = reason
         self.send_button.setEnabled(not reason)
@@ -306,12 +317,16 @@ class Workbench(QWidget):
             self.hex_panel.clear()
             self._update_send_state()
             return
-        local = self.form.local_error()
-        if local is not None:
-            path, msg = local
-            self._preview = Preview(None, None, path, msg if msg.startswith(path) else f"{path}: {msg}")
+        problems = self.form.problems()  # every invalid or missing field: nothing is encoded from them
+        if problems:
+            path, msg = problems[0]
+            self._preview = Preview(None, None, path, f"{path}: {msg}")
         else:
             self._preview = build_preview(cmd, self.form.body(), sequence=self._sequence, auth_code=self._auth)
+            if self._preview.data is None:  # the codec's own check (declared ranges, sizes …)
+                problems = [(self._preview.error_path or "", self._preview.error)]
+        self._problems = problems
+        self.problem_list.set_problems(problems)
         pv = self._preview
         if pv.data is not None:
             self.hex_panel.set_packet(pv.data, pv.packet)
@@ -319,9 +334,21 @@ class Workbench(QWidget):
             self.form.set_error(None)
             self._tooltip_timer.start()
         else:
-            self.form.set_error(pv.error_path, pv.error)
+            self.form.set_errors(problems)
             self.hex_panel.mark_error_path("body." + pv.error_path if pv.error_path else None)
         self._update_send_state()
+
+    def problems(self) -> list[tuple[str, str]]:
+        """(path, reason) of every field that blocks Send now."""
+        return list(self._problems)
+
+    def _field_label(self, path: str) -> str:
+        w = self.form.locate(path, select=False) if path else None
+        f = getattr(w, "field", None)
+        return f.meta.label(i18n.lang()) if f is not None else ""
+
+    def on_problem_list_field_activated(self, path: str) -> None:
+        self.form.select_path(path)
 
     def on_tooltip_timer_timeout(self) -> None:
         pv = self._preview

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 from apphelpers import app_window_factory, close_app, unused_port
+from test_main_window import required_targets
 from PySide6.QtCore import Qt
 
 from kctool import protocol as p
@@ -71,7 +72,7 @@ def shared_demo(qapp, tmp_path_factory):
 @pytest.mark.parametrize("cmd", list(p.REGISTRY), ids=lambda c: f"0x{c.code:02X}-{c.key}")
 def test_every_command_with_its_form_defaults_gets_a_parsed_reply(qtbot, shared_demo, cmd: Command):
     window, controller = shared_demo
-    window.select_command(cmd)
+    window.select_command(cmd, required_targets(cmd))
     panel = window.workbench.reply_panel
     assert window.workbench.can_send(), window.workbench.send_block_reason()
     qtbot.mouseClick(window.workbench.send_button, Qt.MouseButton.LeftButton)

@@ -63,9 +63,10 @@ def test_out_of_range_heading_marks_the_field_and_blocks_send(qtbot, window):
     set_number(qtbot, heading, 4000)
     wb = window.workbench
     assert not wb.send_button.isEnabled()
-    assert "segments[0].heading" in wb.send_block_reason() and "0..3599" in wb.send_block_reason()
-    assert wb.error_label.isVisible() and "4000" in wb.error_label.text()
-    assert heading.invalid() and "0..3599" in heading.toolTip()
+    assert "segments[0].heading" in wb.send_block_reason() and "0…3599 0.1°" in wb.send_block_reason()
+    assert wb.error_label.isVisible() and "out of range" in wb.error_label.text()
+    assert wb.problem_list.isVisible() and "segments[0].heading" in wb.problem_list.text.text()
+    assert heading.invalid() and "0…3599" in heading.toolTip()
     assert "border" in heading.styleSheet()
     with qtbot.assertNotEmitted(window.send_requested):
         wb.send()
@@ -133,7 +134,7 @@ def test_table_row_operations(qtbot, window):
 
 
 def test_bad_hex_text_is_a_local_error(qtbot, window):
-    window.select_command(0x00)
+    window.select_command(0x00, {"name": "speed"})
     editor = window.workbench.form.editor("value")
     qtbot.keyClicks(editor, "01 0")
     assert not window.workbench.can_send()

@@ -40,7 +40,7 @@ def test_clicking_bytes_selects_the_field(qtbot, window):
 
 
 def test_hover_names_the_field(qtbot, window):
-    window.select_command(0x16)
+    window.select_command(0x16, {"point_id": "7"})
     panel = window.workbench.hex_panel
     span = panel.span("body.point_id")
     with qtbot.waitSignal(panel.field_hovered) as sig:

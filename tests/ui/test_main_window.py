@@ -103,8 +103,23 @@ def test_lead_slots(qtbot, window):
 
 @pytest.mark.parametrize("command", list(p.REGISTRY), ids=lambda c: c.hex)
 def test_every_command_default_form_encodes(qtbot, window, command):
-    window.select_command(command)
+    window.select_command(command, required_targets(command))
     wb = window.workbench
     assert wb.can_send(), wb.send_block_reason()
     assert wb.request_bytes() == p.encode_request(command, window.current_body())
     assert wb.hex_panel.data() == wb.request_bytes()
+
+
+def required_targets(command) -> dict:
+    """The defaults lack the target fields the registry declares required (0x16's point id, a
+    variable's name): give each a value, as the engineer must."""
+    from kctool.protocol.defaults import default_body
+    from kctool.protocol.schema import schema_of
+    from kctool.ui.forms.required import missing_required
+
+    if command.request is None:
+        return {}
+    body = default_body(command.request)
+    missing = missing_required(schema_of(command.request), body)
+    assert all("." not in m and "[" not in m for m in missing), missing
+    return {name: "1" for name in missing}

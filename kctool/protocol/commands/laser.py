@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from kctool.protocol import types as T
-from kctool.protocol.meta import NO_YES, CodeTable, choices
+from kctool.protocol.meta import NO_YES, CodeTable, Required, choices
 from kctool.protocol.registry import Command, Effect, Navigation, NavKind, ServiceGroup
 
 G = ServiceGroup.LASER
@@ -125,7 +125,9 @@ NavigateRequest = T.struct(
     T.u8("specify_path", "是否指定导航路径", "specified path", choices=NO_YES),
     T.u8("traffic_control", "是否启用交通管理", "traffic management", choices=NO_YES,
          help_en="1: every point and path must be requested before use"),
-    T.ascii_text("point_id", 8, "路径点ID", "target point id", help_en="text; used with mode 0"),
+    T.ascii_text("point_id", 8, "路径点ID", "target point id", help_en="text; used with mode 0",
+                 required=Required.when(operation={NavOperation.START, NavOperation.CREATE_PAUSED},
+                                        mode={NavMode.TO_POINT})),
     T.u16("path_start_id", "目标路径起点ID", "target path start id", help_en="used with mode 1"),
     T.u16("path_end_id", "目标路径终点ID", "target path end id", help_en="used with mode 1"),
     T.f32("target_x", "目标点坐标x", "target x", unit="m", help_en="used with mode 1 (and 2)"),
@@ -137,7 +139,8 @@ NavigateRequest = T.struct(
     T.count("path_point_count", T.U16, "path_points", "指定路径的路径点数量", "specified path point count",
             range=(0, 128)),
     T.table("path_points", T.U16, "指定路径的所有路径点ID", "specified path point ids", capacity=128,
-            count="path_point_count", help_en="start and end included; used when 'specified path' is 1"),
+            count="path_point_count", help_en="start and end included; used when 'specified path' is 1",
+            required=Required.when(operation={NavOperation.START, NavOperation.CREATE_PAUSED}, specify_path={1})),
     T.f32("speed_factor", "速度系数", "speed factor", later_edition=True, help_en="0: unused"),
     T.reserved(8),
     T.count("forbidden_count", T.U8, "forbidden_paths", "禁止通行路径的路径数量", "forbidden path count",

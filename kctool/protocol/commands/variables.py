@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from kctool.protocol import types as T
 from kctool.protocol.header import HEADER_SIZE
+from kctool.protocol.meta import Required
 from kctool.protocol.registry import Command, Effect, ServiceGroup
 
 G = ServiceGroup.VARIABLES
@@ -14,14 +15,14 @@ _NAME_HELP = "variable name as configured in the controller, ASCII, at most 16 b
 
 WriteVariableRequest = T.struct(
     "WriteVariableRequest",
-    T.ascii_text("name", 16, "变量名", "variable name", help_en=_NAME_HELP),
+    T.ascii_text("name", 16, "变量名", "variable name", help_en=_NAME_HELP, required=Required()),
     T.padded_bytes("value", 256, "变量值", "variable value",
                    help_en="the variable's bytes, little-endian; its size depends on its type"),
 )
 
 ReadVariableRequest = T.struct(
     "ReadVariableRequest",
-    T.ascii_text("name", 16, "变量名", "variable name", help_en=_NAME_HELP),
+    T.ascii_text("name", 16, "变量名", "variable name", help_en=_NAME_HELP, required=Required()),
 )
 
 ReadVariableReply = T.struct(
@@ -40,7 +41,7 @@ ReadValueMember = T.struct(
 
 ReadStrValue = T.struct(
     "ReadStrValue",
-    T.ascii_text("name", 16, "变量名", "variable name", help_en=_NAME_HELP),
+    T.ascii_text("name", 16, "变量名", "variable name", help_en=_NAME_HELP, required=Required()),
     T.count("member_count", T.U32, "members", "变量成员数量", "member count", range=(1, 0xFFFFFFFF)),
     T.table("members", ReadValueMember, "变量成员", "members", count="member_count"),
 )
@@ -119,7 +120,7 @@ WriteValueMember = T.struct(
 
 WriteStrValue = T.struct(
     "WriteStrValue",
-    T.ascii_text("name", 16, "变量名", "variable name", help_en=_NAME_HELP),
+    T.ascii_text("name", 16, "变量名", "variable name", help_en=_NAME_HELP, required=Required()),
     T.count("member_count", T.U32, "members", "变量成员数量", "member count"),
     T.table("members", WriteValueMember, "变量成员", "members", count="member_count"),
 )

@@ -2,16 +2,17 @@
 
 Every editor offers the same small protocol the forms rely on:
 
-- ``changed`` (Signal): the value changed (every keystroke that leaves a parseable value)
-- ``get_value()`` / ``set_value(v)``: codec values (int, float, str, bytes, list, dict of bits)
-- ``local_error()``: a sentence when the text cannot even be turned into a value (odd hex
-  digits, "abc" in an open enum), else None; range checks are the codec's job
+- ``changed`` (Signal): the text changed (every keystroke)
+- ``get_value()`` / ``set_value(v)``: codec values (int, float, str, bytes, list, dict of bits);
+  where the text is no value, ``get_value()`` returns an `InvalidValue` carrying the reason, so
+  the form's body says which fields are invalid and nothing is ever encoded from an old value
+- ``local_error()``: the reason the text is no value ("required", "not a number",
+  "out of range: 0…65535", odd hex digits …), else None
 - ``set_invalid(message | None)``: the red state and its tooltip
 - ``kc_path``: a callable giving the field's current dotted path (table rows move)
 
-Number spin boxes accept the whole range of the wire type; the declared range (e.g. heading
-0..3599) is checked by the codec, so an out-of-range value is visible, marked and explained
-instead of silently refused by the widget.
+No editor clamps, rounds, truncates or keeps an old value: what is typed is either the value
+that will be encoded, or the field is invalid with its reason (`kctool.ui.forms.numbers`).
 """
 
 from __future__ import annotations
@@ -20,24 +21,42 @@ import re
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QLocale, QRegularExpression, Signal
-from PySide6.QtGui import QRegularExpressionValidator
+import math
+
+from PySide6.QtCore import QCoreApplication, QLocale, Qt, Signal
 from PySide6.QtWidgets import (
-    QCheckBox, QComboBox, QDoubleSpinBox, QFormLayout, QLineEdit, QSizePolicy, QVBoxLayout, QWidget,
+    QCheckBox, QComboBox, QFormLayout, QHBoxLayout, QLabel, QLineEdit, QSizePolicy, QToolButton, QVBoxLayout,
+    QWidget,
 )
 
 from kctool.errors import LocalProtocolError
+from kctool.protocol import labels
 from kctool.protocol import types as T
 from kctool.protocol.fieldpath import parse_value
 from kctool.protocol.meta import FieldMeta
-from kctool.protocol import labels
 from kctool.protocol.schema import FieldInfo
 from kctool.ui import i18n
-
-#: spin-box limits for floats without a declared range (the wire holds ±3.4e38; nobody types it)
-FLOAT_LIMIT = 1e9
+from kctool.ui.forms import numbers as N
+from kctool.ui.forms.numbers import InvalidValue
 
 INVALID_STYLE = "border: 2px solid #d32f2f; border-radius: 3px; background: #fff5f5;"
+#: units that are angles in the protocol: the editor offers degrees beside them
+RADIANS, TENTH_DEGREES = "rad", "0.1°"
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("FieldEditor", text)
+
+
+def problem_text(problem: N.Problem, text: str, unit: str | None) -> str:
+    """The reason a number field holds no value, in the user's language."""
+    if problem.kind == N.REQUIRED:
+        return _tr("required")
+    if problem.kind == N.NOT_A_NUMBER:
+        return _tr("not a number: “{text}”").format(text=text.strip())
+    if problem.kind == N.NOT_WHOLE:
+        return _tr("not a whole number: {text}").format(text=text.strip())
+    return _tr("out of range: {range}").format(range=N.format_range(problem.low, problem.high, unit))
 
 
 class _EditorMixin:
@@ -76,49 +95,161 @@ class _EditorMixin:
             self.setToolTip(self._base_tooltip)
 
 
-def _fmt_float(v: float) -> str:
-    text = f"{v:.6f}".rstrip("0").rstrip(".")
-    return "0" if text in ("-0", "") else text
-
-
-class NumberEditor(_EditorMixin, QDoubleSpinBox):
-    """Integers (decimals 0; exact up to U32/S32) and floats; the unit is the suffix."""
+class NumberEditor(_EditorMixin, QWidget):
+    """A number typed as text, read exactly (`numbers.read_number`): integers take 1e3, 0x1F and
+    a leading +; floats a comma where the locale writes one. The unit stands beside the field;
+    angles in rad can be typed in degrees (the button beside them; the encoded value is always in
+    rad) and 0.1° headings show their degrees. Out of range, empty or not a number: invalid,
+    with the reason — never clamped, never the previous value."""
 
     changed = Signal()
 
     def __init__(self, f: FieldInfo, path_fn: Callable[[], str], parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.init_editor(f, path_fn)
-        self._float = f.is_float
-        self.setLocale(QLocale.c())
-        self.setKeyboardTracking(True)
-        self.setAccelerated(True)
-        self.setCorrectionMode(QDoubleSpinBox.CorrectionMode.CorrectToNearestValue)
-        if self._float:
-            lo, hi = f.meta.range if f.meta.range is not None else (-FLOAT_LIMIT, FLOAT_LIMIT)
-            self.setDecimals(6)
-            self.setSingleStep(0.1)
+        self._integer = not f.is_float
+        self._unit = f.meta.unit
+        self._degrees = False
+        if f.meta.range is not None:
+            self._low, self._high = f.meta.range
+        elif self._integer:
+            self._low, self._high = T.INT_LIMITS.get(f.code or "B", (0, 255))
+        elif f.code == "f":
+            self._low, self._high = -N.F32_MAX, N.F32_MAX
         else:
-            lo, hi = T.INT_LIMITS.get(f.code or "B", (0, 255))
-            self.setDecimals(0)
-        self.setRange(lo, hi)
-        if f.meta.unit:
-            self.setSuffix(" " + f.meta.unit)
+            self._low = self._high = None
+        self.edit = QLineEdit()
+        self.edit.setObjectName("numberEdit")
+        self.edit.textChanged.connect(self.on_edit_textChanged)
+        self.unit_button = QToolButton()  # the unit; for rad angles a rad/° switch
+        self.unit_button.setObjectName("unitButton")
+        self.unit_button.setAutoRaise(True)
+        self.unit_button.setFocusPolicy(Qt.FocusPolicy.NoFocus)
+        self.unit_button.setVisible(bool(self._unit))
+        self.unit_button.setEnabled(self._unit == RADIANS)
+        self.unit_button.clicked.connect(self.on_unit_button_clicked)
+        self.hint = QLabel()  # the conversion: "= 90°" beside rad, "= 90.0°" beside 0.1°
+        self.hint.setObjectName("dimLabel")
+        self.hint.setVisible(self._unit in (RADIANS, TENTH_DEGREES))
+        lay = QHBoxLayout(self)
+        lay.setContentsMargins(0, 0, 0, 0)
+        lay.setSpacing(2)
+        lay.addWidget(self.edit, 1)
+        lay.addWidget(self.unit_button)
+        lay.addWidget(self.hint)
+        self.setFocusProxy(self.edit)
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
-        self.valueChanged.connect(self.changed)
+        self.retranslate()
 
-    def textFromValue(self, v: float) -> str:
-        return _fmt_float(v) if self._float else str(int(round(v)))
+    # the value -------------------------------------------------------------------------------
+    def _decimal_point(self) -> str:
+        return QLocale().decimalPoint()
 
-    def get_value(self) -> int | float:
-        v = self.value()
-        return float(v) if self._float else int(round(v))
+    def _read(self) -> tuple[int | float | None, str | None]:
+        text = self.edit.text()
+        low, high = self._low, self._high
+        if self._degrees and low is not None and high is not None:
+            low, high = math.degrees(low), math.degrees(high)
+        value, problem = N.read_number(text, integer=self._integer, low=low, high=high,
+                                       decimal_point=self._decimal_point())
+        if problem is not None:
+            return None, problem_text(problem, text, "°" if self._degrees else self._unit)
+        if self._degrees:
+            value = math.radians(value)
+        return value, None
+
+    def get_value(self) -> int | float | InvalidValue:
+        value, why = self._read()
+        return InvalidValue(self.edit.text(), why) if why else value
+
+    def local_error(self) -> str | None:
+        return self._read()[1]
 
     def set_value(self, v: Any) -> None:
+        if isinstance(v, InvalidValue):
+            self.edit.setText(v.text)
+            return
         try:
-            self.setValue(float(v))
+            x = float(v)
         except (TypeError, ValueError):
-            self.setValue(0)
+            self.edit.setText("" if v is None else str(v))
+            return
+        if self._degrees:  # as precise as the wire holds: 7 digits for FLOAT, 12 for DOUBLE
+            x = math.degrees(x)
+            self.edit.setText(f"{x:.{7 if self.field.code == 'f' else 12}g}")
+        else:
+            self.edit.setText(N.format_value(x, self._integer))
+
+    # the spin-box names tests and older callers use
+    def setValue(self, v: Any) -> None:  # noqa: N802
+        self.set_value(v)
+
+    def value(self) -> int | float | InvalidValue:
+        return self.get_value()
+
+    def lineEdit(self) -> QLineEdit:  # noqa: N802
+        return self.edit
+
+    def set_limits(self, low: float, high: float) -> None:
+        self._low, self._high = low, high
+        self.on_edit_textChanged()
+
+    # degrees ---------------------------------------------------------------------------------
+    def in_degrees(self) -> bool:
+        return self._degrees
+
+    def set_degrees(self, on: bool) -> None:
+        """Type this rad angle in degrees (True) or radians; the encoded value stays in rad and the
+        text is converted, so the value does not change."""
+        if self._unit != RADIANS or on == self._degrees:
+            return
+        value, why = self._read()
+        self._degrees = on
+        if why is None and value is not None:
+            self.blockSignals(True)
+            self.set_value(value)
+            self.blockSignals(False)
+        self.retranslate()
+        self.changed.emit()
+
+    def on_unit_button_clicked(self) -> None:
+        self.set_degrees(not self._degrees)
+
+    # display ---------------------------------------------------------------------------------
+    def set_invalid(self, message: str | None) -> None:
+        if message == self._invalid:
+            return
+        self._invalid = message
+        self.setStyleSheet(f"QLineEdit#numberEdit {{ {INVALID_STYLE} }}" if message else "")
+        self._apply_tooltip()
+
+    def retranslate(self) -> None:
+        unit = "°" if self._degrees else (self._unit or "")
+        self.unit_button.setText(unit)
+        if self._unit == RADIANS:
+            self.unit_button.setToolTip(_tr("Type this angle in degrees or radians (click to switch); "
+                                            "it is always sent in rad"))
+        self.edit.setPlaceholderText(_tr("required") + (
+            " · " + N.format_range(self._low, self._high, self._unit) if self._low is not None and
+            abs(self._low) < 1e12 else ""))
+        self._update_hint()
+
+    def _update_hint(self) -> None:
+        if not self.hint.isVisible() and self._unit not in (RADIANS, TENTH_DEGREES):
+            return
+        value, why = self._read()
+        if why is not None or value is None:
+            self.hint.setText("")
+        elif self._unit == TENTH_DEGREES:
+            self.hint.setText(f"= {value / 10:.1f}°")
+        elif self._degrees:
+            self.hint.setText(f"= {value:.6g} rad")
+        else:
+            self.hint.setText(f"= {math.degrees(value):.6g}°")
+
+    def on_edit_textChanged(self, *_args) -> None:
+        self._update_hint()
+        self.changed.emit()
 
 
 def choice_text(code: int, meta: FieldMeta, lang: str) -> str:
@@ -166,19 +297,20 @@ class EnumEditor(_EditorMixin, QComboBox):
         if not self.isEditable():
             self.changed.emit()
 
-    def get_value(self) -> int:
+    def get_value(self) -> int | InvalidValue:
         if self.isEditable():
             text = self.currentText().strip()
             i = self.findText(text)
             if i >= 0:
                 return self.itemData(i)
-            v = self._parse(text)
-            return 0 if v is None else v
+            why = self.local_error()
+            return InvalidValue(text, why) if why else self._parse(text)
         data = self.currentData()
         return 0 if data is None else data
 
-    def _parse(self, text: str) -> int | None:
-        m = re.match(r"\s*(-?(?:0x[0-9a-fA-F]+|\d+))\s*(?::.*)?$", text)
+    @staticmethod
+    def _parse(text: str) -> int | None:
+        m = re.match(r"\s*([+-]?(?:0[xX][0-9a-fA-F]+|\d+))\s*(?::.*)?$", text)
         if not m:
             return None
         try:
@@ -192,12 +324,14 @@ class EnumEditor(_EditorMixin, QComboBox):
         text = self.currentText().strip()
         if self.findText(text) >= 0:
             return None
+        if not text:
+            return _tr("required")
         v = self._parse(text)
         if v is None:
-            return f"{text!r} is not a code (an integer, decimal or 0x hex)"
+            return _tr("not a code: “{text}” (a whole number, decimal or 0x hex)").format(text=text)
         lo, hi = self._limits
         if not lo <= v <= hi:
-            return f"{v} does not fit {self.field.wire} ({lo}..{hi})"
+            return _tr("out of range: {range}").format(range=N.format_range(lo, hi, None))
         return None
 
     def set_value(self, v: Any) -> None:
@@ -215,19 +349,18 @@ class EnumEditor(_EditorMixin, QComboBox):
         self.setCurrentIndex(self.count() - 1)
 
 
-_ASCII = QRegularExpression(r"[\x20-\x7E]*")
-_HEX = QRegularExpression(r"[0-9A-Fa-f\s:]*")
+_NOT_ASCII = re.compile(r"[^\x20-\x7E]")
+_NOT_HEX = re.compile(r"[^0-9A-Fa-f\s:]")
 
 
 class TextEditor(_EditorMixin, QLineEdit):
+    """ASCII text; what does not fit (too long, not ASCII) is marked, never cut or dropped."""
+
     changed = Signal()
 
     def __init__(self, f: FieldInfo, path_fn: Callable[[], str], parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.init_editor(f, path_fn)
-        if f.size:
-            self.setMaxLength(f.size)
-        self.setValidator(QRegularExpressionValidator(_ASCII, self))
         self.textChanged.connect(self.changed)
         self.retranslate()
 
@@ -236,11 +369,24 @@ class TextEditor(_EditorMixin, QLineEdit):
         self.setPlaceholderText(self.tr("ASCII text, up to {n} characters").format(n=n) if n else
                                 self.tr("ASCII text"))
 
-    def get_value(self) -> str:
-        return self.text()
+    def maxLength(self) -> int:  # noqa: N802 - the field's size (the widget itself never cuts)
+        return self.field.size or 32767
+
+    def local_error(self) -> str | None:
+        text = self.text()
+        bad = _NOT_ASCII.search(text)
+        if bad:
+            return _tr("not ASCII: “{char}” at character {pos}").format(char=bad.group(0), pos=bad.start() + 1)
+        if self.field.size and len(text) > self.field.size:
+            return _tr("{n} characters: at most {size} fit").format(n=len(text), size=self.field.size)
+        return None
+
+    def get_value(self) -> str | InvalidValue:
+        why = self.local_error()
+        return InvalidValue(self.text(), why) if why else self.text()
 
     def set_value(self, v: Any) -> None:
-        self.setText("" if v is None else str(v))
+        self.setText("" if v is None else v.text if isinstance(v, InvalidValue) else str(v))
 
 
 class BytesEditor(_EditorMixin, QLineEdit):
@@ -249,7 +395,6 @@ class BytesEditor(_EditorMixin, QLineEdit):
     def __init__(self, f: FieldInfo, path_fn: Callable[[], str], parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.init_editor(f, path_fn)
-        self.setValidator(QRegularExpressionValidator(_HEX, self))
         self.textChanged.connect(self.changed)
         self.retranslate()
 
@@ -262,22 +407,23 @@ class BytesEditor(_EditorMixin, QLineEdit):
         return re.sub(r"[\s:]", "", self.text())
 
     def local_error(self) -> str | None:
+        bad = _NOT_HEX.search(self.text())
+        if bad:
+            return _tr("not a hex digit: “{char}”").format(char=bad.group(0))
         d = self._digits()
         if len(d) % 2:
-            return f"{len(d)} hex digits: a byte is two digits"
+            return _tr("{n} hex digits: a byte is two digits").format(n=len(d))
         if self.field.size and len(d) // 2 > self.field.size:
-            return f"{len(d) // 2} bytes do not fit {self.field.size}"
+            return _tr("{n} bytes: at most {size} fit").format(n=len(d) // 2, size=self.field.size)
         return None
 
-    def get_value(self) -> bytes:
-        d = self._digits()
-        try:
-            return bytes.fromhex(d if len(d) % 2 == 0 else d[:-1])
-        except ValueError:
-            return b""
+    def get_value(self) -> bytes | InvalidValue:
+        why = self.local_error()
+        return InvalidValue(self.text(), why) if why else bytes.fromhex(self._digits())
 
     def set_value(self, v: Any) -> None:
-        self.setText(bytes(v).hex(" ") if isinstance(v, (bytes, bytearray)) else str(v or ""))
+        self.setText(bytes(v).hex(" ") if isinstance(v, (bytes, bytearray)) else
+                     v.text if isinstance(v, InvalidValue) else str(v or ""))
 
 
 class ListEditor(_EditorMixin, QLineEdit):
@@ -306,14 +452,14 @@ class ListEditor(_EditorMixin, QLineEdit):
             return str(exc)
         return None
 
-    def get_value(self) -> list:
+    def get_value(self) -> list | InvalidValue:
         try:
             return self._parse()
-        except LocalProtocolError:
-            return []
+        except LocalProtocolError as exc:
+            return InvalidValue(self.text(), str(exc))
 
     def set_value(self, v: Any) -> None:
-        self.setText(", ".join(str(x) for x in (v or [])))
+        self.setText(v.text if isinstance(v, InvalidValue) else ", ".join(str(x) for x in (v or [])))
 
 
 class BitsEditor(_EditorMixin, QWidget):
@@ -346,7 +492,7 @@ class BitsEditor(_EditorMixin, QWidget):
             else:
                 sub = FieldInfo(b.name, b.meta, "number", f"{b.width} bit(s)", code="B")
                 w = NumberEditor(sub, lambda n=b.name: f"{self.kc_path()}.{n}")
-                w.setRange(0, (1 << b.width) - 1)
+                w.set_limits(0, (1 << b.width) - 1)
                 w.changed.connect(self.changed)
                 form.addRow(b.meta.label(i18n.lang()), w)
                 self._labels[b.name] = form.labelForField(w)
@@ -369,9 +515,9 @@ class BitsEditor(_EditorMixin, QWidget):
         return self._widgets.get(name)
 
     def local_error(self) -> str | None:
-        for w in self._widgets.values():
-            if isinstance(w, EnumEditor) and w.local_error():
-                return w.local_error()
+        for name, w in self._widgets.items():
+            if not isinstance(w, QCheckBox) and w.local_error():
+                return f"{name}: {w.local_error()}"
         return None
 
     def get_value(self) -> dict:

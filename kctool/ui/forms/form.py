@@ -36,6 +36,8 @@ from kctool.protocol.registry import Command
 from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case, schema_of
 from kctool.ui import i18n
 from kctool.ui.forms import editors as E
+from kctool.ui.forms.numbers import invalid_values
+from kctool.ui.forms.required import missing_required
 from kctool.ui.forms.rows_model import RowsModel
 from kctool.protocol.defaults import carry_over, default_body, element_default, field_default
 
@@ -405,6 +407,7 @@ class TableEditor(QGroupBox):
         self.view.setSizeAdjustPolicy(QAbstractItemView.SizeAdjustPolicy.AdjustIgnored)
         self.view.setVerticalScrollMode(QAbstractItemView.ScrollMode.ScrollPerPixel)
         self.view.selectionModel().currentRowChanged.connect(self.on_view_currentRowChanged)
+        self.view.selectionModel().selectionChanged.connect(self.on_view_selectionChanged)
 
         self.add_button = self._button("list-add", self.on_add_clicked)
         self.duplicate_button = self._button("edit-copy", self.on_duplicate_clicked)
@@ -597,6 +600,16 @@ class TableEditor(QGroupBox):
         if row >= 0:
             self.ctx.field_selected.emit(self.row_path(row))
 
+    def on_view_selectionChanged(self, *_args) -> None:
+        """A mouse click selects after it moved the current row: bind the selected row, if other."""
+        if self._binding:
+            return
+        rows = self.view.selectionModel().selectedRows()
+        if rows and rows[0].row() != self._row:
+            self._bind_row(rows[0].row())
+        else:
+            self._update_state()
+
     def on_detail_changed(self) -> None:
         if self._binding or not 0 <= self._row < len(self._items):
             return
@@ -674,7 +687,7 @@ class TableEditor(QGroupBox):
             self.setToolTip(message)
             return True
         row = parts[0]
-        self._errors = {row: message}
+        self._errors = {**self._errors, row: self._errors.get(row, message)}  # every row with a problem
         self.model.set_row_errors(self._errors)
         if row == self._row and isinstance(self.detail, StructForm) and len(parts) > 1:
             self.detail.mark(parts[1:], message)
@@ -756,6 +769,7 @@ class CommandForm(QWidget):
             self.ctx.deleteLater()
         self._command = command
         self._error = None
+        self._errors = []
         self.ctx = FormContext(self)
         self.ctx.field_selected.connect(self.field_selected)
         self.ctx.relaid.connect(self.on_ctx_relaid)
@@ -798,22 +812,38 @@ class CommandForm(QWidget):
                 return ed.kc_path(), msg
         return None
 
+    def problems(self) -> list[tuple[str, str]]:
+        """(path, reason) of every field that holds no value (whatever table row it is in) and of
+        every required target field left empty — all of them, in form order."""
+        if self.root is None or self._command is None or self._command.request is None:
+            return []
+        body = self.root.get_value()
+        out = [(path, iv.reason) for path, iv in invalid_values(body)]
+        seen = {path for path, _ in out}
+        required = QApplication.translate("FieldEditor", "required")
+        out += [(path, required) for path in missing_required(schema_of(self._command.request), body)
+                if path not in seen]
+        return out
+
     def set_error(self, path: str | None, message: str = "") -> None:
-        self._error = (path, message) if path is not None else None
+        self.set_errors([] if path is None else [(path, message)])
+
+    def set_errors(self, errors: list[tuple[str, str]]) -> None:
+        """Mark every (path, message); an empty list clears the marks."""
+        self._errors = list(errors)
+        self._error = self._errors[0] if self._errors else None
         self._apply_error()
 
     def _apply_error(self) -> None:
         if self.root is None:
             return
         self.root.clear_marks()
-        if self._error is None:
-            return
-        path, message = self._error
-        try:
-            parts = parse_path(path) if path else []
-        except Exception:
-            parts = []
-        self.root.mark(parts, message)
+        for path, message in getattr(self, "_errors", []) or ([self._error] if self._error else []):
+            try:
+                parts = parse_path(path) if path else []
+            except Exception:
+                parts = []
+            self.root.mark(parts, message)
 
     def on_ctx_relaid(self) -> None:
         self._apply_error()

@@ -167,12 +167,14 @@ class OrderEditor(QWidget):
         self.rows.setRootIsDecorated(False)
         self.rows.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
         self.rows.currentItemChanged.connect(self.on_rows_currentItemChanged)
+        self.rows.itemSelectionChanged.connect(self.on_rows_currentItemChanged)  # mouse and keys alike
         split.addWidget(self.rows)
 
         self.actions_box = QGroupBox()
         al = QVBoxLayout(self.actions_box)
         self.action_list = QListWidget(objectName="row_actions")
         al.addWidget(self.action_list)
+        self.action_list.itemSelectionChanged.connect(self._update_action_buttons)
         pick = QFormLayout()
         self.type_combo = QComboBox(objectName="action_type")
         self.type_combo.currentIndexChanged.connect(self.on_type_combo_currentIndexChanged)
@@ -462,8 +464,14 @@ class OrderEditor(QWidget):
             acts = self._sent_row_actions(kind, seq) if sent else self.draft_actions.get((kind, seq), [])
             for a in acts:
                 QListWidgetItem(describe_action(a), self.action_list)
-        for w in (self.add_action_button, self.remove_action_button):
-            w.setEnabled(editable)
+        self.add_action_button.setEnabled(editable)
+        self._update_action_buttons()
+
+    def _update_action_buttons(self, *_: Any) -> None:
+        row = self._current_row()
+        editable = row is not None and not row[2]
+        # removes the selected action (clicked or keyed), else the last one
+        self.remove_action_button.setEnabled(editable and self.action_list.count() > 0)
 
     def _sent_row_actions(self, kind: str, seq: int) -> list[dict]:
         return next((r["actions"] for k, r, _ in self.sent_rows if k == kind and r["sequence"] == seq), [])

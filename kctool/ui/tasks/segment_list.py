@@ -81,6 +81,8 @@ class SegmentListEditor(QGroupBox):
         self.view.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
         self.view.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
         self.view.selectionModel().currentRowChanged.connect(self.on_view_currentRowChanged)
+        # a mouse click moves the current row *before* it selects it: the buttons follow both
+        self.view.selectionModel().selectionChanged.connect(self.on_view_selectionChanged)
         right.addWidget(self.view, 1)
         lay.addLayout(right, 1)
         self.set_segments(segments)
@@ -165,6 +167,9 @@ class SegmentListEditor(QGroupBox):
             self.set_form_value(self.segments[row])
         self._update_buttons()
         self.row_selected.emit(row)
+
+    def on_view_selectionChanged(self, *_args) -> None:
+        self._update_buttons()
 
     def _update_buttons(self) -> None:
         row = self.current_row()

@@ -14,7 +14,7 @@ from typing import Any
 from PySide6.QtCore import QItemSelectionModel, QModelIndex, Qt, QTimer
 from PySide6.QtGui import QAction, QGuiApplication
 from PySide6.QtWidgets import (
-    QAbstractItemView, QComboBox, QFileDialog, QHBoxLayout, QHeaderView, QLabel, QLineEdit, QMenu,
+    QAbstractItemView, QCheckBox, QComboBox, QFileDialog, QHBoxLayout, QHeaderView, QLabel, QLineEdit, QMenu,
     QMessageBox, QSplitter, QTableView, QToolButton, QVBoxLayout, QWidget,
 )
 
@@ -82,6 +82,12 @@ class TrafficLogDock(QWidget):
         self.export_button.setMenu(self.export_menu)
         self.status_label = QLabel()
         self.status_label.setObjectName("dimLabel")
+        self.background_check = QCheckBox()  # off: the map's polls, pushes and renewals are hidden
+        self.background_check.setObjectName("show_background")
+        self.background_check.toggled.connect(self.on_background_check_toggled)
+        self.clock_check = QCheckBox()  # wall-clock time with ms instead of seconds since the start
+        self.clock_check.setObjectName("wall_clock")
+        self.clock_check.toggled.connect(self.on_clock_check_toggled)
 
         bar = QHBoxLayout()
         bar.setContentsMargins(0, 0, 0, 0)
@@ -92,6 +98,8 @@ class TrafficLogDock(QWidget):
         bar.addWidget(self.pause_button)
         bar.addWidget(self.clear_button)
         bar.addWidget(self.export_button)
+        bar.addWidget(self.background_check)
+        bar.addWidget(self.clock_check)
         bar.addWidget(self.status_label)
         from kctool.ui.capture import install as install_capture  # Export pcap(ng), Import, Replay, Relay
 
@@ -116,6 +124,7 @@ class TrafficLogDock(QWidget):
         self.splitter.setStretchFactor(0, 3)
         self.splitter.setStretchFactor(1, 2)
         self.splitter.setChildrenCollapsible(True)
+        self.detail.hide()  # collapsed while no row is selected
 
         lay = QVBoxLayout(self)
         lay.setContentsMargins(4, 4, 4, 4)
@@ -248,6 +257,13 @@ class TrafficLogDock(QWidget):
         self.export_button.setText(self.tr("Export CSV"))
         self.export_all_action.setText(self.tr("All rows…"))
         self.export_filtered_action.setText(self.tr("Filtered rows…"))
+        self.background_check.setText(self.tr("Show background traffic"))
+        self.background_check.setToolTip(self.tr("The map's status polling, pushed status (0xAF/0xB0) and "
+                                                 "subscription renewals: hidden unless checked, counted "
+                                                 "in the status line"))
+        self.clock_check.setText(self.tr("Wall clock"))
+        self.clock_check.setToolTip(self.tr("Show the time of day with milliseconds instead of seconds "
+                                            "since the first row"))
         self.on_model_counts_changed()
 
     # slots ------------------------------------------------------------------------------------
@@ -308,8 +324,20 @@ class TrafficLogDock(QWidget):
         row = current.data(ROW_ROLE) if current.isValid() else None
         if row is None:
             self.detail.clear()
+            self.detail.hide()  # nothing selected: the table takes the whole width
             return
+        if not self.detail.isVisible():
+            self.detail.show()
+            w = max(self.splitter.width(), 400)
+            self.splitter.setSizes([int(w * 0.6), int(w * 0.4)])
         self.detail.show_row(row, self.model.packet(row), self.model)
+
+    def on_background_check_toggled(self, on: bool) -> None:
+        self.proxy.set_show_background(on)
+        self.on_model_counts_changed()
+
+    def on_clock_check_toggled(self, on: bool) -> None:
+        self.model.set_wall_clock(on)
 
     def on_scrollbar_valueChanged(self, value: int) -> None:
         self._follow = value >= self.view.verticalScrollBar().maximum()
@@ -330,10 +358,13 @@ class TrafficLogDock(QWidget):
     def on_model_counts_changed(self) -> None:
         m = self.model
         rows = m.rowCount()
-        if self.proxy.is_filtering():
+        if self.proxy.is_filtering_by_user():
             parts = [self.tr("{shown} of {rows} rows").format(shown=self.proxy.rowCount(), rows=rows)]
         else:
-            parts = [self.tr("{rows} rows").format(rows=rows)]
+            parts = [self.tr("{rows} rows").format(rows=rows - (0 if self.proxy.shows_background else m.background))]
+        if m.background:
+            parts.append(self.tr("{n} background hidden").format(n=m.background) if not self.proxy.shows_background
+                         else self.tr("{n} background").format(n=m.background))
         if m.dropped:
             parts.append(self.tr("{n} oldest dropped").format(n=m.dropped))
         if m.paused:
@@ -341,4 +372,4 @@ class TrafficLogDock(QWidget):
         elif m.missed:
             parts.append(self.tr("{n} not logged while paused").format(n=m.missed))
         self.status_label.setText(" · ".join(parts))
-        self.export_filtered_action.setEnabled(self.proxy.is_filtering())
+        self.export_filtered_action.setEnabled(self.proxy.is_filtering_by_user())

@@ -33,6 +33,7 @@ from kctool.session.events import (
     BadDatagram, DatagramReceived, DatagramSent, DuplicateReply, LateReply, UnmatchedReply,
 )
 from kctool.ui import i18n
+from kctool.ui.traffic.background import is_background
 
 DEFAULT_CAP = 100_000
 BATCH_MS = 50
@@ -80,7 +81,7 @@ class TrafficRow:
     bridge stamps events); `rtt` seconds on the received row that answered an exchange."""
 
     __slots__ = ("direction", "time", "data", "addr", "sequence", "code", "exec_code", "rtt", "attempt",
-                 "exchange_id", "request", "anomaly", "reason", "summary", "bad")
+                 "exchange_id", "request", "anomaly", "reason", "summary", "bad", "background")
 
     def __init__(self, direction: Direction, time_: float, data: bytes, addr: tuple[str, int],
                  sequence: int | None, code: int | None, exec_code: int | None = None,
@@ -101,6 +102,7 @@ class TrafficRow:
         self.reason = reason
         self.summary: str | None = None  # cached one-line body, in the model's language
         self.bad = False  # the decoder reported an error (known once summarised)
+        self.background = False  # traffic the engineer did not ask for (kctool.ui.traffic.background)
 
     @property
     def endpoint(self) -> str:
@@ -125,8 +127,10 @@ def row_from_event(ev: Any, fallback_time: float | None = None) -> TrafficRow | 
     if isinstance(ev, DatagramSent):
         ex = ev.exchange
         if ex is not None:
-            return TrafficRow(Direction.SENT, ev.time, ev.data, ev.addr, ex.sequence, ex.command.code,
-                              attempt=ev.attempt, exchange_id=ex.id)
+            row = TrafficRow(Direction.SENT, ev.time, ev.data, ev.addr, ex.sequence, ex.command.code,
+                             attempt=ev.attempt, exchange_id=ex.id)
+            row.background = is_background(ex, row.code, False)
+            return row
         seq, code, _ = _header_numbers(None, ev.data)
         return TrafficRow(Direction.SENT, ev.time, ev.data, ev.addr, seq, code, attempt=ev.attempt)
     if isinstance(ev, DatagramReceived):
@@ -139,8 +143,10 @@ def row_from_event(ev: Any, fallback_time: float | None = None) -> TrafficRow | 
                 rtt = ex.rtt
             if ex.command.reply_hook is not None:
                 request = ex.body
-        return TrafficRow(Direction.RECEIVED, ev.time, ev.data, ev.addr, seq, code, exec_code, rtt,
-                          exchange_id=ex_id, request=request)
+        row = TrafficRow(Direction.RECEIVED, ev.time, ev.data, ev.addr, seq, code, exec_code, rtt,
+                         exchange_id=ex_id, request=request)
+        row.background = is_background(ex, code, True)
+        return row
     when = time.monotonic() if fallback_time is None else fallback_time
     if isinstance(ev, (LateReply, DuplicateReply)):
         pk = ev.packet
@@ -192,6 +198,8 @@ class TrafficLogModel(QAbstractTableModel):
         self.total = 0  # datagrams and anomalies seen since the last clear (logged or not)
         self.missed = 0  # seen while paused, not logged
         self.dropped = 0  # logged, then removed by the cap
+        self.background = 0  # background rows logged now
+        self._wall_clock = False
         self._flush_timer = QTimer(self)
         self._flush_timer.setSingleShot(True)
         self._flush_timer.setInterval(batch_ms)
@@ -265,6 +273,7 @@ class TrafficLogModel(QAbstractTableModel):
         n = len(self._rows)
         self.beginInsertRows(QModelIndex(), n, n + len(batch) - 1)
         self._rows.extend(batch)
+        self.background += sum(1 for r in batch if r.background)
         self.endInsertRows()
         if not self._warm_timer.isActive():
             self._warm_timer.start()
@@ -276,6 +285,7 @@ class TrafficLogModel(QAbstractTableModel):
         if k <= 0:
             return 0
         self.beginRemoveRows(QModelIndex(), 0, k - 1)
+        self.background -= sum(1 for r in self._rows[:k] if r.background)
         del self._rows[:k]
         self._base += k
         self.dropped += k
@@ -289,7 +299,7 @@ class TrafficLogModel(QAbstractTableModel):
         self._pending.clear()
         self._base = self._warm_next = 0
         self._t0 = None
-        self.total = self.missed = self.dropped = 0
+        self.total = self.missed = self.dropped = self.background = 0
         self.endResetModel()
         self.counts_changed.emit()
 
@@ -305,6 +315,24 @@ class TrafficLogModel(QAbstractTableModel):
     def time_of(self, row: TrafficRow) -> float:
         """Seconds since the first row."""
         return row.time - (self._t0 if self._t0 is not None else row.time)
+
+    @property
+    def wall_clock(self) -> bool:
+        return self._wall_clock
+
+    def set_wall_clock(self, on: bool) -> None:
+        """The time column: wall-clock time with ms (True) or seconds since the first row."""
+        self._wall_clock = bool(on)
+        self._header_text = None
+        self.headerDataChanged.emit(Qt.Orientation.Horizontal, 0, 0)
+        if self._rows:
+            self.dataChanged.emit(self.index(0, 0), self.index(len(self._rows) - 1, 0))
+
+    def clock_text(self, row: TrafficRow) -> str:
+        if self._wall_clock:
+            t = row.time + self._wall_offset
+            return time.strftime("%H:%M:%S", time.localtime(t)) + f".{int(t * 1000) % 1000:03d}"
+        return f"{self.time_of(row):.3f}"
 
     def wall_time_text(self, row: TrafficRow) -> str:
         t = row.time + self._wall_offset
@@ -410,7 +438,7 @@ class TrafficLogModel(QAbstractTableModel):
         return None
 
     def _headers(self) -> list[str]:
-        return [self.tr("Time"), "", self.tr("Endpoint"), self.tr("Seq"), self.tr("Command"),
+        return [self.tr("Clock") if self._wall_clock else self.tr("Time"), "", self.tr("Endpoint"), self.tr("Seq"), self.tr("Command"),
                 self.tr("Exec"), self.tr("RTT ms"), self.tr("Summary")]
 
     def _header_tips(self) -> list[str]:
@@ -431,7 +459,7 @@ class TrafficLogModel(QAbstractTableModel):
         c = index.column()
         if role == _DISPLAY:
             if c == 0:
-                return f"{self.time_of(row):.3f}"
+                return self.clock_text(row)
             if c == 1:
                 return _ARROWS[row.direction]
             if c == 2:
@@ -558,6 +586,7 @@ class TrafficFilterProxy(QAbstractProxyModel):
         self._name_codes: frozenset[int] = frozenset()
         self._hex_bytes: bytes | None = None
         self._hex_text: str | None = None
+        self._hide_background = True  # "Show background traffic" is off by default
         self._active = False
         #: while filtering: absolute row numbers (`TrafficLogModel._base` + row) that passed
         self._map: list[int] = []
@@ -647,7 +676,8 @@ class TrafficFilterProxy(QAbstractProxyModel):
         self._scan(self.CHUNK_MS)
 
     def _restart(self) -> None:
-        self._active = bool(self._code is not None or self._direction is not None or self._needle)
+        self._active = bool(self._code is not None or self._direction is not None or self._needle
+                            or self._hide_background)
         self._map = []
         src = self.sourceModel()
         self._scan_next = src._base if src is not None else 0  # noqa: SLF001
@@ -666,8 +696,23 @@ class TrafficFilterProxy(QAbstractProxyModel):
         while self.scanning():
             self._scan(1000.0)
 
+    @property
+    def shows_background(self) -> bool:
+        return not self._hide_background
+
+    def set_show_background(self, on: bool) -> None:
+        """Show (True) or hide the background traffic (polls, pushes, renewals)."""
+        if (not on) != self._hide_background:
+            self._change(lambda: setattr(self, "_hide_background", not on))
+
+    def is_filtering_by_user(self) -> bool:
+        """A command, direction or text filter is set (hiding background alone is not one)."""
+        return bool(self._code is not None or self._direction is not None or self._needle)
+
     def accepts(self, row: TrafficRow) -> bool:
         """Whether `row` passes the current filters (its summary is computed if needed)."""
+        if self._hide_background and row.background:
+            return False
         if self._code is not None and row.code != self._code:
             return False
         if self._direction is not None and row.direction is not self._direction:
