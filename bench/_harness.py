@@ -4,7 +4,8 @@ median of several rounds, a goal per line and PASS/MISS.
 On a shared machine the load swings by 2x within seconds. Timing the baseline for a second and
 then the subject for a second compares two different machines; alternating blocks of a few
 milliseconds each, many times, gives both the same conditions, and the minimum over blocks is
-the figure least disturbed by other processes (the median is printed beside it).
+the figure least disturbed by other processes (the median is printed beside it). Blocks are
+timed in process CPU time (`clock`), so time spent waiting for a CPU is not counted.
 
     python3 bench/<name>.py --quick    # fewer rounds, for development
 """
@@ -38,11 +39,16 @@ class Pair:
         return statistics.median(self.subject) / statistics.median(self.baseline)
 
 
+#: CPU time of this process: a block the scheduler pre-empts (2 CPUs shared by many) is not
+#: charged for the time it waited, only for the work it did; wall time would be.
+clock = time.process_time
+
+
 def _block(fn: Callable[[], object], n: int) -> float:
-    t = time.perf_counter()
+    t = clock()
     for _ in range(n):
         fn()
-    return (time.perf_counter() - t) / n
+    return (clock() - t) / n
 
 
 def _calibrate(fn: Callable[[], object], block_s: float) -> int:

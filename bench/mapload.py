@@ -6,7 +6,8 @@
 The floor is what any loader must pay: lxml's iterparse over the same bytes, with the same
 hardened parser options, reading every attribute of every element (``el.items()``) and freeing
 each top-level element once read. Floor and `load_map` alternate, round after round, in the same
-process; the table shows the minimum (and median) of each and the ratio of the minima. Peak
+process, timed in process CPU time; the table shows the minimum (and median) of each and the
+ratio of the minima. Peak
 memory is measured in a fresh child process (RSS high-water mark above the state after imports).
 
 Goals (issue 18 §2): the 50k map ≤ 1.5x the floor, ≤ 1.5 s on a quiet machine, ≤ 400 MB;
@@ -59,11 +60,12 @@ def floor(data: bytes) -> int:
 
 
 def _best(fn, repeat: int) -> float:  # noqa: ANN001
+    """Best of `repeat` runs in process CPU time (a run is not charged for waiting for a CPU)."""
     best = float("inf")
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = time.process_time()
         fn()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, time.process_time() - start)
     return best
 
 

@@ -305,6 +305,7 @@ def part_c(app) -> None:
     dock.model.flush()
     dock.model._warm_timer.stop()  # noqa: SLF001 — cold: the worst case for a filter
     m1 = tracemalloc.get_traced_memory()[0]
+    tracemalloc.stop()  # (tracing slows every allocation ~10x: not while timing)
     print(f"(c) at the cap ({n:,} rows), summaries cold")
     needle = "x=12.3"
     stall, total = _stall(app, lambda: dock.set_filters(text=needle), lambda: not dock.proxy.scanning())
@@ -312,13 +313,12 @@ def part_c(app) -> None:
           f"done in {total:5.2f} s ({dock.proxy.rowCount():,} rows)  ≤ {GOAL_STALL * 1000:.0f} ms  "
           f"{'PASS' if stall <= GOAL_STALL else 'MISS'}")
     summaries = [dock.model.summary(r) for r in dock.model.rows()]
-    m2 = tracemalloc.get_traced_memory()[0]
-    tracemalloc.stop()
+    cached = sum(sys.getsizeof(text) for text in summaries) / n
     b_stall, _ = _baseline_filter(app, summaries, needle)
     print(f"    baseline: QSortFilterProxyModel over the same 100k strings  stall {b_stall * 1000:7.1f} ms")
     raw = sum(sys.getsizeof(r.data) for r in dock.model.rows()) / n
     print(f"    memory per row: {(m1 - m0) / n:6.0f} B as logged + {raw:.0f} B of datagram bytes (shared with "
-          f"the session's event), {(m2 - m1) / n:4.0f} B more once its summary is cached  (info)")
+          f"the session's event), {cached:4.0f} B more once its summary is cached  (info)")
     dock.set_filters()
     for row in dock.model.rows():
         row.summary = None
