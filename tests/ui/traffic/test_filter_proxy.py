@@ -78,6 +78,6 @@ def test_source_rows_finishes_the_scan_and_clearing_the_filter_shows_all(qtbot):
     assert [r.sequence for r in proxy.source_rows()] == [21]
     assert not proxy.scanning()
     proxy.set_filters()
-    assert not proxy.is_filtering() and proxy.rowCount() == 2000
+    assert not proxy.is_filtering_by_user() and proxy.rowCount() == 2000
     model.clear()
     assert proxy.rowCount() == 0
