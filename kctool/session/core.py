@@ -125,7 +125,7 @@ class Session:
         if self._in_flight.get(exchange.key) is exchange:
             del self._in_flight[exchange.key]
             self._deadlines.pop(exchange.id, None)
-            self._recent[exchange.key] = (exchange, now + HISTORY_S)
+            self._remember(exchange, now)
         exchange.state = ExchangeState.CANCELLED
         self._events.append(Cancelled(exchange))
 
@@ -212,10 +212,12 @@ class Session:
             if now >= sub.renew_at:
                 self._events.append(SubscriptionChanged(sub, "renewing"))
                 self._send_subscription(sub, now)
-        if len(self._recent) > 256:
-            for key, (_, until) in list(self._recent.items()):
-                if until < now:
-                    del self._recent[key]
+        recent = self._recent
+        while recent:  # oldest first (see _remember): stop at the first one still remembered
+            key = next(iter(recent))
+            if recent[key][1] >= now:
+                break
+            del recent[key]
         self._pump(now)
 
     def receive_datagram(self, data: bytes, addr: tuple, now: float) -> None:
@@ -289,12 +291,14 @@ class Session:
         if ex.first_sent is None:
             ex.first_sent = now
         ex.last_sent = now
-        self._in_flight[ex.key] = ex
+        key = ex.key
+        self._in_flight[key] = ex
         self._deadlines[ex.id] = now + ex.timeout
-        self._outbox.append((ex.datagram, ex.endpoint.addr))
-        self._events.append(DatagramSent(ex.datagram, ex.endpoint.addr, now, ex, ex.attempts))
-        log.debug("sent %s seq=%d to %s attempt %d: %s", ex.command.hex, ex.sequence, ex.endpoint,
-                  ex.attempts, ex.datagram.hex(" ") if log.isEnabledFor(logging.DEBUG) else "")
+        self._outbox.append((ex.datagram, key[0]))
+        self._events.append(DatagramSent(ex.datagram, key[0], now, ex, ex.attempts))
+        if log.isEnabledFor(logging.DEBUG):
+            log.debug("sent %s seq=%d to %s attempt %d: %s", ex.command.hex, ex.sequence, ex.endpoint,
+                      ex.attempts, ex.datagram.hex(" "))
 
     def _expire(self, ex_id: int, now: float) -> None:
         del self._deadlines[ex_id]
@@ -310,7 +314,7 @@ class Session:
             # a reply to the earlier attempt still matches: it carries the same sequence number
             return
         ex.state = ExchangeState.TIMED_OUT
-        self._recent[ex.key] = (ex, now + HISTORY_S)
+        self._remember(ex, now)
         self._events.append(TimedOut(ex))
         log.debug("no reply to %s seq=%d from %s after %d attempt(s)", ex.command.hex, ex.sequence, ex.endpoint,
                   ex.attempts)
@@ -323,7 +327,7 @@ class Session:
         ex.state = ExchangeState.ANSWERED
         ex.reply = packet
         ex.rtt = now - (ex.last_sent if ex.last_sent is not None else now)
-        self._recent[ex.key] = (ex, now + HISTORY_S)
+        self._remember(ex, now)
         self._events.append(ReplyReceived(ex, packet, ex.rtt))
         if log.isEnabledFor(logging.DEBUG):
             log.debug("reply to %s seq=%d from %s: exec 0x%02X, %d diagnostic(s), rtt %.2f ms: %s", ex.command.hex,
@@ -342,6 +346,12 @@ class Session:
                 why = (f"exec 0x{packet.exec_code:02X} {packet.exec_meaning()}" if packet.exec_code
                        else "errcode 1 (failed)")
                 self._events.append(SubscriptionChanged(sub, "refused", why))
+
+    def _remember(self, ex: Exchange, now: float) -> None:
+        """Keep an ended exchange HISTORY_S long to recognise late and duplicate replies; the
+        dict stays ordered by expiry (a reused key moves to the end), so pruning is O(1)."""
+        self._recent.pop(ex.key, None)
+        self._recent[ex.key] = (ex, now + HISTORY_S)
 
     def _recent_exchange(self, key: tuple | None) -> Exchange | None:
         if key is None:

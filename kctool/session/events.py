@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from kctool.protocol import Packet
@@ -40,14 +40,15 @@ class Exchange:
     last_sent: float | None = None
     reply: Packet | None = None
     rtt: float | None = None  # seconds, from the last attempt's send to its reply
+    #: how a reply is matched: (peer address tuple, sequence, command code), built once
+    key: tuple = field(init=False, repr=False)
+
+    def __post_init__(self) -> None:
+        self.key = (self.endpoint.addr, self.sequence, self.command.code)
 
     @property
     def done(self) -> bool:
         return self.state in (ExchangeState.ANSWERED, ExchangeState.TIMED_OUT, ExchangeState.CANCELLED)
-
-    @property
-    def key(self) -> tuple:
-        return (self.endpoint.addr, self.sequence, self.command.code)
 
 
 @dataclass(frozen=True)

@@ -189,21 +189,23 @@ class Simulator:
             log.info("0x%02X seq=%d from %s: header refused, exec 0x%02X", h["command"], h["sequence"], addr,
                      verdict.exec_code)
             return self._error(h, verdict.exec_code)
-        packet = p.decode(data)
-        if not packet.ok:
-            log.info("0x%02X seq=%d from %s: body not decodable: %s", h["command"], h["sequence"], addr,
-                     packet.errors()[0])
-            return self._error(h, BAD_LENGTH)
-        cmd = packet.command
-        assert cmd is not None
-        problem = request_problem(packet)
-        if problem is not None:
-            log.info("0x%02X seq=%d from %s: refused, exec 0x%02X: %s", cmd.code, h["sequence"], addr, FAILED,
-                     problem)
-            return self._error(h, FAILED)
-        body = packet.body
-        if "trailing" in body:
-            body = {k: v for k, v in body.items() if k != "trailing"}
+        cmd = p.REGISTRY.get(h["command"])
+        if cmd.request is None and h["data_length"] == 0:
+            body: dict = {}  # a query without data (0x17 …): the checked header says it all
+        else:
+            packet = p.decode(data)
+            if not packet.ok:
+                log.info("0x%02X seq=%d from %s: body not decodable: %s", h["command"], h["sequence"], addr,
+                         packet.errors()[0])
+                return self._error(h, BAD_LENGTH)
+            problem = request_problem(packet)
+            if problem is not None:
+                log.info("0x%02X seq=%d from %s: refused, exec 0x%02X: %s", cmd.code, h["sequence"], addr, FAILED,
+                         problem)
+                return self._error(h, FAILED)
+            body = packet.body
+            if "trailing" in body:
+                body = {k: v for k, v in body.items() if k != "trailing"}
         code, reply = self._run(cmd, h, body, addr, via, now)
         log.info("0x%02X seq=%d from %s: accepted, reply exec 0x%02X", cmd.code, h["sequence"], addr, code)
         return reply

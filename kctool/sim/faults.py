@@ -47,6 +47,12 @@ class FaultConfig:
             raise LocalProtocolError(f"unknown fault setting(s) {sorted(bad)}; known: {sorted(known)}")
         return replace(self, **kw)  # type: ignore[arg-type]
 
+    @property
+    def clean(self) -> bool:
+        """No drop, delay, duplicate, reorder or corruption (the big-endian length is an
+        encoding option, not a fault of this stage)."""
+        return not (self.drop or self.delay_ms or self.jitter_ms or self.duplicate or self.reorder or self.corrupt)
+
     def describe(self) -> str:
         parts = [f"{f.name}={getattr(self, f.name)}" for f in fields(self)
                  if getattr(self, f.name) != f.default]
@@ -64,6 +70,7 @@ class FaultInjector:
         self._held: tuple[float, Outgoing] | None = None
         self._n = 0
         self.dropped = 0
+        self._clean_config: FaultConfig | None = None  # the config last seen without faults
 
     def _chance(self, pct: float) -> bool:
         return pct > 0 and (pct >= 100 or self._rng.random() * 100 < pct)
@@ -82,6 +89,11 @@ class FaultInjector:
 
     def process(self, outgoing: list[Outgoing], now: float) -> list[Outgoing]:
         c = self.config
+        if c is self._clean_config or c.clean:  # no faults: out at once, no queue, no randomness
+            self._clean_config = c
+            if not self._queue and self._held is None:
+                return outgoing
+            return self.due(now) + outgoing
         for out in outgoing:
             if self._chance(c.drop):
                 self.dropped += 1

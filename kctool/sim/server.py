@@ -156,16 +156,17 @@ class SimServer:
             sel.close()
 
     def _drain(self, sock: socket.socket, index: int) -> None:
-        for _ in range(256):
-            try:
-                data, addr = sock.recvfrom(RECV_SIZE)
-            except (BlockingIOError, InterruptedError):
-                return
-            except OSError:  # e.g. ICMP port unreachable reported on Windows
-                continue
-            with self._lock:
-                out = self.sim.receive_datagram(data, addr, time.monotonic(), via=index)
-            self._send(out)
+        """One datagram per wake-up: the selector reports the next one at once, so there is no
+        extra recvfrom failing with BlockingIOError after every datagram."""
+        try:
+            data, addr = sock.recvfrom(RECV_SIZE)
+        except (BlockingIOError, InterruptedError):
+            return
+        except OSError:  # e.g. ICMP port unreachable reported on Windows
+            return
+        with self._lock:
+            out = self.sim.receive_datagram(data, addr, time.monotonic(), via=index)
+        self._send(out)
 
     def _send(self, out: list[Outgoing]) -> None:
         for o in out:

@@ -193,7 +193,7 @@ class Vehicle:
         """Let `dt` simulated seconds pass."""
         if not self.busy and not self.actions.busy and self.localisation != LOC_LOCATING:
             if dt > 1e-12:
-                self._step(dt)  # nothing moves: one step is exact
+                self._idle_step(dt)  # nothing moves: one step is exact, and no motion to compute
             return
         while dt > 1e-12:
             h = min(SUBSTEP, dt)
@@ -251,6 +251,16 @@ class Vehicle:
         self.mileage += moved
         self.battery.update(h, driving=moved > 0,
                             on_charger=self.point_id in self.site.charge_point_ids)
+        self._condition_events()
+
+    def _idle_step(self, h: float) -> None:
+        """`_step` for a vehicle standing still with nothing running: time, battery, events."""
+        self.time += h
+        self.total_run_ms += h * 1000.0
+        if self.speed or self.turn_speed or self.acceleration:
+            self.acceleration = -self.speed / h
+            self.speed = self.turn_speed = 0.0
+        self.battery.update(h, driving=False, on_charger=self.point_id in self.site.charge_point_ids)
         self._condition_events()
 
     def _condition_events(self) -> None:

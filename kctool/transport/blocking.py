@@ -86,15 +86,14 @@ class BlockingClient:
                 wait = min(wait, max(0.0, end - now))
             readable, _, _ = select.select([self.sock], [], [], wait)
             now = self.clock()
-            if readable:
-                while True:
-                    try:
-                        data, addr = self.sock.recvfrom(65535)
-                    except BlockingIOError:
-                        break
-                    except (ConnectionResetError, ConnectionRefusedError):
-                        self._note_refused()  # an ICMP error for an earlier datagram
-                        continue
+            if readable:  # one datagram per wake-up: select says when the next is there, so no
+                try:          # extra recvfrom that fails with BlockingIOError every time
+                    data, addr = self.sock.recvfrom(65535)
+                except BlockingIOError:
+                    pass  # a spurious wake-up
+                except (ConnectionResetError, ConnectionRefusedError):
+                    self._note_refused()  # an ICMP error for an earlier datagram
+                else:
                     s.receive_datagram(data, addr, now)
             timer = s.get_timer()
             if timer is not None and timer <= now:
