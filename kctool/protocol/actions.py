@@ -45,7 +45,7 @@ MOVE_UP_DOWN = choices({1: ("上升", "up"), 2: ("下降", "down")})
 PauseParams = T.struct(
     "PauseParams",
     T.u32("order_id", "订单ID", "order id"),
-    T.u8("stop_now", "立即停止", "stop now", choices=STOP_NOW),
+    T.u8("stop_now", "立即停止", "stop now", choices=StopNow),
     T.reserved(3),
 )
 
@@ -58,7 +58,7 @@ ResumeParams = T.struct(
 CancelParams = T.struct(
     "CancelParams",
     T.u32("order_id", "订单ID", "order id"),
-    T.u8("stop_now", "立即停止", "stop now", choices=STOP_NOW),
+    T.u8("stop_now", "立即停止", "stop now", choices=StopNow),
     T.reserved(3),
 )
 
@@ -96,9 +96,9 @@ _param_size, _params = T.sized(
 
 Action = T.struct(
     "Action",
-    T.u16("action_type", "动作类型", "action type", choices=ACTION_TYPES, open_choices=True, hex=True,
+    T.u16("action_type", "动作类型", "action type", choices=ActionType, open_choices=True, hex=True,
           default=int(PAUSE), help_en="see the action set; other types carry raw parameter bytes"),
-    T.u8("exec_mode", "执行动作并行方式", "execution mode", choices=EXEC_MODES),
+    T.u8("exec_mode", "执行动作并行方式", "execution mode", choices=ExecMode),
     T.reserved(1),
     T.u32("action_id", "动作ID", "action id"),
     _param_size,

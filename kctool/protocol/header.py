@@ -67,7 +67,7 @@ Header = T.struct(
           help_en="+1 per request; the reply repeats the request's number"),
     T.u8("service", "服务码", "service code", default=SERVICE_CODE, help_en="always 0x10"),
     T.u8("command", "命令码", "command code", hex=True),
-    T.u8("exec_code", "执行码", "execution code", choices=EXEC_CODES, open_choices=True, hex=True,
+    T.u8("exec_code", "执行码", "execution code", choices=ExecCode, open_choices=True, hex=True,
          help_en="set by the controller in replies; 0 in requests"),
     T.reserved(1),
     T.u16("data_length", "报文数据区长度", "data length", unit="B",

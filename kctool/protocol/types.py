@@ -362,6 +362,7 @@ def named(name: str, subcon: cs.Construct, meta: FieldMeta) -> cs.Renamed:
 def _meta(zh: str, en: str, kw: dict[str, Any]) -> FieldMeta:
     ch = kw.pop("choices", ())
     if isinstance(ch, type) and issubclass(ch, CodeTable):
+        kw["extra"] = {**kw.get("extra", {}), "enum": ch}  # `protocol.enums.code_enum` returns it
         ch = ch.choices()
     elif isinstance(ch, Mapping):
         ch = tuple(Choice(code, z, e) for code, (z, e) in ch.items())

@@ -129,7 +129,7 @@ OrderRequest = T.struct(
           help_en="from 1 per order; +1 each time the resources sent change"),
     T.count("point_count", T.U8, "points", "点信息结构体数组中结构体个数", "point count"),
     T.count("path_count", T.U8, "paths", "边信息结构体数组中结构体个数", "path count"),
-    T.u8("navigation_mode", "导航方式", "navigation mode", choices=NAV_WAYS,
+    T.u8("navigation_mode", "导航方式", "navigation mode", choices=NavWay,
          help_en="free navigation, where unsupported, must be answered 'target unreachable'"),
     T.reserved(1),
     T.table("points", T.Variant("navigation_mode", {int(NavWay.SPLICE): OrderPointById,

@@ -120,8 +120,8 @@ PathEnds = T.struct(
 
 NavigateRequest = T.struct(
     "NavigateRequest",
-    T.u8("operation", "操作", "operation", choices=NAV_OPERATIONS),
-    T.u8("mode", "导航方式", "navigation mode", choices=NAV_MODES),
+    T.u8("operation", "操作", "operation", choices=NavOperation),
+    T.u8("mode", "导航方式", "navigation mode", choices=NavMode),
     T.u8("specify_path", "是否指定导航路径", "specified path", choices=NO_YES),
     T.u8("traffic_control", "是否启用交通管理", "traffic management", choices=NO_YES,
          help_en="1: every point and path must be requested before use"),
@@ -169,7 +169,7 @@ RunStatusReply = T.struct(
     T.f64("turn_speed", "转弯速度", "turning speed", unit="rad/s"),
     T.f64("voltage", "电池电压", "battery voltage", unit="V", help_en="positive while charging"),
     T.f64("current", "电流", "current", unit="A", help_en="positive while charging, negative discharging"),
-    T.u8("task_status", "当前任务状态", "task status", choices=TASK_STATUS),
+    T.u8("task_status", "当前任务状态", "task status", choices=TaskStatus),
     T.u8("localisation_method", "当前定位方式", "localisation method",
          choices={1: ("二维码定位", "QR code"), 2: ("磁定位", "magnetic"),
                   3: ("激光无反定位", "laser, natural features"), 4: ("激光有反定位", "laser, reflectors"),
@@ -192,7 +192,7 @@ RunStatusReply = T.struct(
 # §5.6 ----------------------------------------------------------------------------------------
 NavStatusReply = T.struct(
     "NavStatusReply",
-    T.u8("status", "状态", "status", choices=TASK_STATUS),
+    T.u8("status", "状态", "status", choices=TaskStatus),
     T.reserved(3),
     T.u16("target_id", "目标点ID", "target point id"),
     T.reserved(2),

@@ -88,7 +88,7 @@ def _segment_motion(dx_help: str = ""):
 # §6.1 ----------------------------------------------------------------------------------------
 QrControlRequest = T.struct(
     "QrControlRequest",
-    T.u8("control", "控制指令", "control", choices=QR_CONTROL, open_choices=True,
+    T.u8("control", "控制指令", "control", choices=QrControl, open_choices=True,
          help_en="other codes cancel the task"),
     T.u8("traffic_control", "是否启用交通管理", "traffic management", choices=DISABLE_ENABLE),
     T.reserved(2),
