@@ -99,9 +99,6 @@ def attach_docks(window, controller, settings: Settings) -> None:
                         [controller.tasks.qr, controller.tasks.magnetic, orders])
     dock = window.add_dock("tasks", lambda: QCoreApplication.translate("MainWindow", "Tasks"), controller.tasks,
                            Qt.DockWidgetArea.BottomDockWidgetArea)
-    window.tabifyDockWidget(window.docks["traffic_log"], dock)
-    if not getattr(window, "_layout_restored", True):  # first start: room for the segment editors
-        QTimer.singleShot(0, lambda: window.resizeDocks([dock], [300], Qt.Orientation.Vertical))
     from kctool.ui.plots.attach import attach_live  # plots, events, status strip (issue 15)
 
     controller.live = attach_live(window, controller, settings)
@@ -110,7 +107,7 @@ def attach_docks(window, controller, settings: Settings) -> None:
     from kctool.ui.checklists import attach_checklists  # the Checklists dock (issue 16)
 
     controller.checklists = attach_checklists(window, controller)
-    window.docks["traffic_log"].raise_()
+    window.workspaces.apply()  # every dock exists now: the workspace's saved or default layout
 
 
 def run(argv: list[str] | None = None) -> int:

@@ -41,6 +41,7 @@ from kctool.ui.presets.dock import PresetsPanel
 from kctool.ui.settings import LAYOUT_VERSION, Settings
 from kctool.ui.stopkeys import StopKeyFilter
 from kctool.ui.workbench import Workbench
+from kctool.ui.workspaces import Workspaces
 
 STATE_KEY = f"window/state_v{LAYOUT_VERSION}"
 #: STOP: Esc is the reflex, F12 is never taken by an input widget; both work in every window and
@@ -93,11 +94,12 @@ class MainWindow(QMainWindow):
             dock = self.add_dock(key, title, ph, area)
             dock.hide()
         self._placeholders = {k: self.docks[k].widget() for k in PLACEHOLDER_DOCKS}
+        self.workspaces = Workspaces(self, self.settings)
         self._build_menus()
         self._build_shortcuts()
         self.status_label = QLabel()
         self.statusBar().addPermanentWidget(self.status_label)
-        self.resize(1440, 900)
+        self.resize(1280, 720)  # designed for a 13-inch laptop first; it grows
         self._default_state = self.saveState(LAYOUT_VERSION)
         self._default_splitters = (self.workbench.main_splitter.saveState(),
                                    self.workbench.right_splitter.saveState())
@@ -154,6 +156,9 @@ class MainWindow(QMainWindow):
         for dock in self.docks.values():
             self.view_menu.addAction(dock.toggleViewAction())
         self._dock_separator = self.view_menu.addSeparator()
+        self.workspace_menu = self.view_menu.addMenu("")
+        self.workspace_menu.addActions(list(self.workspaces.actions.values()))
+        mb.setCornerWidget(self.workspaces.tabs, Qt.Corner.TopRightCorner)
         self.reset_layout_action = QAction(self)
         self.reset_layout_action.triggered.connect(self.reset_layout)
         self.view_menu.addAction(self.reset_layout_action)
@@ -206,6 +211,8 @@ class MainWindow(QMainWindow):
         self.docks[key] = dock
         if hasattr(self, "view_menu"):
             self.view_menu.insertAction(self._dock_separator, dock.toggleViewAction())
+        if getattr(self, "_layout_restored", None) is not None:  # added after the window was built
+            self.workspaces.on_dock_added(key)
         return dock
 
     def set_dock_widget(self, key: str, widget: QWidget) -> QDockWidget:
@@ -216,9 +223,10 @@ class MainWindow(QMainWindow):
         if old is not None and old is not widget:
             old.deleteLater()
         self._placeholders.pop(key, None)
-        dock.show()
-        if not getattr(self, "_layout_restored", True):  # a first start: size the new dock sensibly
-            self._default_proportions()
+        if getattr(self, "_layout_restored", None) is not None:
+            self.workspaces.on_dock_added(key)  # shown where its workspace wants it
+        else:
+            dock.show()
         return dock
 
     def set_connection_widget(self, widget: QWidget) -> None:
@@ -319,9 +327,7 @@ class MainWindow(QMainWindow):
         geo = self.settings.get("window/geometry")
         if geo is not None:
             self.restoreGeometry(geo)
-        state = self.settings.get(STATE_KEY)
-        if state is not None:
-            self.restoreState(state, LAYOUT_VERSION)
+        state = self.settings.get(self.workspaces._key(self.workspaces.current))
         for key, splitter in (("workbench/splitter_main", self.workbench.main_splitter),
                               ("workbench/splitter_right", self.workbench.right_splitter)):
             s = self.settings.get(key)
@@ -330,6 +336,7 @@ class MainWindow(QMainWindow):
         self._layout_restored = state is not None
         if state is None:
             self._default_proportions()
+        self.workspaces.apply()
 
     def _default_proportions(self) -> None:
         right = 560 if self.docks["map"].widget() is not None and "map" not in self._placeholders else 210
@@ -338,12 +345,12 @@ class MainWindow(QMainWindow):
             self.resizeDocks([self.docks["presets"], self.docks["map"]], [170, 700], Qt.Orientation.Vertical)
         w = max(self.workbench.width(), 800)
         self.workbench.main_splitter.setSizes([int(w * 0.42), int(w * 0.58)])
-        h = max(self.workbench.height(), 600)
-        self.workbench.right_splitter.setSizes([int(h * 0.42), int(h * 0.58)])
+        h = max(self.workbench.height(), 500)
+        self.workbench.right_splitter.setSizes([int(h * 0.33), int(h * 0.67)])
 
     def save_layout(self) -> None:
         self.settings.set("window/geometry", self.saveGeometry())
-        self.settings.set(STATE_KEY, self.saveState(LAYOUT_VERSION))
+        self.workspaces.save()
         self.settings.set("workbench/splitter_main", self.workbench.main_splitter.saveState())
         self.settings.set("workbench/splitter_right", self.workbench.right_splitter.saveState())
         cmd = self.current_command()
@@ -353,13 +360,12 @@ class MainWindow(QMainWindow):
         self.settings.sync()
 
     def reset_layout(self) -> None:
-        """View → Reset layout: docks, toolbars and splitters as on first start."""
-        self.restoreState(self._default_state, LAYOUT_VERSION)
-        for key in ("commands", "presets"):
-            self.docks[key].show()
-        for key, ph in self._placeholders.items():
-            self.docks[key].hide()
-        self._default_proportions()
+        """View → Reset layout: the current workspace as on first start — every dock of it shown."""
+        self.workspaces.reset()
+        w = max(self.workbench.width(), 800)
+        self.workbench.main_splitter.setSizes([int(w * 0.42), int(w * 0.58)])
+        h = max(self.workbench.height(), 500)
+        self.workbench.right_splitter.setSizes([int(h * 0.33), int(h * 0.67)])  # the reply tree: ≥ 15 rows
 
     def closeEvent(self, event: QCloseEvent) -> None:
         self.save_layout()
@@ -384,6 +390,9 @@ class MainWindow(QMainWindow):
         self.quit_action.setText(self.tr("&Quit"))
         self.view_menu.setTitle(self.tr("&View"))
         self.reset_layout_action.setText(self.tr("&Reset layout"))
+        self.reset_layout_action.setToolTip(self.tr("Put this workspace back as on first start, every dock of it shown"))
+        self.workspace_menu.setTitle(self.tr("&Workspace"))
+        self.workspaces.retranslate()
         self.language_menu.setTitle(self.tr("&Language"))
         self.help_menu.setTitle(self.tr("&Help"))
         self.about_action.setText(self.tr("&About kctool"))

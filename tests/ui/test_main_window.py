@@ -46,6 +46,10 @@ def test_preset_with_a_dropped_field_reports_it(qtbot, window, store):
     assert window.current_body()["point_id"] == "P7"
     assert window.workbench.notice.isVisible()
     assert "turbo" in window.workbench.notice.label.text()
+    # the stored mode 9 no longer fits: it stays in its field, marked, and blocks Send (no default sent)
+    assert window.workbench.request_bytes() is None and [pa for pa, _ in window.workbench.problems()] == ["mode"]
+    mode = window.workbench.form.editor("mode")
+    mode.setCurrentIndex(mode.findData(0))
     assert window.workbench.request_bytes() == p.encode_request(0x16, {"point_id": "P7"})
 
 
@@ -74,7 +78,7 @@ def test_layout_is_saved_and_restored(qtbot, make_window, ini_path, store):
     first.workbench.interval_spin.setValue(750)
     first.close()
     s = Settings(path=ini_path)
-    assert s.get("window/state_v1") is not None and s.get("workbench/last_command") == "magnetic_task"
+    assert s.get("workspace/commands/state_v1") is not None and s.get("workbench/last_command") == "magnetic_task"
     second = make_window(s, store)
     assert second.docks["presets"].isHidden()
     assert second.current_command().code == 0xE0
@@ -96,6 +100,7 @@ def test_lead_slots(qtbot, window):
     window.set_connection_widget(QLabel("connection bar"))
     log = QLabel("log")
     dock = window.set_dock_widget("traffic_log", log)
+    window.workspaces.switch("traffic")  # the log's workspace shows it
     assert dock.widget() is log and not dock.isHidden()
     extra = window.add_dock("extra", "Extra", QLabel("x"))
     assert extra.objectName() == "dock_extra"

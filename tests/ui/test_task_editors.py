@@ -81,7 +81,7 @@ def test_store_edit_and_reorder_through_the_form(qtbot, qr):
 
 
 def test_store_label_follows_the_language(qtbot, qr):
-    assert qr.segment_list.store_button.text() == "Store segment"
+    assert qr.segment_list.store_button.text() == "Store segment (存入任务段参数)"
     i18n.set_language("zh")
     assert qr.segment_list.store_button.text() == "存入任务段参数"
 

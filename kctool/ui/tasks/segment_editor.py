@@ -131,7 +131,7 @@ class TaskEditor(QWidget):
         send.addWidget(self.save_button)
         send.addWidget(self.load_button)
         send.addWidget(self.preset_button)
-        lay.addLayout(send)
+        lay.insertLayout(0, send)  # on top: Send task, Start and the progress never below the fold
         self.log = QPlainTextEdit()
         self.log.setReadOnly(True)
         self.log.setMaximumBlockCount(500)

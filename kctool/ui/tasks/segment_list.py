@@ -70,9 +70,12 @@ class SegmentListEditor(QGroupBox):
         self.down_button = self._button(row, self.on_down_clicked)
         self.duplicate_button = self._button(row, self.on_duplicate_clicked)
         row.addStretch(1)
-        self.import_button = self._button(row, self.on_import_clicked)
-        self.export_button = self._button(row, self.on_export_clicked)
+        files = QHBoxLayout()  # a second row: the row buttons stay on screen in a narrow pane
+        self.import_button = self._button(files, self.on_import_clicked)
+        self.export_button = self._button(files, self.on_export_clicked)
+        files.addStretch(1)
         right.addLayout(row)
+        right.addLayout(files)
         self.model = SegmentRowsModel(self)
         self.view = QTableView()
         self.view.setModel(self.model)
@@ -96,7 +99,7 @@ class SegmentListEditor(QGroupBox):
 
     def retranslate(self, *_args) -> None:
         self.setTitle(tr(self._title))
-        for b, text in ((self.store_button, "Store segment"), (self.update_button, "Update"),
+        for b, text in ((self.store_button, "Store segment (存入任务段参数)"), (self.update_button, "Update"),
                         (self.delete_button, "Delete"), (self.up_button, "Up"), (self.down_button, "Down"),
                         (self.duplicate_button, "Duplicate"), (self.import_button, "Import CSV…"),
                         (self.export_button, "Export CSV…")):

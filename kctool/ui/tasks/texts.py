@@ -13,7 +13,7 @@ CONTEXT = "TaskEditor"
 
 #: texts used through variables; the marks make lupdate extract them
 MARKED = (
-    QT_TRANSLATE_NOOP("TaskEditor", "Store segment"),
+    QT_TRANSLATE_NOOP("TaskEditor", "Store segment (存入任务段参数)"),  # the vendor tool's name, for finding it
     QT_TRANSLATE_NOOP("TaskEditor", "Update"),
     QT_TRANSLATE_NOOP("TaskEditor", "Delete"),
     QT_TRANSLATE_NOOP("TaskEditor", "Up"),

@@ -29,7 +29,8 @@ def is_background_tag(tag: Any) -> bool:
 
 
 def is_background(exchange: Any, code: int | None, received: bool) -> bool:
-    """A logged datagram of `exchange` (None: not part of one) with command `code`."""
+    """A logged datagram of `exchange` (None: not part of one) with command `code`; an
+    unmatched 0xAF/0xB0 (a push for a subscription the session no longer holds) counts too."""
     if exchange is None:
         return received and code in PUSH_CODES
     return is_background_tag(getattr(exchange, "tag", None))

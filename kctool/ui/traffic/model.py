@@ -152,13 +152,17 @@ def row_from_event(ev: Any, fallback_time: float | None = None) -> TrafficRow | 
         pk = ev.packet
         seq, code, exec_code = _header_numbers(pk, pk.raw)
         ex = ev.exchange
-        return TrafficRow(Direction.ANOMALY, when, pk.raw, ex.endpoint.addr, seq, code, exec_code,
-                          exchange_id=ex.id, anomaly="late" if isinstance(ev, LateReply) else "duplicate")
+        row = TrafficRow(Direction.ANOMALY, when, pk.raw, ex.endpoint.addr, seq, code, exec_code,
+                         exchange_id=ex.id, anomaly="late" if isinstance(ev, LateReply) else "duplicate")
+        row.background = is_background(ex, code, True)  # a late answer to the map's poll
+        return row
     if isinstance(ev, UnmatchedReply):
         pk = ev.packet
         seq, code, exec_code = _header_numbers(pk, pk.raw)
-        return TrafficRow(Direction.ANOMALY, when, pk.raw, ev.addr, seq, code, exec_code,
-                          anomaly="unmatched", reason=ev.reason)
+        row = TrafficRow(Direction.ANOMALY, when, pk.raw, ev.addr, seq, code, exec_code,
+                         anomaly="unmatched", reason=ev.reason)
+        row.background = is_background(None, code, True)  # a push after its subscription ended
+        return row
     if isinstance(ev, BadDatagram):
         seq, code, exec_code = _header_numbers(ev.packet, ev.data)
         return TrafficRow(Direction.ANOMALY, when, ev.data, ev.addr, seq, code, exec_code,
