@@ -216,11 +216,12 @@ def _restore_signals(previous: dict) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from kctool.sim import SimServer, start_fleet
+    from kctool.sim.server import DEFAULT_PORTS
     from kctool.support.logs import setup_logging
 
     setup_logging(console_level=logging.WARNING - 10 * min(args.verbose, 2))
     config = _config(args)
-    ports = args.port or [17800, 17804]
+    ports = args.port or list(DEFAULT_PORTS)
     if args.robots == 1:
         servers = [SimServer(config, host=args.bind, ports=ports).start()]
     else:

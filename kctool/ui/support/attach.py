@@ -1,9 +1,9 @@
-"""Wire the support features into the main window: the crash dialog, Help ▸ Create support
+"""Wire the support features into the main window: the crash dialog and Help ▸ Create support
 bundle… (Help ▸ About opens `about.AboutDialog` from the window itself)."""
 
 from __future__ import annotations
 
-from PySide6.QtCore import QCoreApplication
+from PySide6.QtCore import QCoreApplication, QObject
 from PySide6.QtGui import QAction
 
 from kctool.ui import i18n
@@ -11,17 +11,34 @@ from kctool.ui.support.bundle_action import create_support_bundle
 from kctool.ui.support.crash import install_crash_reporter
 
 
-def attach_support(window, controller) -> None:
-    install_crash_reporter()
-    menu = window.help_menu
-    window.support_bundle_action = bundle = QAction(window)
-    bundle.setObjectName("supportBundleAction")
-    bundle.triggered.connect(lambda: create_support_bundle(window, controller))
-    first = menu.actions()[0] if menu.actions() else None
-    menu.insertAction(first, bundle)
-    menu.insertSeparator(first)
-    def retranslate(*_args) -> None:
-        bundle.setText(QCoreApplication.translate("SupportBundle", "Create &support bundle…"))
+class SupportMenu(QObject):
+    """Help ▸ Create support bundle…, owned by the window (its connections end with it)."""
 
-    i18n.language().changed.connect(retranslate)
-    retranslate()
+    def __init__(self, window, controller) -> None:
+        super().__init__(window)
+        self.window, self.controller = window, controller
+        self.action = QAction(window)
+        self.action.setObjectName("supportBundleAction")
+        self.action.triggered.connect(self.on_action_triggered)
+        menu = window.help_menu
+        first = menu.actions()[0] if menu.actions() else None
+        menu.insertAction(first, self.action)
+        menu.insertSeparator(first)
+        i18n.language().changed.connect(self.retranslate)
+        self.retranslate()
+
+    def on_action_triggered(self) -> None:
+        create_support_bundle(self.window, self.controller)
+
+    def retranslate(self, *_args) -> None:
+        self.action.setText(QCoreApplication.translate("SupportBundle", "Create &support bundle…"))
+
+
+def attach_support(window, controller, *, crash_dialog: bool = True) -> SupportMenu:
+    """`crash_dialog`: also route uncaught exceptions to the dialog (process-wide: the
+    application does; tests of the menu leave pytest-qt's own exception capture in place)."""
+    if crash_dialog:
+        install_crash_reporter()
+    window.support_menu = SupportMenu(window, controller)
+    window.support_bundle_action = window.support_menu.action
+    return window.support_menu

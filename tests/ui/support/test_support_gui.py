@@ -87,7 +87,7 @@ def test_a_second_exception_while_the_dialog_is_open_is_logged_only(qtbot, log_d
 
 def test_help_create_support_bundle_writes_traffic_map_and_masked_settings(qtbot, app_window, log_dir, tmp_path):
     window, controller = app_window(demo=True)
-    attach_support(window, controller)
+    attach_support(window, controller, crash_dialog=False)
     controller.settings.qsettings.setValue("connection/profiles", json.dumps([{"name": "site", "auth_code": AUTH}]))
     window.select_command(0x17)
     with qtbot.waitSignal(controller.bridge.reply_received, timeout=5000):
