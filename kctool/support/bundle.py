@@ -4,7 +4,7 @@ Contents: ``versions.json`` (kctool, build, Python, PySide6/Qt, libraries), ``se
 with every authorisation code masked, the last log files (``logs/``), the traffic log of this
 run as CSV (``traffic.csv``, when the caller has one), the opened map's name and SHA-256
 (``map.json``) and ``manifest.json`` saying what is in it and what was left out and why.
-Written atomically (a temporary file in the target folder, then a rename).
+Written atomically (`kctool.fileio.atomic_open`).
 """
 
 from __future__ import annotations

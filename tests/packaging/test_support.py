@@ -43,7 +43,7 @@ def test_the_bundle_says_what_it_holds_and_what_it_left_out(tmp_path):
         assert z.read("traffic.csv").decode().endswith("1,0x17\n")
     assert names == {"versions.json", "settings.ini", "logs/kctool.log", "traffic.csv", "manifest.json"}
     assert "map.json" in manifest["left_out"]
-    assert not list((tmp_path / "out").glob(".*.tmp")), "the temporary file was left behind"
+    assert [p.name for p in (tmp_path / "out").iterdir()] == ["b.zip"], "a temporary file was left behind"
 
 
 def test_bundle_without_any_files_still_writes_versions(tmp_path):
