@@ -35,6 +35,8 @@ log = logging.getLogger("kctool.sim")
 FAILED = ExecCode.FAILED
 #: real seconds between motion updates while something moves (for next_timer)
 TICK = 0.05
+#: an idle vehicle is brought up to date only once this much time has passed (s)
+IDLE_STEP = 0.001
 #: distinct authorisation codes counted one by one (status, log); more are counted together
 AUTH_KEPT = 16
 #: at most this much simulated time per update (a paused debugger must not run a marathon)
@@ -82,8 +84,8 @@ class Simulator:
             self._last = now
             return
         dt = now - self._last
-        if dt <= 0:
-            return
+        if dt <= 0 or (dt < IDLE_STEP and not self._needs_ticks()):
+            return  # standing still: let short moments add up (the server calls this per datagram)
         self._last = now
         self.vehicle.advance(min(dt * self.config.time_scale, MAX_SIM_STEP))
 
@@ -169,13 +171,14 @@ class Simulator:
                             AUTH_KEPT)
             return
         self.auth_seen[code] = 1
+        level = logging.WARNING  # worth seeing at the default level: a code the simulator does not expect
         if self.config.accept_any_auth:
             verdict = "accepted (--accept-any-auth)"
         elif code == self.config.auth_code:
-            verdict = "accepted"
+            verdict, level = "accepted", logging.INFO
         else:
             verdict = f"refused with exec 0x{WRONG_AUTH:02X} (the simulator's code is {self.config.auth_code.hex()})"
-        log.warning("auth code %s first seen from %s: %s", code.hex(), addr, verdict)
+        log.log(level, "auth code %s first seen from %s: %s", code.hex(), addr, verdict)
 
     def _answer(self, data: bytes, addr: Any, via: Any, now: float) -> bytes | None:
         any_auth = self.config.accept_any_auth
@@ -207,7 +210,8 @@ class Simulator:
             if "trailing" in body:
                 body = {k: v for k, v in body.items() if k != "trailing"}
         code, reply = self._run(cmd, h, body, addr, via, now)
-        log.info("0x%02X seq=%d from %s: accepted, reply exec 0x%02X", cmd.code, h["sequence"], addr, code)
+        if log.isEnabledFor(logging.INFO):
+            log.info("0x%02X seq=%d from %s: accepted, reply exec 0x%02X", cmd.code, h["sequence"], addr, code)
         return reply
 
     def _run(self, cmd: p.Command, h: dict, body: dict, addr: Any, via: Any, now: float) -> tuple[int, bytes]:

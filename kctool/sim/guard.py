@@ -129,6 +129,9 @@ def snapshot(controller: Any) -> _Snapshot:
     v = controller.vehicle
     shared = dict(_map_memo(v.site))
     shared[id(v)], shared[id(controller)] = v, controller
+    for assembler in (controller.f5, controller.f6):  # segments received so far: decoded request
+        for seg in assembler.segments:                # bodies nobody changes, kept by reference
+            shared[id(seg)] = seg
     buf = io.BytesIO()
     _Pickler(buf, shared).dump((v.__dict__, controller.__dict__))
     return _Snapshot(buf.getvalue(), shared)

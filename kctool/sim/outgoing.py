@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 
-@dataclass(frozen=True)
-class Outgoing:
+class Outgoing(NamedTuple):
     """`data` to `addr`, sent from local endpoint `via` (the port the request came in on;
-    None: the adapter's first socket)."""
+    None: the adapter's first socket). A named tuple: one is made per reply, and a tuple is
+    the cheapest immutable record Python builds."""
 
     data: bytes
     addr: Any

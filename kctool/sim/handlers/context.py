@@ -31,16 +31,11 @@ class Controller:
     qr_status_override: int | None = None
 
 
-@dataclass
 class Request:
-    """One request being handled."""
+    """One request being handled (a plain slotted class: one is made per request)."""
 
-    controller: Controller
-    addr: Any
-    via: Any
-    now: float
-    sequence: int
+    __slots__ = ("controller", "addr", "via", "now", "sequence", "vehicle")
 
-    @property
-    def vehicle(self) -> Vehicle:
-        return self.controller.vehicle
+    def __init__(self, controller: Controller, addr: Any, via: Any, now: float, sequence: int) -> None:
+        self.controller, self.addr, self.via, self.now, self.sequence = controller, addr, via, now, sequence
+        self.vehicle: Vehicle = controller.vehicle
