@@ -13,6 +13,17 @@ REPO = Path(__file__).resolve().parent.parent
 SHARED = REPO.parent / "shared"
 
 
+@pytest.fixture(autouse=True)
+def _no_support_log_between_tests():
+    """An in-process `kctool.cli.main(...)` sets up the support log (a file handler, the root
+    logger at DEBUG); take it down after the test so it does not follow the rest of the run."""
+    yield
+    from kctool.support import logs
+
+    if logs.is_set_up():
+        logs.reset_for_tests()
+
+
 @pytest.fixture(scope="session")
 def shared_dir() -> Path:
     """../shared/ (spec and real field map); tests that need it skip where it is absent."""

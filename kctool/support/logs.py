@@ -57,6 +57,7 @@ def setup_logging(console_level: int | None = None, *, file: bool = True) -> Pat
     """Set up logging once (a second call only changes the console level). Returns the log file."""
     ensure_std_streams()
     root = logging.getLogger()
+    _state.setdefault("root_level", root.level)
     root.setLevel(logging.DEBUG)
     console = _state.get("console")
     if console_level is not None:
@@ -89,6 +90,7 @@ def _enable_faulthandler(path: Path) -> None:
         stream = open(path, "a", encoding="utf-8")  # noqa: SIM115 - faulthandler needs it open
     except OSError:
         stream = sys.stderr if hasattr(sys.stderr, "fileno") else None
+    _state["faults_before"] = faulthandler.is_enabled()
     try:
         if stream is not None:
             faulthandler.enable(file=stream, all_threads=True)
@@ -97,9 +99,16 @@ def _enable_faulthandler(path: Path) -> None:
         pass
 
 
+def is_set_up() -> bool:
+    return bool(_state)
+
+
 def reset_for_tests() -> None:
-    """Remove the handlers this module added (tests set up logging in a temporary folder)."""
+    """Remove the handlers this module added and restore the root level (tests set up logging
+    in a temporary folder; an in-process `kctool.cli.main` call sets it up too)."""
     root = logging.getLogger()
+    if "root_level" in _state:
+        root.setLevel(_state.pop("root_level"))
     for key in ("console", "file"):
         handler = _state.pop(key, None)
         if isinstance(handler, logging.Handler):
@@ -109,3 +118,5 @@ def reset_for_tests() -> None:
     if stream is not None and stream not in (sys.stderr, sys.__stderr__):
         faulthandler.disable()
         stream.close()
+    if _state.pop("faults_before", False) and sys.__stderr__ is not None:
+        faulthandler.enable(file=sys.__stderr__, all_threads=True)  # as it was (pytest turns it on)
