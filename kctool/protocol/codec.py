@@ -21,6 +21,7 @@ from kctool.protocol.header import (
     HEADER_SIZE, MAX_DATA, REPLY, REQUEST, SERVICE_CODE, SPEC_AUTH_CODE, VERSION, Header, exec_meaning,
 )
 from kctool.protocol.plan import compile_layout, decode_area, encode_area
+from kctool.protocol.plan.datagram import datagram_decoder
 from kctool.protocol.plan.fastpath import STATE as FAST
 from kctool.protocol.registry import Command, Registry
 
@@ -225,6 +226,16 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
         data = bytes(data)
     if len(data) < HEADER_SIZE:
         return _decode_short(data, strict, explain)
+    if not explain:  # a polled fixed reply, whole, in one generated call (plan/datagram.py)
+        table = _DATAGRAMS[FAST.enabled]
+        key = data[0x15] | data[0x11] << 8
+        fast = table.get(key, _UNSET)
+        if fast is _UNSET:
+            fast = table[key] = _datagram_decoder(data[0x15], data[0x11])
+        if fast is not None:
+            packet = fast(data)
+            if packet is not None:
+                return _finish(packet, strict) if strict else packet
     diags: list[Diagnostic] = []
     spans: list[Span] | None = [] if explain else None
     hv = _HEADER_STRUCT.unpack_from(data, 0)
@@ -281,6 +292,18 @@ def _keep_inside(diags: list[Diagnostic], size: int) -> None:
     for i, d in enumerate(diags):
         if d.offset is not None and not 0 <= d.offset < size:
             diags[i] = dataclasses.replace(d, offset=min(max(d.offset, 0), size - 1) if size else None)
+
+
+_UNSET: Any = object()
+#: (message type << 8 | command) -> whole-datagram decoder or None; one table per fast-path mode
+_DATAGRAMS: dict[bool, dict[int, Any]] = {True: {}, False: {}}
+
+
+def _datagram_decoder(code: int, mtype: int):  # noqa: ANN202
+    cmd = REGISTRY.get(code)
+    if cmd is None or mtype not in (REQUEST, REPLY):
+        return None
+    return datagram_decoder(cmd, mtype, _HEADER_STRUCT.format, VERSION, SERVICE_CODE, Packet)
 
 
 def _decode_short(data: bytes, strict: bool, explain: bool) -> Packet:

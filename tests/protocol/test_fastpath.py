@@ -158,3 +158,26 @@ def test_fast_encode_gives_the_general_bytes_and_errors(bad, field):
         assert p.encode_request(0xF5, loose, unchecked=True) == data
     finally:
         p.set_fast_paths(old)
+
+
+def test_a_polled_fixed_reply_is_decoded_whole_in_one_generated_call(monkeypatch):
+    """A clean 0x17 reply (192 bytes with its padding) goes through the whole-datagram decoder;
+    a header quirk (big-endian length) falls back to the general decoder, which reports it."""
+    from kctool.protocol.plan import entry
+
+    data = p.encode_reply(0x17, {"x": 2.5, "mode": 1}, sequence=9)
+    pk = p.decode(data)  # builds the decoder for (reply, 0x17)
+    fast = codec._DATAGRAMS[True][0x117]  # noqa: SLF001
+    assert fast is not None and "datagram" in fast.__code__.co_filename
+    assert inspect.getsource(fast).startswith("def datagram_RunStatusReply_reply(data):")
+    assert fast(data) == pk and pk.body["x"] == 2.5 and pk.diagnostics == []
+    bad = bytearray(data)
+    bad[0x18:0x1A] = bad[0x18:0x1A][::-1]  # data_length written big-endian
+    assert fast(bytes(bad)) is None
+    assert [d.code for d in p.decode(bytes(bad)).diagnostics] == ["big-endian-length"]
+    bad = bytearray(data)
+    bad[0x1C + 0x51] = 0  # localisation method 0: the body's own finding, still in one call
+    calls = []
+    monkeypatch.setattr(entry, "decode_area", lambda *a, **k: calls.append(a))
+    assert [(d.code, d.offset) for d in p.decode(bytes(bad)).diagnostics] == [("enum-unknown", 0x1C + 0x51)]
+    assert calls == []

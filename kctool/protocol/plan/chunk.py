@@ -41,7 +41,7 @@ class ChunkOp:
         #: generated fast paths (None where switched off or not applicable): a decoder into the
         #: struct's dict, a whole-struct value builder, (checked, unchecked) packers taking the
         #: struct's mapping or exactly the chunk's fields (see fastpath.chunk_packer)
-        self.fast_decode = self.fast_value = self.fast_get = self.fast_exact = None
+        self.fast_decode = self.fast_value = self.fast_get = self.fast_exact = self.fast_parts = None
         if fastpath.STATE.enabled:
             self.fast_decode, self.fast_value = fastpath.chunk_decoders(self)
             self.fast_get = fastpath.chunk_packer(self, exact=False)

@@ -141,7 +141,13 @@ def chunk_decoders(chunk: ChunkOp):
             src.append(f"        findings_{name}(in_place(buf, base, diags), v, pos, obj, (obj, None), prefix)")
         src.append("    return obj")
     _define(chunk.label, "decode", src, ns)
+    # for whole-datagram decoders (kctool.protocol.codec): the field expressions over the
+    # unpacked tuple `v`, the one-expression test, its findings, and the constants they use
+    chunk.fast_parts = (items, test, ns[f"findings_{name}"], ns) if not takes else None
     return ns[f"decode_{name}"], ns.get(f"value_{name}")
+
+
+define = _define  # for the codec's whole-datagram decoders
 
 
 _F32_MAX = 3.4028234663852886e38
