@@ -33,8 +33,9 @@ from kctool import protocol as p
 from kctool.errors import KctoolError
 from kctool.protocol.registry import Effect
 
-#: the status replies that report the state a request may change (they take no request data)
-REPORTS = (0x15, 0x17, 0x1D, 0xF2, 0xF8, 0xE2, 0xAF, 0xB0, 0x70)
+#: the status replies that report the state a request may change: the registry's queries that
+#: take no request data (0x15 0x17 0x1D 0xF2 0xF8 0xE2 0xAF 0xB0 0x70)
+REPORTS = tuple(c.code for c in p.REGISTRY if c.effect is Effect.READ and c.request is None and c.reply is not None)
 #: READ commands that nonetheless change controller state (the subscription table)
 STATEFUL_READS = frozenset({0xB1})
 
