@@ -76,6 +76,20 @@ def main() -> int:
     from kctool.ui.app import create_main
     from kctool.ui.settings import Settings
 
+    # the plot canvas' own paint time per frame (where the frame goes); patched before any view
+    # exists, as PySide looks its virtual overrides up once per class
+    paints: list[float] = []
+    from pyqtgraph.widgets.GraphicsView import GraphicsView
+
+    view_paint = GraphicsView.paintEvent
+
+    def timed_paint(widget, event):  # noqa: ANN001
+        t = time.perf_counter()
+        view_paint(widget, event)
+        if widget.objectName() == "plotCanvas":
+            paints.append(time.perf_counter() - t)
+
+    GraphicsView.paintEvent = timed_paint
     tmp = tempfile.TemporaryDirectory()
     settings = Settings(path=Path(tmp.name) / "kctool.ini")
     settings.set("plots/buffer_samples", BUFFER_SAMPLES)
@@ -156,6 +170,9 @@ def main() -> int:
     for name, k in (("signals (views take values)", 0), ("plot redraw", 1), ("event loop (paint)", 2)):
         xs = [pt[k] for pt in parts_t[5:]] or [0.0]
         print(f"  {name:<28} median {statistics.median(xs) * 1000:6.2f} ms  max {max(xs) * 1000:6.2f} ms")
+    if paints:
+        print(f"  {'of which the plots paint':<28} median {statistics.median(paints) * 1000:6.2f} ms  "
+              f"max {max(paints) * 1000:6.2f} ms")
     med, mx = statistics.median(warm), max(warm)
     ratio_min = min(warm) / min(baseline)
     ratio_med = med / statistics.median(baseline)
