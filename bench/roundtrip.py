@@ -24,6 +24,19 @@ the per-exchange wall times and the time the subject adds over the baseline.
 4. **20 Hz polling** 0x17/0x15/0xAF for --duration s: a reply that misses its 50 ms slot is a
    missed deadline. Goal: 0 missed.
 
+5. **Python work per exchange**, in process (sans-I/O: session core for the client, simulator
+   core for the peer), hot and after evicting the CPU caches. Goal: ≤ 25.5 µs hot, half the
+   ~51 µs issue 18 measured (client ~24, simulator ~27).
+
+Where the paced time goes (measured on this machine while writing this bench): the same
+simulator code takes ~30 µs per datagram back to back and ~240 µs paced — the server's
+receive-handle-send, timed inside the process. Nothing else runs in between; the difference is
+the CPU caches (and branch predictors) other processes filled during the 50 ms of idle time,
+which the in-process "after cache eviction" line reproduces (~100-130 µs per side instead of
+~12-16 µs). A raw echo touches far less memory per datagram, so its own paced penalty is
+~0.14 ms. That part of the paced figure shrinks only with less Python per exchange, which is
+what the hot line tracks.
+
 Every line says its goal and PASS or MISS.
 """
 

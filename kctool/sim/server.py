@@ -141,15 +141,19 @@ class SimServer:
                     ready = sel.select(wait)
                 except OSError:
                     ready = []
+                woken = False
                 for key, _ in ready:
                     if key.data == -1:
+                        woken = True
                         with contextlib.suppress(OSError):
                             self._wake_r.recv(4096)
                         continue
                     self._drain(key.fileobj, key.data)  # type: ignore[arg-type]
-                with self._lock:
-                    out = self.sim.handle_timer(time.monotonic())
-                self._send(out)
+                now = time.monotonic()
+                if woken or not ready or (due is not None and due <= now):  # a datagram alone needs no timer run
+                    with self._lock:
+                        out = self.sim.handle_timer(now)
+                    self._send(out)
         except Exception:  # noqa: BLE001 - log, never die silently
             log.exception("simulator loop stopped by an unexpected error")
         finally:
