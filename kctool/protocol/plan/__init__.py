@@ -13,6 +13,7 @@ One idea per module:
 - `chunk.py`, `slots.py`   runs of fixed-size fields and the fields inside them;
 - `ops.py`, `sized.py`   structs, tables, variants, nested and sized areas;
 - `fastpath.py`  generated fast decoders/packers (visible in tracebacks; ``KCTOOL_NO_FASTPATH=1``);
+- `datagram.py`  a generated decoder for a whole polled fixed reply (header + data + padding);
 - `diagnose.py`  findings for the fields a fast path's checks rejected;
 - `checks.py`    value checks shared with the presets; `state.py` what a decode carries;
 - `entry.py`     `decode_area` / `encode_area`, what the codec calls.
