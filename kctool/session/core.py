@@ -19,13 +19,16 @@ from __future__ import annotations
 
 import itertools
 import logging
+import struct
 import uuid as uuidlib
 from collections import deque
 from typing import Any
 
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
+from kctool.protocol import types as T
 from kctool.protocol.commands.dispatch import SubscribeResult
+from kctool.protocol.header import Header
 from kctool.protocol.registry import Command, Effect
 from kctool.session.events import (
     BadDatagram, Cancelled, DatagramReceived, DatagramSent, DuplicateReply, Event, Exchange, ExchangeState,
@@ -44,6 +47,9 @@ RENEW_AT = 0.6
 
 #: the authorisation code's size: header bytes 0x00..0x0F
 AUTH_SIZE = len(p.SPEC_AUTH_CODE)
+#: where the header keeps the sequence number (U16, little-endian) and the command code
+SEQ_AT, COMMAND_AT = T.offset_of(Header, "sequence"), T.offset_of(Header, "command")
+_U16 = struct.Struct("<H")
 
 
 def auth_mismatch(got: bytes, sent: bytes) -> p.Diagnostic:
@@ -222,11 +228,13 @@ class Session:
 
     def receive_datagram(self, data: bytes, addr: tuple, now: float) -> None:
         addr = (addr[0], addr[1])
-        header = p.decode_header(data)
-        key = None if header is None else (addr, header["sequence"], header["command"])
+        # the match key straight from the bytes: the header is decoded once, by decode() below
+        key = None if len(data) < p.HEADER_SIZE else \
+            (addr, _U16.unpack_from(data, SEQ_AT)[0], data[COMMAND_AT])
         ex = self._in_flight.get(key) if key else None
         sent = ex or self._recent_exchange(key)
         packet = p.decode(data, request=ex.body if ex is not None else (sent.body if sent is not None else None))
+        header = packet.header if key is not None else None
         if sent is not None and header["auth_code"] != sent.datagram[:AUTH_SIZE]:
             packet.diagnostics.append(auth_mismatch(header["auth_code"], sent.datagram[:AUTH_SIZE]))
         self._events.append(DatagramReceived(data, addr, now, packet, sent))
@@ -273,6 +281,8 @@ class Session:
         return -float("inf") if last is None else last + MIN_PACING_MS / 1000.0
 
     def _pump(self, now: float) -> None:
+        if not (any(self._queues.values()) or any(self._urgent.values())):
+            return  # nothing queued (the usual case after a request has gone): no per-endpoint walk
         pacing = self.profile.pacing_ms / 1000.0
         for ep, q in self._urgent.items():
             if q and now >= self._urgent_slot(ep):

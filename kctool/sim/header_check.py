@@ -7,8 +7,7 @@ length not matching the data, or over 512 bytes, 0x05.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from kctool import protocol as p
 from kctool.protocol.header import ExecCode
@@ -17,9 +16,9 @@ WRONG_SERVICE, WRONG_COMMAND, BAD_HEADER = ExecCode.WRONG_SERVICE, ExecCode.WRON
 BAD_LENGTH, WRONG_AUTH = ExecCode.BAD_LENGTH, ExecCode.AUTH
 
 
-@dataclass(frozen=True)
-class Verdict:
-    """`header` None: ignore the datagram. `exec_code` None: go on to the command."""
+class Verdict(NamedTuple):
+    """`header` None: ignore the datagram. `exec_code` None: go on to the command. (A named
+    tuple: one is made per datagram.)"""
 
     header: dict[str, Any] | None
     exec_code: int | None = None
