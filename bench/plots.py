@@ -79,6 +79,7 @@ def main() -> int:
     # the plot canvas' own paint time per frame (where the frame goes); patched before any view
     # exists, as PySide looks its virtual overrides up once per class
     paints: list[float] = []
+    map_paints: list[float] = []
     from pyqtgraph.widgets.GraphicsView import GraphicsView
 
     view_paint = GraphicsView.paintEvent
@@ -88,6 +89,8 @@ def main() -> int:
         view_paint(widget, event)
         if widget.objectName() == "plotCanvas":
             paints.append(time.perf_counter() - t)
+        elif type(widget).__name__ == "MapView":
+            map_paints.append(time.perf_counter() - t)
 
     GraphicsView.paintEvent = timed_paint
     tmp = tempfile.TemporaryDirectory()
@@ -96,6 +99,7 @@ def main() -> int:
     window, controller = create_main(settings, demo=True)
     window.resize(1280, 800)
     window.show()
+    window.workspaces.switch("drive")  # map, plots and events shown; the traffic log records behind
     parts = controller.live
     clock = Clock()
     parts.live.now = clock  # the replay's clock: 50 ms a frame
@@ -103,6 +107,7 @@ def main() -> int:
     for code, path in SERIES:
         dock.plot_field(code, path)
     window.docks["plots"].raise_()
+    assert window.docks["map"].isVisible() and dock.canvas.isVisible()
     bridge = controller.bridge
     sub = object()
     from kctool.protocol import REGISTRY
@@ -170,9 +175,10 @@ def main() -> int:
     for name, k in (("signals (views take values)", 0), ("plot redraw", 1), ("event loop (paint)", 2)):
         xs = [pt[k] for pt in parts_t[5:]] or [0.0]
         print(f"  {name:<28} median {statistics.median(xs) * 1000:6.2f} ms  max {max(xs) * 1000:6.2f} ms")
-    if paints:
-        print(f"  {'of which the plots paint':<28} median {statistics.median(paints) * 1000:6.2f} ms  "
-              f"max {max(paints) * 1000:6.2f} ms")
+    for name, xs in (("of which the plots paint", paints), ("of which the map paints", map_paints)):
+        if xs:
+            print(f"  {name:<28} median {statistics.median(xs) * 1000:6.2f} ms  max {max(xs) * 1000:6.2f} ms"
+                  f"  ({len(xs)} paints)")
     med, mx = statistics.median(warm), max(warm)
     ratio_min = min(warm) / min(baseline)
     ratio_med = med / statistics.median(baseline)

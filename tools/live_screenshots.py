@@ -43,6 +43,7 @@ def shoot(app, out: Path, lang: str, size: tuple[int, int], tmp: Path) -> None:
     window, controller = create_main(settings, demo=True, store=PresetStore(tmp / "presets"))
     window.resize(*size)
     window.show()
+    window.workspaces.switch("drive")  # the map, the plots and the events
     parts = controller.live
     pump(800)  # the window laid out, as a user sees it before plotting
     for code, path in ((0x17, "battery"), (0x17, "x"), (0x17, "task_status")):

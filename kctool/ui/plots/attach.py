@@ -1,5 +1,5 @@
 """Live values in the main window: the hub on the controller's bridge, the plot and events docks
-(tabbed with the traffic log), the status strip under the connection bar, and every "Plot this
+(the Drive workspace's), the status strip under the connection bar, and every "Plot this
 field" (reply panel, traffic log detail, status strip) wired to the plot dock."""
 
 from __future__ import annotations
@@ -37,13 +37,9 @@ def attach_live(window: Any, controller: Any, settings: Any) -> LiveParts:
     bottom = Qt.DockWidgetArea.BottomDockWidgetArea
     QCoreApplication.translate("MainWindow", "Plots")  # for lupdate: the titles below
     QCoreApplication.translate("MainWindow", "Events")
-    plot_dock = window.add_dock("plots", _title("Plots"), plots, bottom)
-    events_dock = window.add_dock("events", _title("Events"), events, bottom)
-    anchor = window.docks.get("traffic_log")
-    for dock in (plot_dock, events_dock):
-        if anchor is not None:
-            window.tabifyDockWidget(anchor, dock)
-        window.restoreDockWidget(dock)  # its place from the saved layout, when there is one
+    # placed by the window's workspaces (Drive: under the workbench, beside the map)
+    window.add_dock("plots", _title("Plots"), plots, bottom)
+    window.add_dock("events", _title("Events"), events, bottom)
 
     strip = StatusStrip(live, settings)
     strip.set_bridge(controller.bridge, lambda: controller.connected()[0])

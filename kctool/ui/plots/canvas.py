@@ -48,6 +48,8 @@ class _Track:
         self.enum = series.ref.is_enum
         self._shown_codes: tuple | None = None
         self._seen: tuple = ()
+        self._visible: np.ndarray | None = None
+        self.autoscale = True
         pen = pg.mkPen(colour, width=2 if self.enum else 1.5)
         self.curve = pg.PlotDataItem(pen=pen, name=series.ref.label(i18n.lang()))
         if not self.enum:
@@ -95,6 +97,24 @@ class _Track:
         else:
             x, y = t - now, v
         self.curve.setData(x, y)
+        self._visible = y
+        if self.autoscale and not self.enum:
+            self.fit_y()
+
+    def fit_y(self, force: bool = False) -> None:
+        """Autoscale with hysteresis: the y range changes when the visible values leave it or
+        fill less than half of it, not on every sample (each change re-renders the axis)."""
+        y = self._visible
+        if y is None or y.size == 0:
+            return
+        lo, hi = float(np.nanmin(y)), float(np.nanmax(y))
+        if not (np.isfinite(lo) and np.isfinite(hi)):
+            return
+        span = hi - lo
+        pad = span * 0.1 if span > 0 else max(abs(hi) * 0.01, 1e-3)
+        cur_lo, cur_hi = self.view.viewRange()[1]
+        if force or lo < cur_lo or hi > cur_hi or (span + 2 * pad) < 0.5 * (cur_hi - cur_lo):
+            self.view.setYRange(lo - pad, hi + pad, padding=0)
 
 
 class PlotCanvas(pg.GraphicsLayoutWidget):
@@ -186,10 +206,10 @@ class PlotCanvas(pg.GraphicsLayoutWidget):
         for tr in self.tracks:
             if tr.enum:
                 continue
+            tr.view.disableAutoRange(axis=pg.ViewBox.YAxis)  # ours: `_Track.fit_y`
+            tr.autoscale = self.autoscale
             if on:
-                tr.view.enableAutoRange(axis=pg.ViewBox.YAxis)
-            else:
-                tr.view.disableAutoRange(axis=pg.ViewBox.YAxis)
+                tr.fit_y(force=True)
 
     def redraw(self, now: float, window_s: float, follow: bool = True) -> None:
         self._now, self._window = now, window_s

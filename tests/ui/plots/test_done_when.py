@@ -60,6 +60,8 @@ def test_plot_drive_pause_export_and_events(qtbot, demo, tmp_path):
     assert window.findChild(type(strip), "statusStrip") is strip
     assert window.findChild(type(events), "eventsDock") is events
     assert not strip.poll_check.isChecked()
+    window.workspaces.switch("drive")  # map (its 0xAF subscription), plots and events
+    assert window.docks["map"].isVisible() and window.docks["events"].isVisible()
 
     panel = send(qtbot, window, 0x17)
     for path in ("body.battery", "body.x", "body.task_status"):
@@ -110,13 +112,17 @@ def test_plot_drive_pause_export_and_events(qtbot, demo, tmp_path):
     assert not plots.paused
 
     # "Plot this field" from the traffic log's detail: a pushed 0xAF's nested speed
+    window.workspaces.switch("traffic")
     log = controller.traffic_log
     log.model.flush()
+    qtbot.mouseClick(log.background_check, Qt.MouseButton.LeftButton)  # the map's pushes are background
+    qtbot.waitUntil(lambda: any(r.code == 0xAF for r in log.visible_rows()), timeout=3000)
     index = next(i for i, r in enumerate(log.visible_rows()) if r.code == 0xAF and r.exec_code == 0)
     log.select_row(index)
     qtbot.waitUntil(lambda: log.detail.panel is not None and log.detail.panel.state() == "reply", timeout=2000)
     click_plot(log.detail.panel, "body.running.speed")
     assert plots.series()[-1].key == "0xAF:running.speed"
+    window.workspaces.switch("drive")
 
     # a fault raised from the GUI's simulator control: user emergency stop, level error
     dialog = SimulatorDialog(controller.simulator, window)
