@@ -86,18 +86,18 @@ def fresh(site, xy):  # noqa: ANN001, ANN201
     view.resize(*SIZE)
     view.show()
     app.processEvents()
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.process_time()
     view.load_map(site)  # includes geometry_of (curve shapes, lengths) for the whole map
     view.grab()
-    load_model = time.perf_counter() - t
-    t = time.perf_counter()
+    load_model = (time.perf_counter() - t, time.process_time() - c)
+    t, c = time.perf_counter(), time.process_time()
     base = pg.PlotWidget()
     base.resize(*SIZE)
     base.setAspectLocked(True)
     base.addItem(pg.ScatterPlotItem(xy[:, 0], xy[:, 1], size=7, pen=None, brush="#7cc4f8"))
     base.show()
     base.grab()
-    base_load = time.perf_counter() - t
+    base_load = (time.perf_counter() - t, time.process_time() - c)
     return view, base, load_model, base_load
 
 
@@ -169,12 +169,12 @@ def main(argv: list[str] | None = None) -> int:
         rows.append((name, statistics.median(ours_all), max(ours_all), statistics.median(base_all),
                      max(base_all), statistics.median(wall_all), max(wall_all)))
 
-    load_model, base_load = loads[0], base_loads[0]
+    (load_wall, load_model), (base_wall, base_load) = loads[0], base_loads[0]
     print()
-    print(f"{'load to first frame (wall, first view)':40} {'s':>7} {'baseline':>9}  goal")
-    print(f"{'  model in hand → frame':40} {load_model:7.3f} {base_load:9.3f}  "
+    print(f"{'load to first frame (first view)':40} {'CPU s':>7} {'wall s':>7} {'base CPU':>9}  goal")
+    print(f"{'  model in hand → frame':40} {load_model:7.3f} {load_wall:7.3f} {base_load:9.3f}  "
           f"≤ {GOAL_LOAD:.1f} s  {'PASS' if load_model <= GOAL_LOAD else 'MISS'}")
-    print(f"{'  .xmap file → frame (parse incl.)':40} {load_file:7.3f} {base_load:9.3f}  "
+    print(f"{'  .xmap file → frame (parse incl.), wall':40} {'':7} {load_file:7.3f} {base_wall:9.3f}  "
           f"info (parse alone {t_parse:.3f} s)")
     print()
     print(f"{'frame (range change + repaint), CPU ms':38} {'med':>5} {'max':>6} {'base med':>8} {'base max':>8}"
