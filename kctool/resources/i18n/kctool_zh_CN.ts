@@ -42,6 +42,18 @@
         <translation>保存为预设…</translation>
     </message>
     <message>
+        <source>packet %v/%m</source>
+        <translation type="unfinished">数据包 %v/%m</translation>
+    </message>
+    <message>
+        <source>packet {n}/{total} · segments {first}–{last}</source>
+        <translation type="unfinished">数据包 {n}/{total} · 任务段 {first}–{last}</translation>
+    </message>
+    <message>
+        <source>{segments} segment(s) · {packets} packet(s) · bytes per packet: {sizes}</source>
+        <translation type="unfinished">{segments} 段 · {packets} 包 · 每包字节数: {sizes}</translation>
+    </message>
+    <message>
         <source>Build from map</source>
         <translation>从地图生成</translation>
     </message>
@@ -1060,6 +1072,14 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>恢复默认布局(&amp;R)</translation>
     </message>
     <message>
+        <source>Put this workspace back as on first start, every dock of it shown</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Workspace</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>&amp;Language</source>
         <translation>语言(&amp;L)</translation>
     </message>
@@ -1101,6 +1121,53 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>Site map</source>
         <translation>现场地图</translation>
+    </message>
+</context>
+<context>
+    <name>MapExtras</name>
+    <message>
+        <source>Follow</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keep the vehicle in the centre of the map</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Click two places: the distance and the angle between them</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Vehicle label</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show or hide the vehicle&apos;s text box</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Full screen</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The map alone on the screen (F11; F11 again to come back)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>⚠ Not the vehicle&apos;s map: the vehicle reports “{reported}”, the map shown is “{opened}”. Positions and point ids may not match.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{d:.3f} m · {deg:.1f}° ({rad:.4f} rad)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure: {text}</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -1663,6 +1730,10 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>XY 数据来源</translation>
     </message>
     <message>
+        <source>XY samples…</source>
+        <translation>XY 采样数…</translation>
+    </message>
+    <message>
         <source>Buffer size…</source>
         <translation>缓冲区大小…</translation>
     </message>
@@ -1713,6 +1784,14 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>Minutes kept per series at 20 samples a second</source>
         <translation>每条曲线保留的分钟数（按每秒 20 个采样）</translation>
+    </message>
+    <message>
+        <source>XY samples</source>
+        <translation>XY 采样数</translation>
+    </message>
+    <message>
+        <source>Positions drawn in the XY trajectory</source>
+        <translation>XY 轨迹中绘制的位置数</translation>
     </message>
     <message>
         <source>Publish to PlotJuggler</source>
@@ -2564,9 +2643,21 @@ Help ▸ Create support bundle… collects it for support.</source>
 <context>
     <name>TaskEditor</name>
     <message>
-        <source>Store segment</source>
+        <source>packet %v/%m</source>
+        <translation>数据包 %v/%m</translation>
+    </message>
+    <message>
+        <source>packet {n}/{total} · segments {first}–{last}</source>
+        <translation>数据包 {n}/{total} · 任务段 {first}–{last}</translation>
+    </message>
+    <message>
+        <source>{segments} segment(s) · {packets} packet(s) · bytes per packet: {sizes}</source>
+        <translation>{segments} 段 · {packets} 包 · 每包字节数: {sizes}</translation>
+    </message>
+    <message>
+        <source>Store segment (存入任务段参数)</source>
         <extracomment>texts used through variables; the marks make lupdate extract them</extracomment>
-        <translation>存入任务段参数</translation>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Update</source>
@@ -2724,6 +2815,22 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>筛选后的行…</translation>
     </message>
     <message>
+        <source>Show background traffic</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The map&apos;s status polling, pushed status (0xAF/0xB0) and subscription renewals: hidden unless checked, counted in the status line</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wall clock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show the time of day with milliseconds instead of seconds since the first row</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
         <source>Export traffic log</source>
         <translation>导出通信日志</translation>
     </message>
@@ -2746,6 +2853,14 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>{rows} rows</source>
         <translation>{rows} 行</translation>
+    </message>
+    <message>
+        <source>{n} background hidden</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>{n} background</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>{n} oldest dropped</source>
@@ -2810,6 +2925,10 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>Command</source>
         <translation>命令</translation>
+    </message>
+    <message>
+        <source>Clock</source>
+        <translation type="unfinished"></translation>
     </message>
     <message>
         <source>Exec</source>
@@ -2908,6 +3027,25 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>{first} (and {n} more invalid field(s))</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Workspaces</name>
+    <message>
+        <source>Commands</source>
+        <translation type="unfinished">命令列表</translation>
+    </message>
+    <message>
+        <source>Drive</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tasks</source>
+        <translation type="unfinished">任务</translation>
+    </message>
+    <message>
+        <source>Traffic</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

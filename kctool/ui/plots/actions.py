@@ -92,6 +92,7 @@ class PlotActions(QObject):
             a = xy.addAction(f"{cmd.hex} {cmd.name(i18n.lang())}", lambda c=code: d.set_xy(True, c))
             a.setCheckable(True)
             a.setChecked(code == d.setup.xy_source)
+        m.addAction(self.tr("XY samples…"), self.xy_samples_dialog)
         m.addAction(self.tr("Buffer size…"), self.buffer_dialog)
         pub = m.addAction(self.tr("Publish to PlotJuggler (UDP JSON)…"), self.publish_dialog)
         pub.setCheckable(True)
@@ -133,6 +134,13 @@ class PlotActions(QObject):
                                     max(1, minutes), 1, 24 * 60)
         if ok:
             d.set_buffer_samples(n * 60 * DEFAULT_RATE_HZ)
+
+    def xy_samples_dialog(self) -> None:
+        d = self.dock
+        n, ok = QInputDialog.getInt(d, self.tr("XY samples"), self.tr("Positions drawn in the XY trajectory"),
+                                    d.setup.xy_samples, 2, 100_000)
+        if ok:
+            d.set_xy_samples(n)
 
     def publish_dialog(self) -> None:
         d = self.dock

@@ -350,6 +350,13 @@ class PlotDock(QWidget):
         self._save()
         self._dirty = True
 
+    def set_xy_samples(self, n: int) -> None:
+        """How many of the newest positions the XY trajectory draws (2 … 100 000)."""
+        self.setup.xy_samples = max(2, min(100_000, int(n)))
+        self.xy.samples = self.setup.xy_samples
+        self._save()
+        self._dirty = True
+
     # menus ------------------------------------------------------------------------------------
     # translation ------------------------------------------------------------------------------
     def retranslate(self, *_args) -> None:

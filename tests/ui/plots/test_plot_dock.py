@@ -88,6 +88,8 @@ def test_xy_mode_draws_the_trajectory_with_arrows(qtbot, dock, live):
     ax, ay = dock.xy.arrows.getData()
     assert ax is not None and len(ax) % 6 == 0 and len(ax) >= 6
     assert np.allclose(dock.xy.head.getData()[0], [3.9])
+    dock.set_xy_samples(10)
+    assert dock.xy.redraw() == 10 and dock.settings.get("plots/setup").count('"xy_samples": 10') == 1
 
 
 def test_exports_csv_and_png(qtbot, dock, live, tmp_path):
