@@ -33,7 +33,9 @@ NEAR = 0.15  # m: "the marker is at that point"
 @pytest.fixture
 def app(qtbot, settings, store):
     make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
-    yield make()
+    window, controller = make()
+    window.workspaces.switch("tasks")  # the task editors with the map beside them
+    yield window, controller
     cleanup()
 
 

@@ -16,7 +16,9 @@ from kctool.ui.traffic.model import ROW_ROLE
 @pytest.fixture
 def app(qtbot, settings, store):
     make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
-    yield make()
+    window, controller = make()
+    window.workspaces.switch("drive")  # the map shown: its polls and pushes run in the background
+    yield window, controller
     cleanup()
 
 
@@ -60,9 +62,9 @@ def test_wall_clock_timestamps_with_ms(qtbot, app):
 def test_the_detail_pane_collapses_when_nothing_is_selected(qtbot, app):
     window, controller = app
     log = controller.traffic_log
-    window.docks["traffic_log"].raise_()
     log.background_check.setChecked(True)
     qtbot.waitUntil(lambda: (log.model.flush() or True) and log.proxy.rowCount() > 0, timeout=5000)
+    window.workspaces.switch("traffic")
     assert not log.detail.isVisible()
     log.select_row(0)
     assert log.detail.isVisible() and log.splitter.sizes()[1] > 0

@@ -97,7 +97,7 @@ class MapPanel(QWidget):
 
         self.search = QLineEdit(self)
         self.search.setClearButtonEnabled(True)
-        self.search.setMinimumWidth(150)
+        self.search.setMinimumWidth(110)
         self.search.setMaximumWidth(260)
         self.completer = QCompleter(self.search_model, self)
         self.completer.setCaseSensitivity(Qt.CaseSensitivity.CaseInsensitive)
@@ -175,6 +175,9 @@ class MapPanel(QWidget):
         language().changed.connect(self.retranslate)
         self.retranslate()
         self.on_recent_changed(self.recent.paths())
+        from kctool.ui.map.extras import attach_extras  # follow, measure, full screen, map-name check
+
+        self.view.map_extras = attach_extras(self)
 
     # -- text -----------------------------------------------------------------------------------
     def on_act_legend_triggered(self, _checked: bool) -> None:
@@ -184,6 +187,9 @@ class MapPanel(QWidget):
         super().resizeEvent(event)
         if not self._legend_chosen:  # a narrow dock gives the canvas all the room
             self.act_legend.setChecked(self.width() >= 760)
+        # every tool reachable in a narrow dock: icons with tooltips instead of the "»" overflow
+        self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon if self.width() >= 1100
+                                        else Qt.ToolButtonStyle.ToolButtonIconOnly)
 
     def retranslate(self, *args: object) -> None:
         self.act_open.setText(self.tr("Open map…"))

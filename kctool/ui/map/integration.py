@@ -256,6 +256,9 @@ class VehicleFeed(QObject):
                 self.view.update_vehicle(self.vehicle_id, *upd.pose, confidence=upd.confidence)
             return True
         self.view.apply_status(self.vehicle_id, code, packet.body)
+        extras = getattr(self.view, "map_extras", None)
+        if extras is not None and code == RUN_STATUS:  # the vehicle's map against the one shown
+            extras.report_map_name(self.vehicle_id, packet.body.get("map_name"))
         if upd.route is not None:
             self._route_from = code if upd.route[1] else None
         return True
@@ -337,6 +340,9 @@ class MapIntegration(QObject):
             raise ValueError(f"vehicle {vehicle_id!r} is already on the map")
         feed = VehicleFeed(self.view, bridge, vehicle_id, live=live, parent=self)
         self.feeds[vehicle_id] = feed
+        extras = getattr(self.view, "map_extras", None)
+        if extras is not None and extras.vehicle_id is None:  # the first is the controller's vehicle
+            extras.vehicle_id = vehicle_id
         feed.set_connected(self._connected)
         feed.set_visible(self.map_visible())
         return feed
@@ -374,6 +380,9 @@ class MapIntegration(QObject):
     def on_profile_changed(self, profile: Any = None) -> None:
         """The bridge now talks to another vehicle (call after `bridge.set_profile`): the old
         marker goes, the live sources start over on the new session."""
+        extras = getattr(self.view, "map_extras", None)
+        if extras is not None:  # the new vehicle has not said which map it runs yet
+            extras.report_map_name(extras.vehicle_id, "")
         for feed in self.feeds.values():
             feed.reset_vehicle()
             feed.restart(forget=True)

@@ -599,7 +599,7 @@ class LabelLayer(MapLayer):
             entry = cache.get(key)
             if entry is None:
                 text = self.ids[i]
-                if with_names and self.names[i]:
+                if with_names and self.names[i] and self.names[i] != self.ids[i]:  # not "290 290"
                     text = f"{text} {self.names[i]}"
                 st = QStaticText(text)
                 st.prepare(QTransform(), self._font)

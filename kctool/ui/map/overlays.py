@@ -109,6 +109,9 @@ class VehicleItem(PixelItem):
         self.x, self.y, self.theta = float(x), float(y), float(theta)
         self._set_anchors(np.array([[self.x, self.y]]))
 
+    #: the map's "Vehicle label" toggle (kctool.ui.map.extras)
+    labels_visible = True
+
     def set_text(self, text: str) -> None:
         self.text = text
         self.update()
@@ -143,7 +146,7 @@ class VehicleItem(PixelItem):
         p.setPen(dark)
         p.drawPath(head)
         p.restore()
-        if not self.text:
+        if not self.text or not VehicleItem.labels_visible:
             return
         c = p.transform().map(QPointF(self.x, self.y))
         reach = 0.5 * math.hypot(L, W) / px

@@ -25,6 +25,7 @@ def app(qtbot, settings, store):
     window.resize(1600, 1000)
     window.show()
     qtbot.waitExposed(window)
+    window.workspaces.switch("drive")  # the workspace with the map
     assert controller.map.map_visible()
     yield window, controller
     controller.shutdown()  # closes the fleet too

@@ -59,10 +59,10 @@ def attached(window, bridge, sim, qtbot):
 
 
 def roomy(window) -> None:  # noqa: ANN001
-    """Room for the map: the default layout stacks it under the presets."""
+    """Room for the map: the Drive workspace, where the map is large."""
+    window.workspaces.switch("drive")
     window.resize(1600, 1000)
     window.resizeDocks([window.docks["map"]], [900], Qt.Orientation.Horizontal)
-    window.resizeDocks([window.docks["presets"], window.docks["map"]], [150, 800], Qt.Orientation.Vertical)
 
 
 def click(view, x: float, y: float, modifier=Qt.KeyboardModifier.NoModifier) -> None:  # noqa: ANN001
@@ -296,6 +296,7 @@ class FakeBridge(QObject):
 
 def test_a_refused_or_silent_subscription_falls_back_to_polling(window, qtbot):  # noqa: ANN001
     fake = FakeBridge()
+    window.workspaces.switch("drive")  # the map shown: its live status runs
     m = attach_map(window, fake, site=WAREHOUSE)
     try:
         feed = m.feed()
@@ -368,6 +369,7 @@ def test_the_simulators_map_is_loaded_when_it_changes(window, qtbot):  # noqa: A
 
 
 def test_the_field_sample_renders_in_the_window(window, qtbot, field_map_path):  # noqa: ANN001
+    window.workspaces.switch("drive")
     m = attach_map(window, None, site=field_map_path)
     roomy(window)
     try:
