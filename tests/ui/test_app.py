@@ -47,7 +47,8 @@ def test_demo_is_connected_and_0x17_shows_its_fields(qtbot, demo):
     assert "exec 0x00" in panel.banner.text() and "RTT" in panel.banner.text()
     assert field(panel, "mode") == "1 (automatic)"
     assert field(panel, "current map name") == "'demo-warehouse'"
-    assert field(panel, "localisation state") == "1 (succeeded)"
+    # a ready simulator reports what a relocated and confirmed vehicle does (issue 12 §5)
+    assert field(panel, "localisation state") == "3 (done)"
     assert controller.bar.status()[0] == GOOD
 
 
