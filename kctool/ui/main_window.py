@@ -374,6 +374,8 @@ class MainWindow(QMainWindow):
     # translation ------------------------------------------------------------------------------
 
     def retranslate(self, *_args) -> None:
+        # a status line written in the old language goes (owners that can, re-write theirs: STOP)
+        self.statusBar().clearMessage()
         self.setWindowTitle(self.tr("kctool — MRC workbench (UDP 2.0)"))
         for key, dock in self.docks.items():
             dock.setWindowTitle(self._dock_titles[key]())

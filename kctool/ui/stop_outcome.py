@@ -29,8 +29,8 @@ def _kind_of(ex: Exchange) -> str:
 
     eff = motion_effect(ex.command.code, ex.body)
     kind = eff[0] if eff is not None else None
-    return {LASER: _tr("laser navigation"), QR: _tr("QR task"), MAGNETIC: _tr("magnetic task"),
-            ORDER: _tr("dispatch order")}.get(kind, ex.command.name(i18n.lang()))
+    return {LASER: QCoreApplication.translate("StopOutcome", "laser navigation"), QR: QCoreApplication.translate("StopOutcome", "QR task"), MAGNETIC: QCoreApplication.translate("StopOutcome", "magnetic task"),
+            ORDER: QCoreApplication.translate("StopOutcome", "dispatch order")}.get(kind, ex.command.name(i18n.lang()))
 
 
 @dataclass
@@ -64,25 +64,25 @@ class StopOutcome:
 
     def headline(self) -> str:
         if self.failed or self.silent:
-            return _tr("STOP: check the vehicle — not every cancel was confirmed")
+            return QCoreApplication.translate("StopOutcome", "STOP: check the vehicle — not every cancel was confirmed")
         if self.stopped:
-            return _tr("STOP: stopped {what}").format(what=", ".join(_kind_of(ex) for ex in self.stopped))
-        return _tr("Nothing to stop: no navigation task was running")
+            return QCoreApplication.translate("StopOutcome", "STOP: stopped {what}").format(what=", ".join(_kind_of(ex) for ex in self.stopped))
+        return QCoreApplication.translate("StopOutcome", "Nothing to stop: no navigation task was running")
 
     def details(self) -> list[str]:
         lang = i18n.lang()
         lines = []
         for ex in self.stopped:
-            lines.append(_tr("{cmd}: cancelled ({what})").format(cmd=ex.command.hex, what=_kind_of(ex)))
+            lines.append(QCoreApplication.translate("StopOutcome", "{cmd}: cancelled ({what})").format(cmd=ex.command.hex, what=_kind_of(ex)))
         for ex in self.nothing:
-            lines.append(_tr("{cmd}: nothing to stop (no {what})").format(cmd=ex.command.hex, what=_kind_of(ex)))
+            lines.append(QCoreApplication.translate("StopOutcome", "{cmd}: nothing to stop (no {what})").format(cmd=ex.command.hex, what=_kind_of(ex)))
         for ex in self.failed:
             code = ex.reply.exec_code
-            lines.append(_tr("{cmd}: refused, exec 0x{code:02X} {meaning}").format(
+            lines.append(QCoreApplication.translate("StopOutcome", "{cmd}: refused, exec 0x{code:02X} {meaning}").format(
                 cmd=ex.command.hex, code=code, meaning=ex.reply.exec_meaning(lang)))
         for ex in self.silent:
-            lines.append(_tr("{cmd}: no reply").format(cmd=ex.command.hex) if ex.state is ExchangeState.TIMED_OUT
-                         else _tr("{cmd}: not sent (cancelled)").format(cmd=ex.command.hex))
+            lines.append(QCoreApplication.translate("StopOutcome", "{cmd}: no reply").format(cmd=ex.command.hex) if ex.state is ExchangeState.TIMED_OUT
+                         else QCoreApplication.translate("StopOutcome", "{cmd}: not sent (cancelled)").format(cmd=ex.command.hex))
         return lines
 
     def plain(self) -> str:

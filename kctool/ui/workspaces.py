@@ -100,8 +100,7 @@ class Workspaces:
         for i, name in enumerate(WORKSPACES):
             title = _tr(DEFAULTS[name].title)
             self.tabs.setTabText(i, title)
-            self.tabs.setTabToolTip(i, _tr("Workspace “{name}” (Ctrl+{n}): its own dock layout; the "
-                                           "connection and STOP are shared").format(name=title, n=i + 1))
+            self.tabs.setTabToolTip(i, QCoreApplication.translate("Workspaces", "Workspace “{name}” (Ctrl+{n}): its own dock layout; the connection and STOP are shared").format(name=title, n=i + 1))
             self.actions[name].setText(f"{title}\tCtrl+{i + 1}")
 
     # switching --------------------------------------------------------------------------------

@@ -43,15 +43,15 @@
     </message>
     <message>
         <source>packet %v/%m</source>
-        <translation type="unfinished">数据包 %v/%m</translation>
+        <translation>数据包 %v/%m</translation>
     </message>
     <message>
         <source>packet {n}/{total} · segments {first}–{last}</source>
-        <translation type="unfinished">数据包 {n}/{total} · 任务段 {first}–{last}</translation>
+        <translation>数据包 {n}/{total} · 任务段 {first}–{last}</translation>
     </message>
     <message>
         <source>{segments} segment(s) · {packets} packet(s) · bytes per packet: {sizes}</source>
-        <translation type="unfinished">{segments} 段 · {packets} 包 · 每包字节数: {sizes}</translation>
+        <translation>{segments} 个任务段 · {packets} 个数据包 · 每包字节数：{sizes}</translation>
     </message>
     <message>
         <source>Build from map</source>
@@ -154,11 +154,11 @@
     </message>
     <message>
         <source>{cmd}: nothing to stop at {when}</source>
-        <translation type="unfinished"></translation>
+        <translation>{cmd}：无需停止（{when}）</translation>
     </message>
     <message>
         <source>nothing to stop</source>
-        <translation type="unfinished"></translation>
+        <translation>无需停止</translation>
     </message>
     <message>
         <source>{cmd}: answered exec 0x{code:02X} ({meaning}) at {when}</source>
@@ -955,7 +955,48 @@ Help ▸ Create support bundle… collects it for support.</source>
     <name>FieldEditor</name>
     <message>
         <source>required</source>
-        <translation type="unfinished"></translation>
+        <extracomment>units that are angles in the protocol: the editor offers degrees beside them</extracomment>
+        <translation>必填</translation>
+    </message>
+    <message>
+        <source>not a number: “{text}”</source>
+        <translation>不是数字：“{text}”</translation>
+    </message>
+    <message>
+        <source>not a whole number: {text}</source>
+        <translation>不是整数：{text}</translation>
+    </message>
+    <message>
+        <source>out of range: {range}</source>
+        <translation>超出范围：{range}</translation>
+    </message>
+    <message>
+        <source>Type this angle in degrees or radians (click to switch); it is always sent in rad</source>
+        <translation>以度或弧度输入此角度（点击切换）；发送时始终为弧度</translation>
+    </message>
+    <message>
+        <source>not a code: “{text}” (a whole number, decimal or 0x hex)</source>
+        <translation>不是代码：“{text}”（整数，十进制或 0x 十六进制）</translation>
+    </message>
+    <message>
+        <source>not ASCII: “{char}” at character {pos}</source>
+        <translation>不是 ASCII：第 {pos} 个字符“{char}”</translation>
+    </message>
+    <message>
+        <source>{n} characters: at most {size} fit</source>
+        <translation>{n} 个字符：最多 {size} 个</translation>
+    </message>
+    <message>
+        <source>not a hex digit: “{char}”</source>
+        <translation>不是十六进制数字：“{char}”</translation>
+    </message>
+    <message>
+        <source>{n} hex digits: a byte is two digits</source>
+        <translation>{n} 个十六进制数字：一个字节是两位</translation>
+    </message>
+    <message>
+        <source>{n} bytes: at most {size} fit</source>
+        <translation>{n} 个字节：最多 {size} 个</translation>
     </message>
 </context>
 <context>
@@ -1021,7 +1062,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>Preset “{name}” loaded; {n} value(s) no longer fit: they are marked in the form and block Send until fixed:</source>
-        <translation type="unfinished"></translation>
+        <translation>已加载预设“{name}”；{n} 个值已不适用：它们在表单中已标出，修正前无法发送：</translation>
     </message>
     <message>
         <source>Loaded preset “{name}”</source>
@@ -1073,11 +1114,11 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>Put this workspace back as on first start, every dock of it shown</source>
-        <translation type="unfinished"></translation>
+        <translation>将此工作区恢复为初始布局，显示其全部停靠窗口</translation>
     </message>
     <message>
         <source>&amp;Workspace</source>
-        <translation type="unfinished"></translation>
+        <translation>工作区(&amp;W)</translation>
     </message>
     <message>
         <source>&amp;Language</source>
@@ -1127,47 +1168,47 @@ Help ▸ Create support bundle… collects it for support.</source>
     <name>MapExtras</name>
     <message>
         <source>Follow</source>
-        <translation type="unfinished"></translation>
+        <translation>跟随</translation>
     </message>
     <message>
         <source>Keep the vehicle in the centre of the map</source>
-        <translation type="unfinished"></translation>
+        <translation>使车辆保持在地图中央</translation>
     </message>
     <message>
         <source>Measure</source>
-        <translation type="unfinished"></translation>
+        <translation>测量</translation>
     </message>
     <message>
         <source>Click two places: the distance and the angle between them</source>
-        <translation type="unfinished"></translation>
+        <translation>点击两处：显示两点间的距离和角度</translation>
     </message>
     <message>
         <source>Vehicle label</source>
-        <translation type="unfinished"></translation>
+        <translation>车辆标签</translation>
     </message>
     <message>
         <source>Show or hide the vehicle&apos;s text box</source>
-        <translation type="unfinished"></translation>
+        <translation>显示或隐藏车辆的文字框</translation>
     </message>
     <message>
         <source>Full screen</source>
-        <translation type="unfinished"></translation>
+        <translation>全屏</translation>
     </message>
     <message>
         <source>The map alone on the screen (F11; F11 again to come back)</source>
-        <translation type="unfinished"></translation>
+        <translation>地图全屏显示（F11；再按 F11 返回）</translation>
     </message>
     <message>
         <source>⚠ Not the vehicle&apos;s map: the vehicle reports “{reported}”, the map shown is “{opened}”. Positions and point ids may not match.</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ 不是车辆的地图：车辆报告的地图是“{reported}”，当前显示的是“{opened}”。位置和点 ID 可能不一致。</translation>
     </message>
     <message>
         <source>{d:.3f} m · {deg:.1f}° ({rad:.4f} rad)</source>
-        <translation type="unfinished"></translation>
+        <translation>{d:.3f} 米 · {deg:.1f}°（{rad:.4f} rad）</translation>
     </message>
     <message>
         <source>Measure: {text}</source>
-        <translation type="unfinished"></translation>
+        <translation>测量：{text}</translation>
     </message>
 </context>
 <context>
@@ -1373,7 +1414,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>Clear targets, path, pose and spot ({key}; Esc is STOP)</source>
-        <translation type="unfinished"></translation>
+        <translation>清除目标、路径、位姿和定点（{key}；Esc 为急停）</translation>
     </message>
     <message>
         <source>Vehicles</source>
@@ -2041,11 +2082,11 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>{n} field(s) to fix before sending — click one to go to it:</source>
         <extracomment>at most this many lines; the rest are counted</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>发送前需修正 {n} 个字段——点击可跳转：</translation>
     </message>
     <message>
         <source>… and {n} more</source>
-        <translation type="unfinished"></translation>
+        <translation>……另有 {n} 个</translation>
     </message>
 </context>
 <context>
@@ -2559,6 +2600,58 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
 </context>
 <context>
+    <name>StopOutcome</name>
+    <message>
+        <source>laser navigation</source>
+        <extracomment>the exec code a controller answers to a cancel when no navigation of that kind runs</extracomment>
+        <translation>激光导航</translation>
+    </message>
+    <message>
+        <source>QR task</source>
+        <translation>二维码任务</translation>
+    </message>
+    <message>
+        <source>magnetic task</source>
+        <translation>磁导航任务</translation>
+    </message>
+    <message>
+        <source>dispatch order</source>
+        <translation>调度订单</translation>
+    </message>
+    <message>
+        <source>STOP: check the vehicle — not every cancel was confirmed</source>
+        <translation>急停：请检查车辆——并非所有取消都已确认</translation>
+    </message>
+    <message>
+        <source>STOP: stopped {what}</source>
+        <translation>急停：已停止{what}</translation>
+    </message>
+    <message>
+        <source>Nothing to stop: no navigation task was running</source>
+        <translation>无需停止：没有正在运行的导航任务</translation>
+    </message>
+    <message>
+        <source>{cmd}: cancelled ({what})</source>
+        <translation>{cmd}：已取消（{what}）</translation>
+    </message>
+    <message>
+        <source>{cmd}: nothing to stop (no {what})</source>
+        <translation>{cmd}：无需停止（无{what}）</translation>
+    </message>
+    <message>
+        <source>{cmd}: refused, exec 0x{code:02X} {meaning}</source>
+        <translation>{cmd}：被拒绝，执行码 0x{code:02X} {meaning}</translation>
+    </message>
+    <message>
+        <source>{cmd}: no reply</source>
+        <translation>{cmd}：无应答</translation>
+    </message>
+    <message>
+        <source>{cmd}: not sent (cancelled)</source>
+        <translation>{cmd}：未发送（已取消）</translation>
+    </message>
+</context>
+<context>
     <name>SupportBundle</name>
     <message>
         <source>Create support bundle</source>
@@ -2657,7 +2750,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>Store segment (存入任务段参数)</source>
         <extracomment>texts used through variables; the marks make lupdate extract them</extracomment>
-        <translation type="unfinished"></translation>
+        <translation>存入任务段参数</translation>
     </message>
     <message>
         <source>Update</source>
@@ -2743,12 +2836,15 @@ Help ▸ Create support bundle… collects it for support.</source>
         <source>Task command</source>
         <translation>任务命令</translation>
     </message>
+    <message>
+        <source>{packets} packet(s), {segments} segment(s) acknowledged</source>
+        <translation>{packets} 个数据包、{segments} 个任务段已确认</translation>
+    </message>
 </context>
 <context>
     <name>TextEditor</name>
     <message>
         <source>ASCII text, up to {n} characters</source>
-        <extracomment>units that are angles in the protocol: the editor offers degrees beside them</extracomment>
         <translation>ASCII 文本，最多 {n} 个字符</translation>
     </message>
     <message>
@@ -2816,19 +2912,19 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>Show background traffic</source>
-        <translation type="unfinished"></translation>
+        <translation>显示后台通信</translation>
     </message>
     <message>
         <source>The map&apos;s status polling, pushed status (0xAF/0xB0) and subscription renewals: hidden unless checked, counted in the status line</source>
-        <translation type="unfinished"></translation>
+        <translation>地图的状态轮询、推送的状态（0xAF/0xB0）和订阅续订：勾选后才显示，数量计入状态栏</translation>
     </message>
     <message>
         <source>Wall clock</source>
-        <translation type="unfinished"></translation>
+        <translation>时钟时间</translation>
     </message>
     <message>
         <source>Show the time of day with milliseconds instead of seconds since the first row</source>
-        <translation type="unfinished"></translation>
+        <translation>显示带毫秒的时刻，而不是自第一行起的秒数</translation>
     </message>
     <message>
         <source>Export traffic log</source>
@@ -2856,11 +2952,11 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>{n} background hidden</source>
-        <translation type="unfinished"></translation>
+        <translation>已隐藏 {n} 条后台通信</translation>
     </message>
     <message>
         <source>{n} background</source>
-        <translation type="unfinished"></translation>
+        <translation>{n} 条后台通信</translation>
     </message>
     <message>
         <source>{n} oldest dropped</source>
@@ -2928,7 +3024,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>Clock</source>
-        <translation type="unfinished"></translation>
+        <translation>时刻</translation>
     </message>
     <message>
         <source>Exec</source>
@@ -3027,26 +3123,31 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>{first} (and {n} more invalid field(s))</source>
-        <translation type="unfinished"></translation>
+        <translation>{first}（另有 {n} 个无效字段）</translation>
     </message>
 </context>
 <context>
     <name>Workspaces</name>
     <message>
         <source>Commands</source>
-        <translation type="unfinished">命令列表</translation>
+        <translation>命令</translation>
     </message>
     <message>
         <source>Drive</source>
-        <translation type="unfinished"></translation>
+        <translation>行驶</translation>
     </message>
     <message>
         <source>Tasks</source>
-        <translation type="unfinished">任务</translation>
+        <translation>任务</translation>
     </message>
     <message>
         <source>Traffic</source>
-        <translation type="unfinished"></translation>
+        <translation>通信</translation>
+    </message>
+    <message>
+        <source>Workspace “{name}” (Ctrl+{n}): its own dock layout; the connection and STOP are shared</source>
+        <extracomment>docks added by other parts, and the workspace they belong to</extracomment>
+        <translation>工作区“{name}”（Ctrl+{n}）：有自己的停靠布局；连接和急停共用</translation>
     </message>
 </context>
 <context>

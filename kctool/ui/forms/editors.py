@@ -51,12 +51,12 @@ def _tr(text: str) -> str:
 def problem_text(problem: N.Problem, text: str, unit: str | None) -> str:
     """The reason a number field holds no value, in the user's language."""
     if problem.kind == N.REQUIRED:
-        return _tr("required")
+        return QCoreApplication.translate("FieldEditor", "required")
     if problem.kind == N.NOT_A_NUMBER:
-        return _tr("not a number: “{text}”").format(text=text.strip())
+        return QCoreApplication.translate("FieldEditor", "not a number: “{text}”").format(text=text.strip())
     if problem.kind == N.NOT_WHOLE:
-        return _tr("not a whole number: {text}").format(text=text.strip())
-    return _tr("out of range: {range}").format(range=N.format_range(problem.low, problem.high, unit))
+        return QCoreApplication.translate("FieldEditor", "not a whole number: {text}").format(text=text.strip())
+    return QCoreApplication.translate("FieldEditor", "out of range: {range}").format(range=N.format_range(problem.low, problem.high, unit))
 
 
 class _EditorMixin:
@@ -227,9 +227,8 @@ class NumberEditor(_EditorMixin, QWidget):
         unit = "°" if self._degrees else (self._unit or "")
         self.unit_button.setText(unit)
         if self._unit == RADIANS:
-            self.unit_button.setToolTip(_tr("Type this angle in degrees or radians (click to switch); "
-                                            "it is always sent in rad"))
-        self.edit.setPlaceholderText(_tr("required") + (
+            self.unit_button.setToolTip(QCoreApplication.translate("FieldEditor", "Type this angle in degrees or radians (click to switch); it is always sent in rad"))
+        self.edit.setPlaceholderText(QCoreApplication.translate("FieldEditor", "required") + (
             " · " + N.format_range(self._low, self._high, self._unit) if self._low is not None and
             abs(self._low) < 1e12 else ""))
         self._update_hint()
@@ -325,13 +324,13 @@ class EnumEditor(_EditorMixin, QComboBox):
         if self.findText(text) >= 0:
             return None
         if not text:
-            return _tr("required")
+            return QCoreApplication.translate("FieldEditor", "required")
         v = self._parse(text)
         if v is None:
-            return _tr("not a code: “{text}” (a whole number, decimal or 0x hex)").format(text=text)
+            return QCoreApplication.translate("FieldEditor", "not a code: “{text}” (a whole number, decimal or 0x hex)").format(text=text)
         lo, hi = self._limits
         if not lo <= v <= hi:
-            return _tr("out of range: {range}").format(range=N.format_range(lo, hi, None))
+            return QCoreApplication.translate("FieldEditor", "out of range: {range}").format(range=N.format_range(lo, hi, None))
         return None
 
     def set_value(self, v: Any) -> None:
@@ -376,9 +375,9 @@ class TextEditor(_EditorMixin, QLineEdit):
         text = self.text()
         bad = _NOT_ASCII.search(text)
         if bad:
-            return _tr("not ASCII: “{char}” at character {pos}").format(char=bad.group(0), pos=bad.start() + 1)
+            return QCoreApplication.translate("FieldEditor", "not ASCII: “{char}” at character {pos}").format(char=bad.group(0), pos=bad.start() + 1)
         if self.field.size and len(text) > self.field.size:
-            return _tr("{n} characters: at most {size} fit").format(n=len(text), size=self.field.size)
+            return QCoreApplication.translate("FieldEditor", "{n} characters: at most {size} fit").format(n=len(text), size=self.field.size)
         return None
 
     def get_value(self) -> str | InvalidValue:
@@ -409,12 +408,12 @@ class BytesEditor(_EditorMixin, QLineEdit):
     def local_error(self) -> str | None:
         bad = _NOT_HEX.search(self.text())
         if bad:
-            return _tr("not a hex digit: “{char}”").format(char=bad.group(0))
+            return QCoreApplication.translate("FieldEditor", "not a hex digit: “{char}”").format(char=bad.group(0))
         d = self._digits()
         if len(d) % 2:
-            return _tr("{n} hex digits: a byte is two digits").format(n=len(d))
+            return QCoreApplication.translate("FieldEditor", "{n} hex digits: a byte is two digits").format(n=len(d))
         if self.field.size and len(d) // 2 > self.field.size:
-            return _tr("{n} bytes: at most {size} fit").format(n=len(d) // 2, size=self.field.size)
+            return QCoreApplication.translate("FieldEditor", "{n} bytes: at most {size} fit").format(n=len(d) // 2, size=self.field.size)
         return None
 
     def get_value(self) -> bytes | InvalidValue:

@@ -551,7 +551,7 @@ class MapView(pg.PlotWidget):
             parts.append(task_status_text(v.task_status, lang()))
         elif v.task_status:
             parts.append(str(v.task_status))
-        return v.label + ("\n" + " · ".join(parts) if parts else "")
+        return _shown_name(v.label) + ("\n" + " · ".join(parts) if parts else "")
 
     def set_route(self, vehicle_id: Hashable, passed_point_ids: Sequence[int],
                   remaining_point_ids: Sequence[int]) -> None:
@@ -651,3 +651,14 @@ class MapView(pg.PlotWidget):
             self.open_file(path)
         else:
             ev.ignore()
+
+
+def _shown_name(label: str) -> str:
+    """The vehicle's name in the user's language (the built-in simulator's is translated)."""
+    from kctool.ui.connection.profiles import SIMULATOR_NAME
+
+    if label == SIMULATOR_NAME:
+        from PySide6.QtCore import QCoreApplication
+
+        return QCoreApplication.translate("ConnectionBar", "Built-in simulator")
+    return label

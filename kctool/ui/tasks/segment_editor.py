@@ -22,7 +22,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
     QComboBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem,
     QMessageBox, QPlainTextEdit, QProgressBar, QPushButton, QSplitter, QStyle, QVBoxLayout, QWidget,
@@ -152,6 +152,7 @@ class TaskEditor(QWidget):
 
     # language ---------------------------------------------------------------------------------
     def retranslate(self, *_args) -> None:
+        self._retranslate_status()
         self.params_box.setTitle(tr("Task parameters"))
         self.send_button.setText(tr("Send task"))
         self.start_button.setText(tr("Start"))
@@ -357,16 +358,32 @@ class TaskEditor(QWidget):
     def on_upload_finished(self, result: UploadFinished) -> None:
         self.progress.setValue(result.progress.packets_done)
         self.cancel_button.setEnabled(False)
-        text = result.message
-        if result.exec_code is not None:
-            meaning = labels.text(result.meaning_zh, result.meaning_en, i18n.lang())
-            text = f"0x{result.exec_code:02X} {meaning} — {result.message}"
+        self._last_result = result
+        text = self._result_text(result)
         ok = result.state is UploadState.DONE
         self.status_label.setStyleSheet("" if ok else "color: #c62828;")
         self.status_label.setText(text)
         self.log_line(text)
         self.recheck()
         self.upload_finished.emit(result)
+
+    def _result_text(self, result: UploadFinished) -> str:
+        """The upload's outcome in the user's language (again after a language change)."""
+        pr = result.progress
+        if result.state is UploadState.DONE:
+            text = QCoreApplication.translate("TaskEditor", "{packets} packet(s), {segments} segment(s) acknowledged") \
+                .format(packets=pr.packets_total, segments=pr.segments_done)
+        else:
+            text = result.message
+        if result.exec_code is not None:
+            meaning = labels.text(result.meaning_zh, result.meaning_en, i18n.lang())
+            text = f"0x{result.exec_code:02X} {meaning} — {text}"
+        return text
+
+    def _retranslate_status(self) -> None:
+        result = getattr(self, "_last_result", None)
+        if result is not None and self.upload is not None and self.upload.uploader.finished:
+            self.status_label.setText(self._result_text(result))
 
     def on_send_clicked(self) -> None:
         self.send()

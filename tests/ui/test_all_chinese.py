@@ -1,0 +1,102 @@
+"""Every visible string in the chosen language (issue 13 §7): after switching to Chinese, a walk
+over every widget of every workspace fails on visible English text — words that have an English
+source in the catalogue, or any run of English words that no catalogue translated."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+from apphelpers import app_window_factory
+from PySide6.QtWidgets import (
+    QAbstractButton, QComboBox, QDockWidget, QGroupBox, QHeaderView, QLabel, QLineEdit, QTabBar, QTabWidget,
+)
+
+from kctool.resources import resource_path
+from kctool.ui import i18n
+from kctool.ui.workspaces import WORKSPACES
+
+#: two or more English words in a row (an untranslated phrase); single words may be units, keys, ids
+ENGLISH = re.compile(r"\b[A-Za-z][a-z]{2,}(?:[ \-][a-z]{2,})+\b")
+#: visible text that is legitimately English: protocol keys and file names, the product, units
+ALLOWED = re.compile(r"kctool|demo-warehouse|demo-qr|\.xmap|run_status|[a-z]+_[a-z_]+|UDP|MRC")
+
+
+def _texts(window):
+    for w in window.findChildren(object):
+        if not hasattr(w, "isVisible") or not w.isVisible():
+            continue
+        if isinstance(w, QDockWidget):
+            yield w, w.windowTitle()
+        elif isinstance(w, QLabel):
+            yield w, re.sub(r"<[^>]+>", " ", w.text())
+        elif isinstance(w, QAbstractButton):
+            yield w, w.text()
+        elif isinstance(w, QGroupBox):
+            yield w, w.title()
+        elif isinstance(w, QLineEdit) and not w.text():
+            yield w, w.placeholderText()
+        elif isinstance(w, QComboBox):
+            yield w, w.currentText()
+        elif isinstance(w, QTabBar):
+            for i in range(w.count()):
+                yield w, w.tabText(i)
+        elif isinstance(w, QTabWidget):
+            for i in range(w.count()):
+                yield w, w.tabText(i)
+        elif isinstance(w, QHeaderView) and w.model() is not None:
+            for i in range(w.count()):
+                yield w, str(w.model().headerData(i, w.orientation()) or "")
+    for menu in window.menuBar().actions():
+        yield window.menuBar(), menu.text()
+    yield window.statusBar(), window.statusBar().currentMessage()
+
+
+def english_left(window) -> list[str]:
+    bad = []
+    for w, text in _texts(window):
+        for m in ENGLISH.finditer(text or ""):
+            if not ALLOWED.search(m.group(0)):
+                bad.append(f"{type(w).__name__} {w.objectName() or ''}: {m.group(0)!r} in {text[:80]!r}")
+    return bad
+
+
+@pytest.fixture
+def app(qtbot, settings, store):
+    make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
+    window, controller = make()
+    window.resize(1280, 720)
+    yield window, controller
+    cleanup()
+
+
+def test_no_english_left_after_switching_to_chinese(qtbot, app):
+    window, controller = app
+    window.select_command(0x16)
+    controller.send(0x17)
+    qr = controller.tasks.qr  # an upload's status line, written in English first
+    qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, heading=0, speed=80) for i in range(2)])
+    with qtbot.waitSignal(qr.upload_finished, timeout=10000):
+        assert qr.send()
+    assert "acknowledged" in qr.status_label.text()
+    qtbot.wait(300)  # live status, the vehicle label, the first replies: written in English first
+    assert len(english_left(window)) > 20  # the walk sees the English it must not see later
+    window.set_language("zh")
+    qtbot.wait(600)  # the map's next status updates re-label the vehicle
+    bad = []
+    for name in WORKSPACES:
+        window.workspaces.switch(name)
+        qtbot.wait(50)
+        bad += [f"[{name}] {b}" for b in english_left(window)]
+    assert not bad, "\n".join(sorted(set(bad)))
+
+
+def test_the_vehicle_label_follows_the_language(qtbot, app):
+    window, controller = app
+    window.workspaces.switch("drive")
+    view = controller.map.view
+    qtbot.waitUntil(lambda: view.vehicle_ids() != [], timeout=5000)
+    vid = view.vehicle_ids()[0]
+    qtbot.waitUntil(lambda: view.vehicle_item(vid).text.startswith("Built-in simulator"), timeout=3000)
+    i18n.set_language("zh")
+    qtbot.waitUntil(lambda: view.vehicle_item(vid).text.startswith("内置仿真器"), timeout=3000)
