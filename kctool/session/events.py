@@ -19,7 +19,7 @@ class ExchangeState(enum.Enum):
     CANCELLED = "cancelled"
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, slots=True)
 class Exchange:
     """One request and what became of it. Ends in exactly one `ReplyReceived`, `TimedOut` or
     `Cancelled` event."""
