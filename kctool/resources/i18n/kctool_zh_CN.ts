@@ -2005,6 +2005,10 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>修改于 {when}</translation>
     </message>
     <message>
+        <source>{n} file(s) could not be read</source>
+        <translation>{n} 个文件无法读取</translation>
+    </message>
+    <message>
         <source>{n} file(s) could not be read: {first}</source>
         <translation>{n} 个文件无法读取：{first}</translation>
     </message>

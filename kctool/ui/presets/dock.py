@@ -31,6 +31,7 @@ from kctool.ui import i18n
 
 PRESET_ROLE = Qt.ItemDataRole.UserRole + 1
 FOLDER_ROLE = Qt.ItemDataRole.UserRole + 2
+BAD_ROLE = Qt.ItemDataRole.UserRole + 3  # a file the scan could not read (its reason)
 
 CurrentFn = Callable[[], "tuple[Command, dict] | None"]
 
@@ -185,12 +186,25 @@ class PresetsPanel(QWidget):
             (folders[p.folder] if p.folder in folders else self.model.invisibleRootItem()).appendRow(it)
             if select is not None and p.folder == select.folder and p.name == select.name:
                 target = it
+        if problems:  # every bad file, with its reason, in a group of its own (skipped, never loaded)
+            warn_icon = self.style().standardIcon(QStyle.StandardPixmap.SP_MessageBoxWarning)
+            bad = QStandardItem(warn_icon, self.tr("{n} file(s) could not be read").format(n=len(problems)))
+            bad.setData("unreadable", BAD_ROLE)
+            bad.setSelectable(False)
+            for problem in problems:
+                child = QStandardItem(str(problem))
+                child.setToolTip(str(problem))
+                child.setData(str(problem), BAD_ROLE)
+                child.setSelectable(False)
+                bad.appendRow(child)
+            self.model.appendRow(bad)
         self.view.expandAll()
         if target is not None:
             self.view.setCurrentIndex(target.index())
         if problems:
             self.info.setText(self.tr("{n} file(s) could not be read: {first}").format(
                 n=len(problems), first=problems[0]))
+            self.info.setToolTip("<br>".join(str(p).replace("<", "&lt;") for p in problems[:50]))
             self.info.show()
         else:
             self.info.hide()
