@@ -340,9 +340,10 @@ class Session:
         self._remember(ex, now)
         self._events.append(ReplyReceived(ex, packet, ex.rtt))
         if log.isEnabledFor(logging.DEBUG):
-            log.debug("reply to %s seq=%d from %s: exec 0x%02X, %d diagnostic(s), rtt %.2f ms: %s", ex.command.hex,
-                      ex.sequence, ex.endpoint, packet.exec_code or 0, len(packet.diagnostics), ex.rtt * 1000,
-                      packet.raw.hex(" "))
+            log.debug("reply to %s seq=%d from %s: exec 0x%02X, %d diagnostic(s)%s, rtt %.2f ms: %s", ex.command.hex,
+                      ex.sequence, ex.endpoint, packet.exec_code or 0, len(packet.diagnostics),
+                      f" ({', '.join(d.code for d in packet.diagnostics)})" if packet.diagnostics else "",
+                      ex.rtt * 1000, packet.raw.hex(" "))
         if isinstance(ex.tag, _SubscriptionTag) and ex.tag.sub.active:
             sub = ex.tag.sub
             ok = packet.exec_code == p.ExecCode.OK and packet.body.get("errcode", 0) == SubscribeResult.OK

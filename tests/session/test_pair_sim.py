@@ -101,7 +101,7 @@ def test_the_blocking_client_survives_a_lossy_simulator():
     assert all(ex.done for ex in results)
 
 
-def test_a_reply_with_another_auth_code_decodes_with_auth_mismatch():
+def test_a_reply_with_another_auth_code_decodes_with_auth_mismatch(caplog):
     """A controller configured with another code (here the simulator's own, replying with its
     code to a request it accepted anyway) still answers; the session flags the difference."""
     from kctool.session.events import DatagramReceived
@@ -113,8 +113,10 @@ def test_a_reply_with_another_auth_code_decodes_with_auth_mismatch():
     sim.config.auth_code = field_code  # the controller answers with its own code …
     sim.config.accept_any_auth = False
     ex = s.request(0x17, now=0.0)
-    link.run(0.5)
+    with caplog.at_level("DEBUG", logger="kctool.session"):
+        link.run(0.5)
     assert ex.reply.exec_code == 0xFF  # … refusing ours, and the body is what it sent
+    assert any("auth-mismatch" in r.getMessage() for r in caplog.records)  # the log names the finding
     diag = [d for d in ex.reply.diagnostics if d.code == "auth-mismatch"]
     assert len(diag) == 1 and diag[0].offset == 0 and field_code.hex() in diag[0].message
     received = [e for e in link.events if isinstance(e, DatagramReceived)]
