@@ -13,6 +13,7 @@ from pathlib import Path
 from PyInstaller.utils.hooks import collect_data_files, copy_metadata
 
 ROOT = Path(SPECPATH).resolve().parent
+sys.path.insert(0, str(ROOT))  # kctool itself: its command modules and library list
 WINDOWS = sys.platform == "win32"
 
 # Qt for Python modules the app never imports (pyqtgraph tries QtSvg and QtTest and works without
@@ -36,13 +37,14 @@ datas = collect_data_files("kctool", includes=["resources/**/*"], excludes=["**/
 build_info = os.environ.get("KCTOOL_BUILD_INFO")
 if build_info:
     datas.append((build_info, "kctool/resources"))
-for dist in ("kctool", "PySide6-Essentials", "shiboken6", "construct", "lxml", "pyqtgraph", "numpy", "platformdirs"):
+from kctool.support.versions import BUNDLED  # noqa: E402 - the libraries About lists
+
+for dist in ["kctool"] + [d for d, _label, _licence in BUNDLED]:
     try:
         datas += copy_metadata(dist)  # versions in --version, About and the support bundle
     except Exception:  # a library installed without metadata: its version shows as unknown
         pass
 
-sys.path.insert(0, str(ROOT))
 from kctool.cli import COMMAND_MODULES  # noqa: E402 - the sub-command modules, loaded by name at run time
 
 HIDDEN = [m for m in COMMAND_MODULES if (ROOT / (m.replace(".", "/") + ".py")).is_file()] + ["kctool.ui.app"]

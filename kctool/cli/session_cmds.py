@@ -83,7 +83,7 @@ def _no_reply_advice(ex: Exchange, client: BlockingClient, args: argparse.Namesp
     return ["check:",
             f"  - the address and port: {addr[0]}:{addr[1]} (the vehicle's two units: logic on "
             f"{DEFAULT_PORT}, laser navigation on {NAVIGATION_PORT})",
-            f"  - the authorisation code (sent: {auth}); a controller ignores requests with a wrong one",
+            f"  - the authorisation code (sent: {auth}); a controller may ignore requests with a wrong one",
             "  - a firewall on this PC or the network (UDP both ways), and the adapter (--bind ADDR)",
             f"  - a slow link: --timeout {args.timeout} ms per attempt"]
 

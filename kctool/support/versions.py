@@ -26,7 +26,10 @@ BUNDLED = (
     ("pyqtgraph", "pyqtgraph", "MIT"),
     ("numpy", "NumPy", "BSD-3-Clause"),
     ("platformdirs", "platformdirs", "MIT"),
+    ("PyYAML", "PyYAML", "MIT"),
 )
+#: the interpreter a frozen build carries
+PYTHON_LICENCE = "PSF-2.0"
 
 
 def dist_version(name: str) -> str | None:

@@ -10,7 +10,7 @@ from PySide6.QtCore import QCoreApplication, Qt, qVersion
 from PySide6.QtWidgets import QDialog, QDialogButtonBox, QLabel, QVBoxLayout, QWidget
 
 from kctool.support.logs import log_file
-from kctool.support.versions import BUNDLED, version_info
+from kctool.support.versions import BUNDLED, PYTHON_LICENCE, version_info
 
 
 def _e(text: object) -> str:
@@ -46,6 +46,7 @@ def about_html() -> str:
     head = "".join(f"<th align='left'>{_e(h)}&nbsp;&nbsp;</th>" for h in heads)
     libs = "".join(f"<tr><td>{_e(label)}</td><td>{_e(info['libraries'].get(dist) or '—')}</td><td>{_e(lic)}</td></tr>"
                    for dist, label, lic in BUNDLED)
+    libs += f"<tr><td>Python</td><td>{_e(info['python'])}</td><td>{_e(PYTHON_LICENCE)}</td></tr>"
     return (f"<h3>kctool</h3><p>{_e(intro)}</p><table>{table}</table>"
             f"<h4>{_e(libs_title)}</h4><table><tr>{head}</tr>{libs}</table><p>{_e(lgpl)}</p>")
 
