@@ -6,12 +6,11 @@ import pytest
 from PySide6.QtCore import QPoint, Qt
 
 from kctool import protocol as p
-from kctool.ui.hexview.view import BYTES_PER_ROW
 
 
 def byte_pos(view, offset: int) -> QPoint:
-    row = offset // BYTES_PER_ROW - view.verticalScrollBar().value()
-    return QPoint(view.x_of_hex(offset % BYTES_PER_ROW) + 2, row * view.row_h + view.row_h // 2)
+    row = offset // view.per_row - view.verticalScrollBar().value()
+    return QPoint(view.x_of_hex(offset % view.per_row) + 2, row * view.row_h + view.row_h // 2)
 
 
 def test_field_focus_highlights_its_bytes(qtbot, window):
@@ -170,3 +169,18 @@ def test_repeat_toggle_emits(qtbot, window):
     with qtbot.waitSignal(window.repeat_changed) as sig:
         window.select_command(0x15)  # another command ends Repeat
     assert sig.args == [False, 250]
+
+
+def test_the_hex_view_shows_16_columns_or_wraps_to_8(qtbot, window):
+    from kctool.ui.hexview.view import BYTES_PER_ROW, NARROW_BYTES_PER_ROW
+
+    window.select_command(0xF5, {"segments": [{"speed": 1}]})
+    hexview = window.workbench.hex_panel.hex
+    hexview.resize(900, 200)
+    qtbot.wait(10)
+    assert hexview.per_row == BYTES_PER_ROW and hexview.horizontalScrollBar().maximum() == 0
+    hexview.resize(330, 200)  # too narrow for 16: 8 a row, nothing cut
+    qtbot.wait(10)
+    assert hexview.per_row == NARROW_BYTES_PER_ROW
+    assert hexview.content_width() <= hexview.viewport().width() + hexview.char_w
+    assert hexview.offset_at(byte_pos(hexview, 9)) == 9

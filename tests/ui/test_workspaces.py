@@ -116,3 +116,16 @@ def test_nothing_essential_below_the_fold_at_1280x720(qtbot, app):
     tree = wb.reply_panel.tree
     row_h = tree.fontMetrics().height() + 2
     assert tree.viewport().height() >= 15 * row_h, tree.viewport().height()
+
+
+def test_reply_values_elide_in_the_middle_and_copy_whole(qtbot, app):
+    window, controller, _make = app
+    ex = controller.send(0x17)
+    panel = window.workbench.reply_panel
+    qtbot.waitUntil(lambda: panel.state() == "reply" and panel.packet().command.code == 0x17, timeout=3000)
+    assert panel.tree.textElideMode() == Qt.TextElideMode.ElideMiddle
+    item = panel.find_item("body.x") or panel.tree.topLevelItem(1)
+    assert item.toolTip(1) == item.text(1)  # the full value in the tooltip
+    from PySide6.QtWidgets import QApplication
+
+    assert panel.copy_value(item) == item.text(1) == QApplication.clipboard().text()

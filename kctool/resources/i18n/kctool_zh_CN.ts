@@ -2326,6 +2326,10 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>信息</translation>
     </message>
     <message>
+        <source>Copy value</source>
+        <translation>复制值</translation>
+    </message>
+    <message>
         <source>Plot this field</source>
         <translation>绘制此字段</translation>
     </message>

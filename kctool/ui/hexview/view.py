@@ -11,6 +11,8 @@ from PySide6.QtGui import QColor, QFontDatabase, QMouseEvent, QPainter, QPaintEv
 from PySide6.QtWidgets import QAbstractScrollArea, QWidget
 
 BYTES_PER_ROW = 16
+#: the view wraps to this many bytes a row where 16 do not fit its width
+NARROW_BYTES_PER_ROW = 8
 _OFFSET_CHARS = 6  # "0x01F0"
 _GAP = 2  # characters between columns
 
@@ -29,7 +31,7 @@ class _ColumnHeader(QWidget):
         p.setFont(v.font())
         p.setPen(v.dim_colour)
         y = v.margin_y + v.ascent
-        for i in range(BYTES_PER_ROW):
+        for i in range(v.per_row):
             p.drawText(QPoint(v.x_of_hex(i), y), f"{i:02X}")
         p.drawText(QPoint(v.x_of_ascii(0), y), "ASCII")
         p.end()
@@ -60,6 +62,7 @@ class HexView(QAbstractScrollArea):
         self._hover: tuple[int, int] | None = None
         self._error: tuple[int, int] | None = None
         self._last_hover = -1
+        self.per_row = BYTES_PER_ROW  # 16, or 8 where 16 do not fit (never a cut-off column)
         self._column_header = _ColumnHeader(self)
         font = QFontDatabase.systemFont(QFontDatabase.SystemFont.FixedFont)
         font.setPointSizeF(9.0)
@@ -87,22 +90,31 @@ class HexView(QAbstractScrollArea):
 
     def resizeEvent(self, event) -> None:
         super().resizeEvent(event)
+        self._choose_per_row()
         self._layout_header()
         self._update_scrollbars()
 
+    def _choose_per_row(self) -> None:
+        need = self.margin_x * 2 + (_OFFSET_CHARS + _GAP * 2 + BYTES_PER_ROW * 4 + 1) * self.char_w
+        per_row = BYTES_PER_ROW if self.viewport().width() >= need else NARROW_BYTES_PER_ROW
+        if per_row != self.per_row:
+            self.per_row = per_row
+            self._column_header.update()
+            self.viewport().update()
+
     def x_of_hex(self, col: int) -> int:
-        chars = _OFFSET_CHARS + _GAP + col * 3 + (1 if col >= 8 else 0)
+        chars = _OFFSET_CHARS + _GAP + col * 3 + (1 if col >= 8 and self.per_row > 8 else 0)
         return self.margin_x + chars * self.char_w - self.horizontalScrollBar().value()
 
     def x_of_ascii(self, col: int) -> int:
-        chars = _OFFSET_CHARS + _GAP + BYTES_PER_ROW * 3 + 1 + _GAP + col
+        chars = _OFFSET_CHARS + _GAP + self.per_row * 3 + 1 + _GAP + col
         return self.margin_x + chars * self.char_w - self.horizontalScrollBar().value()
 
     def content_width(self) -> int:
-        return self.x_of_ascii(BYTES_PER_ROW) + self.horizontalScrollBar().value() + self.margin_x
+        return self.x_of_ascii(self.per_row) + self.horizontalScrollBar().value() + self.margin_x
 
     def rows(self) -> int:
-        return max(1, -(-len(self._data) // BYTES_PER_ROW))
+        return max(1, -(-len(self._data) // self.per_row))
 
     def sizeHint(self) -> QSize:
         return QSize(self.content_width() + self.verticalScrollBar().sizeHint().width() + 4,
@@ -125,18 +137,18 @@ class HexView(QAbstractScrollArea):
         x = pos.x() + self.horizontalScrollBar().value() - self.margin_x
         col_chars = x / self.char_w
         hex_start = _OFFSET_CHARS + _GAP
-        ascii_start = hex_start + BYTES_PER_ROW * 3 + 1 + _GAP
+        ascii_start = hex_start + self.per_row * 3 + 1 + _GAP
         col = -1
-        if hex_start <= col_chars < hex_start + BYTES_PER_ROW * 3 + 1:
+        if hex_start <= col_chars < hex_start + self.per_row * 3 + 1:
             c = col_chars - hex_start
-            if c >= 8 * 3:
+            if c >= 8 * 3 and self.per_row > 8:
                 c -= 1
             col = int(c // 3)
-        elif ascii_start <= col_chars < ascii_start + BYTES_PER_ROW:
+        elif ascii_start <= col_chars < ascii_start + self.per_row:
             col = int(col_chars - ascii_start)
-        if col < 0 or col >= BYTES_PER_ROW:
+        if col < 0 or col >= self.per_row:
             return -1
-        off = row * BYTES_PER_ROW + col
+        off = row * self.per_row + col
         return off if 0 <= off < len(self._data) else -1
 
     # content ----------------------------------------------------------------------------------
@@ -170,7 +182,7 @@ class HexView(QAbstractScrollArea):
         self.viewport().update()
 
     def ensure_visible(self, offset: int) -> None:
-        row = offset // BYTES_PER_ROW
+        row = offset // self.per_row
         vs = self.verticalScrollBar()
         vis = max(1, self.viewport().height() // self.row_h)
         if row < vs.value():
@@ -224,12 +236,12 @@ class HexView(QAbstractScrollArea):
         data, n, cw, rh = self._data, len(self._data), self.char_w, self.row_h
         for r in range(first, min(self.rows(), first + vis)):
             y = (r - first) * rh
-            base_off = r * BYTES_PER_ROW
+            base_off = r * self.per_row
             p.setPen(self.dim_colour)
             p.drawText(QPoint(self.x_of_hex(0) - (_OFFSET_CHARS + _GAP) * cw, y + self.ascent),
                        f"0x{base_off:04X}")
             cells = []
-            for c in range(BYTES_PER_ROW):
+            for c in range(self.per_row):
                 off = base_off + c
                 if off >= n:
                     break

@@ -12,6 +12,7 @@ from __future__ import annotations
 from PySide6.QtCore import QPoint, Qt, Signal
 from PySide6.QtGui import QBrush, QColor, QFont, QIcon
 from PySide6.QtWidgets import (
+    QApplication,
     QHeaderView, QLabel, QMenu, QStyle, QTabWidget, QTreeWidget, QTreeWidgetItem, QVBoxLayout, QWidget,
 )
 
@@ -81,6 +82,7 @@ class ReplyPanel(QWidget):
         self.tree.itemClicked.connect(self.on_tree_itemClicked)
         self.tree.currentItemChanged.connect(self.on_tree_currentItemChanged)
         self.tree.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
+        self.tree.setTextElideMode(Qt.TextElideMode.ElideMiddle)  # long values: both ends readable
         self.tree.customContextMenuRequested.connect(self.on_tree_customContextMenuRequested)
 
         self.raw = HexPanel()
@@ -327,8 +329,18 @@ class ReplyPanel(QWidget):
     def on_tree_customContextMenuRequested(self, pos: QPoint) -> None:
         item = self.tree.itemAt(pos)
         menu = self.plot_menu(item)
+        if item is not None:
+            menu = menu or QMenu(self.tree)
+            copy = menu.addAction(self.tr("Copy value"))
+            copy.triggered.connect(lambda _=False, it=item: self.copy_value(it))
         if menu is not None:
             menu.exec(self.tree.viewport().mapToGlobal(pos))
+
+    def copy_value(self, item: QTreeWidgetItem) -> str:
+        """Put a row's full value (not the elided text) on the clipboard; returns it."""
+        value = item.text(1)  # the whole text: eliding is only how it is painted
+        QApplication.clipboard().setText(value)
+        return value
 
     def plot_menu(self, item: QTreeWidgetItem | None) -> QMenu | None:
         """The context menu of a tree row: "Plot this field" where the field is a number of the
