@@ -25,9 +25,10 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QPointF, QRectF, Qt, QTimer
 from PySide6.QtGui import (
-    QBrush, QColor, QFont, QFontMetricsF, QImage, QPainter, QPainterPath, QPen, QPixmap, QPolygonF,
-    QStaticText, QTransform,
+    QBrush, QColor, QFont, QFontMetricsF, QImage, QPainter, QPainterPath, QPen, QPixmap, QPixmapCache,
+    QPolygonF, QStaticText, QTransform,
 )
+from PySide6.QtWidgets import QGraphicsItem
 from pyqtgraph.graphicsItems.ScatterPlotItem import renderSymbol
 
 from kctool.maps import Area, ExamineArea, MapGeometry
@@ -85,12 +86,32 @@ def _box(x: np.ndarray, y: np.ndarray, margin: float = 0.0) -> QRectF:
     return QRectF(x0 - margin, y0 - margin, x1 - x0 + 2 * margin, y1 - y0 + 2 * margin)
 
 
+#: Room for the layers' cached pixmaps (KiB): one viewport-sized ARGB image per layer shown,
+#: ~12 layers of a full-HD canvas. Past it Qt drops caches and layers paint again (never wrong).
+PIXMAP_CACHE_KIB = 96 * 1024
+
+
 class MapLayer(pg.GraphicsObject):
-    """Base: a bounding rect set with the data, nothing drawn outside it."""
+    """Base: a bounding rect set with the data, nothing drawn outside it.
+
+    The map does not change while a vehicle moves over it, so each layer is drawn once per view
+    transform into a device-pixel cache (Qt's DeviceCoordinateCache) and a repaint under the
+    vehicle, its label or its trail only blits the exposed part. The cache is dropped when the
+    data or colours change (`update()`) and when the view is zoomed, panned or resized (the
+    view's transform changes), so what shows is always drawn for the current view."""
 
     def __init__(self) -> None:
         super().__init__()
         self._rect = QRectF()
+        if QPixmapCache.cacheLimit() < PIXMAP_CACHE_KIB:
+            QPixmapCache.setCacheLimit(PIXMAP_CACHE_KIB)
+        self.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
+
+    def viewTransformChanged(self) -> None:  # noqa: N802 - pyqtgraph hook
+        # redraw the whole layer for the new view: the level of detail, the labels' overlap
+        # filter and the culling to the view depend on it (Qt would only scroll the pixmap)
+        super().viewTransformChanged()
+        self.update()
 
     def boundingRect(self) -> QRectF:  # noqa: N802 - Qt override
         return self._rect

@@ -61,6 +61,13 @@ class PixelItem(pg.GraphicsObject):
     def __init__(self) -> None:
         super().__init__()
         self._anchors = np.zeros((0, 2))
+        self._px: float | None = None
+
+    def pixel(self) -> float:
+        """Map metres per screen pixel, kept until the view transform changes."""
+        if self._px is None:
+            self._px = _pixel(self)
+        return self._px
 
     def _set_anchors(self, xy: np.ndarray) -> None:
         self.prepareGeometryChange()
@@ -70,6 +77,7 @@ class PixelItem(pg.GraphicsObject):
 
     def viewTransformChanged(self) -> None:  # noqa: N802 - pyqtgraph hook
         super().viewTransformChanged()
+        self._px = None
         self.prepareGeometryChange()
 
     def boundingRect(self) -> QRectF:  # noqa: N802
@@ -88,6 +96,8 @@ class VehicleItem(PixelItem):
 
     MIN_PX = 20.0
     MARGIN_PX = 160.0
+    #: room for the outline pen and antialiasing around the body and the text box (px)
+    PAD_PX = 3.0
 
     def __init__(self, colour_spec: str, footprint: tuple[float, float] = style.FOOTPRINT,
                  text_spec: str = style.DARK.text_vehicle,
@@ -100,6 +110,7 @@ class VehicleItem(PixelItem):
         self._text_spec, self._back_spec = text_spec, back_spec
         self._font = _label_font(8.0)
         self._metrics = QFontMetricsF(self._font)
+        self._text_box = (0.0, 0.0)  # the text box's width and height (px), set with the text
 
     def set_text_colours(self, text_spec: str, back_spec: str) -> None:
         self._text_spec, self._back_spec = text_spec, back_spec
@@ -113,12 +124,44 @@ class VehicleItem(PixelItem):
     labels_visible = True
 
     def set_text(self, text: str) -> None:
-        self.text = text
+        if text == self.text:  # a pose update with the same text repaints nothing more
+            return
+        box = self._box_for(text)
+        if box != self._text_box:
+            self.prepareGeometryChange()
+        self.text, self._text_box = text, box
         self.update()
+
+    def _box_for(self, text: str) -> tuple[float, float]:
+        if not text:
+            return (0.0, 0.0)
+        lines = text.split("\n")
+        return (max(self._metrics.horizontalAdvance(s) for s in lines) + 10,
+                self._metrics.height() * len(lines) + 4)
+
+    def _reach_px(self, px: float) -> float:
+        """Half the footprint's diagonal on screen (px), as `paint` draws it."""
+        length, width = self.footprint
+        k = max(1.0, self.MIN_PX * px / max(length, 1e-6))
+        return 0.5 * math.hypot(length * k, width * k) / px
+
+    def boundingRect(self) -> QRectF:  # noqa: N802
+        """The body (any heading) and the text box beside it, nothing more: a pose update
+        repaints only the vehicle's old and new place."""
+        if not len(self._anchors):
+            return QRectF()
+        px = self.pixel()
+        reach = self._reach_px(px)
+        half_w = half_h = reach + self.PAD_PX
+        if self.text:  # the box is kept while labels are hidden: showing them needs no new rect
+            tw, th = self._text_box
+            half_w = max(half_w, reach + 6 + tw + self.PAD_PX)  # either side: any view flip
+            half_h = max(half_h, th / 2 + self.PAD_PX)
+        return QRectF(self.x - half_w * px, self.y - half_h * px, 2 * half_w * px, 2 * half_h * px)
 
     def paint(self, p: QPainter, *args: object) -> None:
         length, width = self.footprint
-        px = _pixel(self)
+        px = self.pixel()  # the same as boundingRect's
         k = max(1.0, self.MIN_PX * px / max(length, 1e-6))
         L, W = length * k, width * k  # noqa: N806
         p.setRenderHint(QPainter.RenderHint.Antialiasing, True)
@@ -178,12 +221,28 @@ class TrailItem(pg.GraphicsObject):
         self._rect = QRectF()
 
     def add(self, x: float, y: float) -> None:
+        """Add a position: repaints the newest segment only, while the trail stays inside its
+        rect (grown with room ahead, so that is most of the time); the older segments fade on
+        the periodic refresh (`update()`, `MapView.refresh_trails`)."""
         self.trail.add(self._clock(), x, y)
         s = self.trail.samples(self._clock())
+        if not len(s):
+            if not self._rect.isEmpty():
+                self.prepareGeometryChange()
+                self._rect = QRectF()
+            return
+        x0, y0 = s[:, 1].min(), s[:, 2].min()
+        tight = QRectF(x0 - 1, y0 - 1, s[:, 1].max() - x0 + 2, s[:, 2].max() - y0 + 2)
+        grow = max(2.0, 0.25 * max(tight.width(), tight.height()))
+        roomy = tight.adjusted(-grow, -grow, grow, grow)
+        area = self._rect.width() * self._rect.height()
+        if self._rect.contains(tight) and area <= 2.0 * roomy.width() * roomy.height():
+            last = s[-2:, 1:]
+            (lx0, ly0), (lx1, ly1) = last.min(axis=0), last.max(axis=0)
+            self.update(QRectF(lx0 - 1, ly0 - 1, lx1 - lx0 + 2, ly1 - ly0 + 2))
+            return
         self.prepareGeometryChange()
-        if len(s):
-            x0, y0 = s[:, 1].min(), s[:, 2].min()
-            self._rect = QRectF(x0 - 1, y0 - 1, s[:, 1].max() - x0 + 2, s[:, 2].max() - y0 + 2)
+        self._rect = roomy
         self.update()
 
     def clear(self) -> None:
@@ -231,9 +290,14 @@ class RouteItem(pg.GraphicsObject):
         self.remaining = np.zeros((0, 2))
         self.passed_ids: tuple[int, ...] = ()
         self.remaining_ids: tuple[int, ...] = ()
+        self._site: SiteMap | None = None
         self._rect = QRectF()
 
     def set_route(self, site: SiteMap | None, passed: Sequence[int], remaining: Sequence[int]) -> None:
+        if (site is self._site and tuple(passed) == self.passed_ids
+                and tuple(remaining) == self.remaining_ids):
+            return  # every 0xAF push repeats the route: no new polyline, no repaint
+        self._site = site
         self.passed_ids, self.remaining_ids = tuple(passed), tuple(remaining)
         self.prepareGeometryChange()
         if site is None:

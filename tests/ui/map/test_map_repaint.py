@@ -1,0 +1,151 @@
+"""A vehicle moving over the map repaints only what changed: its old and new place, its label
+and the newest trail segment, never the whole canvas, and the static map layers are not drawn
+again (they blit from their cache) until the view or the map changes."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from PySide6.QtCore import QEvent, QObject, QRect
+from PySide6.QtGui import QImage, QRegion
+from PySide6.QtWidgets import QApplication
+
+
+class PaintRecorder(QObject):
+    """The regions of the paint events a widget gets."""
+
+    def __init__(self, widget) -> None:  # noqa: ANN001
+        super().__init__(widget)
+        self.regions: list[QRegion] = []
+        widget.installEventFilter(self)
+
+    def eventFilter(self, obj, event) -> bool:  # noqa: N802, ANN001
+        if event.type() == QEvent.Type.Paint:
+            self.regions.append(QRegion(event.region()))
+        return False
+
+    def area(self) -> int:
+        r = QRegion()
+        for x in self.regions:
+            r = r.united(x)
+        return sum(rect.width() * rect.height() for rect in r)
+
+
+def _settle(qtbot) -> None:  # noqa: ANN001
+    for _ in range(3):
+        QApplication.processEvents()
+    qtbot.wait(30)
+    QApplication.processEvents()
+
+
+def _drive(view, clock, n: int, start: int = 0) -> None:  # noqa: ANN001
+    """`n` 20 Hz poses along a slow circle in the middle of the warehouse."""
+    for i in range(start, start + n):
+        clock.now += 0.05
+        t = i * 0.05
+        view.update_vehicle("agv", 30 + 4 * math.cos(t / 6), 20 + 4 * math.sin(t / 6), t / 6 + math.pi / 2,
+                            confidence=0.97, task_status=2)
+
+
+def _sentinels(view) -> None:  # noqa: ANN001
+    """Mark the static layers unpainted: their paint() overwrites these."""
+    view.curves.last_level = None
+    view.labels.last_count = -1
+
+
+def test_a_pose_update_repaints_a_small_part_and_not_the_static_layers(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    view = warehouse_view
+    view.fit_to_map()
+    _drive(view, clock, 40)
+    _settle(qtbot)
+    vp = view.viewport()
+    rec = PaintRecorder(vp)
+    _sentinels(view)
+    _drive(view, clock, 1, start=40)
+    QApplication.processEvents()
+    assert rec.regions, "the pose update painted nothing"
+    whole = vp.width() * vp.height()
+    assert rec.area() < 0.15 * whole, f"a pose update repainted {rec.area() / whole:.0%} of the canvas"
+    item = view.vehicle_item("agv")
+    where = view.mapFromScene(item.mapToScene(item.x, item.y))
+    assert any(r.contains(where) for r in rec.regions), "the vehicle's new place was not repainted"
+    assert view.curves.last_level is None, "the curves were drawn again for a pose update"
+    assert view.labels.last_count == -1, "the point labels were drawn again for a pose update"
+
+
+def test_zoom_and_map_changes_draw_the_static_layers_again(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    view = warehouse_view
+    _drive(view, clock, 5)
+    _settle(qtbot)
+    _sentinels(view)
+    view.view_box.scaleBy((0.8, 0.8))  # a zoom: the cached pixmaps are for the old transform
+    _settle(qtbot)
+    assert view.curves.last_level is not None, "the curves were not drawn for the new zoom"
+    assert view.labels.last_count != -1
+    _sentinels(view)
+    view.curves.set_colour("#ff0000")  # a data/colour change drops the cache too
+    _settle(qtbot)
+    assert view.curves.last_level is not None, "the curves kept an old colour"
+
+
+def test_a_follow_pan_repaints_the_map(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    view = warehouse_view
+    _drive(view, clock, 5)
+    _settle(qtbot)
+    rec = PaintRecorder(view.viewport())
+    _sentinels(view)
+    view.view_box.translateBy(x=3.0, y=0.0)  # what Follow does when the vehicle moves
+    _settle(qtbot)
+    vp = view.viewport()
+    assert rec.area() >= 0.9 * vp.width() * vp.height()
+    assert view.curves.last_level is not None
+
+
+def _image(view) -> QImage:  # noqa: ANN001
+    return view.viewport().grab().toImage().convertToFormat(QImage.Format.Format_RGB32)
+
+
+def _pixels(img: QImage) -> np.ndarray:
+    rows = np.frombuffer(img.constBits(), dtype=np.uint32, count=img.height() * img.bytesPerLine() // 4)
+    return rows.reshape(img.height(), img.bytesPerLine() // 4)[:, : img.width()]
+
+
+def test_the_vehicle_and_its_label_draw_inside_their_repainted_rect(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    """The tight rect must hold all the vehicle draws (body at any heading, text box), or a
+    moving vehicle would leave smears."""
+    view = warehouse_view
+    view.set_layer_visible("trail", False)
+    for theta in (0.0, 0.7, math.pi / 2, 2.4):
+        view.update_vehicle("agv", 30, 20, theta, confidence=0.97, task_status=2,
+                            label="a long vehicle name")
+        _settle(qtbot)
+        item = view.vehicle_item("agv")
+        with_vehicle = _image(view)
+        item.setVisible(False)
+        _settle(qtbot)
+        without = _image(view)
+        item.setVisible(True)
+        box = view.mapFromScene(item.sceneBoundingRect()).boundingRect().adjusted(-1, -1, 1, 1)
+        ys, xs = np.nonzero(_pixels(with_vehicle) != _pixels(without))
+        assert xs.size, "the vehicle drew nothing"
+        changed = QRect(int(xs.min()), int(ys.min()), int(xs.max() - xs.min()) + 1, int(ys.max() - ys.min()) + 1)
+        assert box.contains(changed), f"heading {theta}: drawn {changed} outside the rect {box}"
+        assert changed.width() > 0.5 * box.width(), "the rect is much wider than what is drawn"
+
+
+def test_the_same_route_again_repaints_nothing(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    view = warehouse_view
+    ids = [p.id for p in view.site.points[:4]]
+    view.update_vehicle("agv", 30, 20, 0.0)
+    view.set_route("agv", ids[:2], ids[2:])
+    _settle(qtbot)
+    rec = PaintRecorder(view.viewport())
+    route = view.vehicle_route("agv")
+    before = route.remaining
+    view.set_route("agv", ids[:2], ids[2:])
+    QApplication.processEvents()
+    assert route.remaining is before and not rec.regions
+    view.set_route("agv", ids[:3], ids[3:])  # a step along it does repaint
+    QApplication.processEvents()
+    assert rec.regions
