@@ -13,6 +13,7 @@ import time
 
 from kctool.errors import KctoolError, LocalProtocolError
 from kctool.protocol import SPEC_AUTH_CODE
+from kctool.resources import DEMO_SCHEME, demo_map_path
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -28,7 +29,8 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--accept-any-auth", action="store_true",
                    help="answer requests whatever authorisation code they carry (replies repeat it); "
                         "the codes seen are reported by 'status' and logged")
-    p.add_argument("--map", metavar="FILE", help="site map .xmap (default: the bundled demo warehouse)")
+    p.add_argument("--map", metavar="FILE", help="site map .xmap, or demo:NAME for a bundled one "
+                                                 "(default: demo:warehouse)")
     p.add_argument("--variables", metavar="FILE",
                    help="variable table, JSON or CSV (name,type,size,value; see docs/simulator.md and the "
                         "sample kctool/resources/sim/field-variables.csv; default: the bundled variables.json)")
@@ -83,8 +85,14 @@ def _config(args: argparse.Namespace):
         raise LocalProtocolError("--robots must be 1..100")
     faults = FaultConfig(drop=args.drop, delay_ms=args.delay, jitter_ms=args.jitter, duplicate=args.duplicate,
                          reorder=args.reorder, corrupt=args.corrupt, big_endian_length=args.big_endian_length)
+    map_path = args.map
+    if map_path and map_path.startswith(DEMO_SCHEME):
+        try:
+            map_path = str(demo_map_path(map_path))
+        except KeyError as exc:
+            raise LocalProtocolError(f"--map: {exc.args[0]}") from None
     return SimConfig(auth_code=parse_auth(args.auth), accept_any_auth=args.accept_any_auth,
-                     map_path=args.map, variables_path=args.variables,
+                     map_path=map_path, variables_path=args.variables,
                      start_point=args.start, time_scale=args.time_scale, ready=args.ready, battery=args.battery,
                      faults=faults, seed=args.seed)
 

@@ -157,3 +157,16 @@ def test_without_verbose_the_console_stays_quiet_but_the_log_file_records(tmp_pa
     assert "reply exec" not in err, err
     log = (tmp_path / "logs" / "kctool.log").read_text(encoding="utf-8")
     assert "0x17 seq=5" in log and "accepted, reply exec 0x00" in log
+
+
+def test_sim_serves_a_bundled_map_by_name(tmp_path):
+    proc = subprocess.Popen(sim_cmd("--map", "demo:qr", "--no-prompt"), cwd=tmp_path, env=env(tmp_path),
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        banner = proc.stdout.readline()
+    finally:
+        stop(proc)
+    assert "map 'demo-qr'" in banner, banner
+    from kctool.cli import main
+
+    assert main(["sim", "--map", "demo:nowhere", "--port", "0", "--no-prompt"]) == 2
