@@ -603,6 +603,11 @@ class LabelLayer(MapLayer):
             return
         with_names = idx.size <= style.NAME_MAX_POINTS
         dx, dy = to_device(p, self.xy[idx, 0], self.xy[idx, 1])
+        # the overlap grid hangs from the view's corner, not the device's origin: drawn into
+        # the layer's cache (another origin) or straight on the canvas, the same labels win
+        view = self.viewRect()
+        gx, gy = (0.0, 0.0) if view is None else (float(v) for v in to_device(p, np.array(view.left()),
+                                                                               np.array(view.top())))
         p.save()
         p.resetTransform()
         p.setFont(self._font)
@@ -627,8 +632,8 @@ class LabelLayer(MapLayer):
                 entry = cache[key] = (st, self._metrics.horizontalAdvance(text) + 6)
             st, w = entry
             left, top = x + 6, y - h - 4
-            c0, c1 = int(left // cell), int((left + w) // cell)
-            r0, r1 = int(top // cell), int((top + h + 2) // cell)
+            c0, c1 = int((left - gx) // cell), int((left - gx + w) // cell)
+            r0, r1 = int((top - gy) // cell), int((top - gy + h + 2) // cell)
             cells = [(cx, cy) for cx in range(c0, c1 + 1) for cy in range(r0, r1 + 1)]
             if any(c in taken for c in cells):
                 continue

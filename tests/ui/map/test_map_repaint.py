@@ -107,8 +107,9 @@ def _image(view) -> QImage:  # noqa: ANN001
 
 
 def _pixels(img: QImage) -> np.ndarray:
+    """A copy of the pixels (the image's buffer does not outlive the image)."""
     rows = np.frombuffer(img.constBits(), dtype=np.uint32, count=img.height() * img.bytesPerLine() // 4)
-    return rows.reshape(img.height(), img.bytesPerLine() // 4)[:, : img.width()]
+    return rows.reshape(img.height(), img.bytesPerLine() // 4)[:, : img.width()].copy()
 
 
 def test_the_vehicle_and_its_label_draw_inside_their_repainted_rect(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
@@ -149,3 +150,26 @@ def test_the_same_route_again_repaints_nothing(warehouse_view, clock, qtbot) -> 
     view.set_route("agv", ids[:3], ids[3:])  # a step along it does repaint
     QApplication.processEvents()
     assert rec.regions
+
+
+def test_the_cached_layers_look_as_drawn_directly(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    """The cache is a copy, not a different picture: the canvas drawn from the layers' caches
+    matches the same canvas drawn with caching off (to compositing rounding)."""
+    from PySide6.QtWidgets import QGraphicsItem
+
+    view = warehouse_view
+    _drive(view, clock, 20)
+    _settle(qtbot)
+    cached = _pixels(_image(view))
+    layers = [view.curves, view.forbidden, view.arrows, view.labels, *view.points.values(), *view.areas.values()]
+    assert all(x.cacheMode() is QGraphicsItem.CacheMode.DeviceCoordinateCache for x in layers)
+    for layer in layers:
+        layer.setCacheMode(QGraphicsItem.CacheMode.NoCache)
+    _settle(qtbot)
+    direct = _pixels(_image(view))
+    delta = np.abs(cached.view(np.uint8).astype(int) - direct.view(np.uint8).astype(int))
+    delta = delta.reshape(cached.shape + (4,)).max(axis=2)
+    # text and antialiased edges composite a little differently through a transparent pixmap
+    # (measured: at most 30 in a channel); a missing, moved or other label differs by ~200
+    off = int((delta > 48).sum())
+    assert off <= 20, f"{off} pixels differ between cached and direct drawing (worst {delta.max()})"
