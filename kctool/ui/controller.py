@@ -112,6 +112,7 @@ class AppController(QObject):
         self._profile: ConnectionProfile = self.profiles.current()
         self.bridge = SessionBridge(self._profile, self)
         self.bridge.set_gate(self.arming_refusal)  # the one place arming is enforced (every sender)
+        window.workbench.arming_exempt = is_cancel  # the form agrees: a cancel is never disarmed
         self._window_tag, self._stop_tag, self._query_tag = _Tag("window"), _Tag("stop"), _Tag("stop-query")
         self._armed = False
         self._shown: Exchange | None = None  # the exchange the reply panel is about

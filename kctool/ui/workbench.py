@@ -70,6 +70,8 @@ class Workbench(QWidget):
         self._sequence = 0
         self._auth = SPEC_AUTH_CODE
         self._block_reason = ""
+        #: (code, body) -> True for requests arming never gates (cancels); set by the controller
+        self.arming_exempt = None
 
         # left: the form ---------------------------------------------------------------------
         self.command_title = QLabel()
@@ -290,7 +292,8 @@ class Workbench(QWidget):
             reason = self.tr("Select a command first")
         elif not self._connected[0]:
             reason = self._connected[1] or self.tr("Not connected")
-        elif self._command.effect in self._armed_effects and not self._armed[0]:
+        elif self._command.effect in self._armed_effects and not self._armed[0] and not (
+                self.arming_exempt is not None and self.arming_exempt(self._command.code, self.form.body())):
             reason = self._armed[1] or self.tr("Motion commands are disarmed")
         elif self._problems:
             path, msg = self._problems[0]

@@ -168,3 +168,11 @@ def _reach(g, a, b) -> bool:
         return True
     except RouteError:  # no route, or a point not on the map
         return False
+
+
+def test_a_cancel_typed_in_the_form_can_be_sent_disarmed(qtbot, external, listener):
+    window, _controller = external
+    window.select_command(0x16, {"operation": 1})  # cancel navigation
+    assert window.workbench.can_send(), window.workbench.send_block_reason()
+    window.select_command(0x16, {"operation": 0, "point_id": "2"})  # start: disarmed
+    assert not window.workbench.can_send() and "Disarmed" in window.workbench.send_block_reason()
