@@ -43,11 +43,13 @@ class StopKeyFilter(QObject):
             app.removeEventFilter(self)
 
     def eventFilter(self, obj: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt override
-        if event.type() == QEvent.Type.ShortcutOverride and isinstance(event, QKeyEvent):
+        # every event of the application passes here (~100 a GUI frame): one type() call each
+        kind = event.type()
+        if kind == QEvent.Type.ShortcutOverride and isinstance(event, QKeyEvent):
             if event.key() in STOP_KEYS and isinstance(obj, QWidget):
                 event.accept()  # a key press, not another shortcut (the map's old Esc, a dialog's)
             return False
-        if event.type() != QEvent.Type.KeyPress or not isinstance(obj, QWidget):
+        if kind != QEvent.Type.KeyPress or not isinstance(obj, QWidget):
             return False
         if not isinstance(event, QKeyEvent) or event.key() not in STOP_KEYS:
             return False
