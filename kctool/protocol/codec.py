@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import struct
-from dataclasses import dataclass, field
+from collections.abc import Callable
 from typing import Any
 
 from kctool.errors import LocalProtocolError, RemoteProtocolError
@@ -30,18 +30,59 @@ _HEADER_PLAN = compile_layout(Header)
 _HEADER_STRUCT = _HEADER_PLAN.ops[0].struct  # the header is one fixed chunk
 
 
-@dataclass(slots=True)
 class Packet:
-    """A decoded datagram."""
+    """A decoded datagram.
 
-    raw: bytes
-    header: dict[str, Any] | None
-    command: Command | None
-    body: dict[str, Any]
-    diagnostics: list[Diagnostic]
-    spans: list[Span] | None = None
-    #: values a command's reply hook derived (0x02: values split by the request's members)
-    derived: dict[str, Any] = field(default_factory=dict)
+    `diagnostics` may be built when first read: a whole-datagram decoder (plan/datagram.py)
+    whose checks failed keeps only the function that names its findings, and that function
+    runs the general path's own finding code over `raw` (immutable), so a reader sees exactly
+    what the general decoder reports, and a reply no one inspects pays nothing for them."""
+
+    __slots__ = ("raw", "header", "command", "body", "spans", "_diags", "_derived")
+
+    def __init__(self, raw: bytes, header: dict[str, Any] | None, command: Command | None, body: dict[str, Any],
+                 diagnostics: list[Diagnostic] | Callable[[bytes], list[Diagnostic]] | None,
+                 spans: list[Span] | None = None, derived: dict[str, Any] | None = None) -> None:
+        self.raw, self.header, self.command, self.body, self.spans = raw, header, command, body, spans
+        self._diags = diagnostics  # a list; None: none; a callable: findings(raw), not yet named
+        self._derived = derived
+
+    @property
+    def diagnostics(self) -> list[Diagnostic]:
+        d = self._diags
+        if type(d) is not list:
+            d = self._diags = [] if d is None else d(self.raw)
+        return d
+
+    @diagnostics.setter
+    def diagnostics(self, value: list[Diagnostic]) -> None:
+        self._diags = value
+
+    @property
+    def derived(self) -> dict[str, Any]:
+        """Values a command's reply hook derived (0x02: values split by the request's members)."""
+        d = self._derived
+        if d is None:
+            d = self._derived = {}
+        return d
+
+    @derived.setter
+    def derived(self, value: dict[str, Any]) -> None:
+        self._derived = value
+
+    def _fields(self) -> tuple:
+        return self.raw, self.header, self.command, self.body, self.diagnostics, self.spans, self.derived
+
+    def __eq__(self, other: object) -> bool:
+        if other.__class__ is not self.__class__:
+            return NotImplemented
+        return self._fields() == other._fields()  # type: ignore[attr-defined]
+
+    __hash__ = None  # type: ignore[assignment]  # mutable, as the dataclass was
+
+    def __repr__(self) -> str:
+        names = ("raw", "header", "command", "body", "diagnostics", "spans", "derived")
+        return "Packet(" + ", ".join(f"{k}={v!r}" for k, v in zip(names, self._fields())) + ")"
 
     @property
     def message_type(self) -> int | None:
@@ -227,11 +268,7 @@ def decode(data: bytes, *, strict: bool = False, request: dict | Packet | None =
     if len(data) < HEADER_SIZE:
         return _decode_short(data, strict, explain)
     if not explain:  # a polled fixed reply, whole, in one generated call (plan/datagram.py)
-        table = _DATAGRAMS[FAST.enabled]
-        key = data[0x15] | data[0x11] << 8
-        fast = table.get(key, _UNSET)
-        if fast is _UNSET:
-            fast = table[key] = _datagram_decoder(data[0x15], data[0x11])
+        fast = _DATAGRAMS[FAST.enabled][data[0x15] | data[0x11] << 8]
         if fast is not None:
             packet = fast(data)
             if packet is not None:
@@ -294,16 +331,57 @@ def _keep_inside(diags: list[Diagnostic], size: int) -> None:
             diags[i] = dataclasses.replace(d, offset=min(max(d.offset, 0), size - 1) if size else None)
 
 
-_UNSET: Any = object()
-#: (message type << 8 | command) -> whole-datagram decoder or None; one table per fast-path mode
-_DATAGRAMS: dict[bool, dict[int, Any]] = {True: {}, False: {}}
+class _Decoders(dict):
+    """(message type << 8 | command) -> whole-datagram decoder, or None; built on first use."""
+
+    def __missing__(self, key: int):  # noqa: ANN204
+        self[key] = fn = _datagram_decoder(key & 0xFF, key >> 8)
+        return fn
+
+
+#: one table per fast-path mode (a decoder is only built with fast paths on)
+_DATAGRAMS: dict[bool, _Decoders] = {True: _Decoders(), False: _Decoders()}
 
 
 def _datagram_decoder(code: int, mtype: int):  # noqa: ANN202
     cmd = REGISTRY.get(code)
-    if cmd is None or mtype not in (REQUEST, REPLY):
+    if cmd is None or mtype not in (REQUEST, REPLY) or not FAST.enabled:
         return None
-    return datagram_decoder(cmd, mtype, _HEADER_STRUCT.format, VERSION, SERVICE_CODE, Packet)
+    return datagram_decoder(cmd, mtype, build=build_datagram, header_of=decode_header, packet=Packet,
+                            quirk=_quirky_datagram, late=_datagram_findings)
+
+
+def _quirky_datagram(data: bytes, body: dict, cmd: Command, late: Callable) -> Packet | None:
+    """A whole-datagram decoder's header was not the clean one: a Packet (findings named when
+    read) where only a header value the general path merely notes is off (version, service,
+    exec code, data_length written big-endian); None where the area to decode would differ or
+    the header's reserved bytes are set, and the general decoder takes the datagram."""
+    hv = _HEADER_STRUCT.unpack_from(data, 0)
+    actual = len(data) - HEADER_SIZE
+    if hv[7] != b"\0" or hv[9] != b"\0\0" or (hv[8] != actual and hv[8] != _swapped16(actual)):
+        return None
+    header = {"auth_code": hv[0], "version": hv[1], "message_type": hv[2], "sequence": hv[3],
+              "service": hv[4], "command": hv[5], "exec_code": hv[6], "data_length": hv[8]}
+    return Packet(data, header, cmd, body, late)
+
+
+def _swapped16(n: int) -> int:
+    return int.from_bytes(n.to_bytes(2, "little"), "big")
+
+
+def _datagram_findings(data: bytes, cmd: Command, body_findings: Callable[[bytes, list], None],
+                       fixed: int) -> list[Diagnostic]:
+    """The findings of a datagram a whole-datagram decoder read (its checks failed), named when
+    `Packet.diagnostics` is first read: the general path's own code over the raw bytes, in its
+    order — header notes, the body's failed fields, non-zero padding after `fixed` bytes."""
+    diags: list[Diagnostic] = []
+    _header_findings(decode_header(data), len(data) - HEADER_SIZE, diags)
+    body_findings(data, diags)
+    area = data[HEADER_SIZE:]
+    if len(area) > fixed:
+        _padding(diags, cmd, area, fixed)
+    _keep_inside(diags, len(data))
+    return diags
 
 
 def _decode_short(data: bytes, strict: bool, explain: bool) -> Packet:

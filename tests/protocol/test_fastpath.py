@@ -24,6 +24,11 @@ from kctool.protocol.schema import schema_of
 from spec_examples import SPEC_EXAMPLES, example_bytes
 from strategies import values_for
 
+#: tests of the fast paths themselves; the rest also run with KCTOOL_NO_FASTPATH=1 (both() then
+#: compares the general path with itself, and the golden tests elsewhere check it)
+needs_fast = pytest.mark.skipif(not p.fast_paths_enabled(),
+                                reason="KCTOOL_NO_FASTPATH=1: this tests the fast paths themselves")
+
 LAYOUTS = [(c, mt) for c in p.REGISTRY for mt in (0, 1) if c.layout(mt) is not None]
 IDS = [f"{c.hex}-{'reply' if mt else 'request'}" for c, mt in LAYOUTS]
 
@@ -75,6 +80,7 @@ def test_mutated_datagrams_decode_the_same_both_ways(command, mtype):
     check()
 
 
+@needs_fast
 def test_spec_0x17_example_findings_come_from_the_fast_path_alone(monkeypatch):
     """The spec's 0x17 reply (method 0, reserved 01 00, big-endian length) is read in place
     once: the general decoder is never entered, and only the failed fields are reported."""
@@ -92,6 +98,7 @@ def test_spec_0x17_example_findings_come_from_the_fast_path_alone(monkeypatch):
     assert pk.body["localisation_method"] == 0 and pk.body["map_name"] == "0590d0bf-fac1-4315-9441-f2e76c2fe6b8"
 
 
+@needs_fast
 def test_generated_source_is_shown_by_inspect_and_tracebacks():
     plan = compile_layout(p.REGISTRY.lookup(0x17).reply)
     fn = plan.fast_value
@@ -105,6 +112,7 @@ def test_generated_source_is_shown_by_inspect_and_tracebacks():
     assert fn.__code__.co_filename in text and "v = unpack_from(buf, pos)" in text
 
 
+@needs_fast
 def test_switching_fast_paths_off_leaves_none_in_new_plans():
     layout = p.REGISTRY.lookup(0x17).reply
     assert p.fast_paths_enabled()
@@ -160,9 +168,11 @@ def test_fast_encode_gives_the_general_bytes_and_errors(bad, field):
         p.set_fast_paths(old)
 
 
+@needs_fast
 def test_a_polled_fixed_reply_is_decoded_whole_in_one_generated_call(monkeypatch):
     """A clean 0x17 reply (192 bytes with its padding) goes through the whole-datagram decoder;
-    a header quirk (big-endian length) falls back to the general decoder, which reports it."""
+    so does a header quirk the general path only notes (big-endian length), and a body field
+    that fails its check: the findings are the general path's, named from the raw bytes."""
     from kctool.protocol.plan import entry
 
     data = p.encode_reply(0x17, {"x": 2.5, "mode": 1}, sequence=9)
@@ -171,13 +181,54 @@ def test_a_polled_fixed_reply_is_decoded_whole_in_one_generated_call(monkeypatch
     assert fast is not None and "datagram" in fast.__code__.co_filename
     assert inspect.getsource(fast).startswith("def datagram_RunStatusReply_reply(data):")
     assert fast(data) == pk and pk.body["x"] == 2.5 and pk.diagnostics == []
+    calls = []
+    monkeypatch.setattr(entry, "decode_area", lambda *a, **k: calls.append(a))
     bad = bytearray(data)
     bad[0x18:0x1A] = bad[0x18:0x1A][::-1]  # data_length written big-endian
-    assert fast(bytes(bad)) is None
+    assert fast(bytes(bad)) is not None
     assert [d.code for d in p.decode(bytes(bad)).diagnostics] == ["big-endian-length"]
     bad = bytearray(data)
     bad[0x1C + 0x51] = 0  # localisation method 0: the body's own finding, still in one call
-    calls = []
-    monkeypatch.setattr(entry, "decode_area", lambda *a, **k: calls.append(a))
     assert [(d.code, d.offset) for d in p.decode(bytes(bad)).diagnostics] == [("enum-unknown", 0x1C + 0x51)]
+    bad[0x19] = 1  # another data_length: the area to decode differs, the general decoder takes it
+    assert fast(bytes(bad)) is None
     assert calls == []
+
+
+@needs_fast
+def test_findings_named_when_read_are_those_of_the_general_path():
+    """A whole-datagram decode whose checks fail keeps the findings unnamed until they are read;
+    then they equal the general path's, whatever the reader changed in the packet meanwhile,
+    and strict decoding, appending and assigning work as on any list."""
+    data = example_bytes("5.5-reply")
+    pk = p.decode(data)
+    assert callable(pk._diags)  # noqa: SLF001 - not named yet
+    pk.body["localisation_method"] = 3  # a consumer's edit does not change what the bytes said
+    pk.header["data_length"] = 192
+    old = p.set_fast_paths(False)
+    try:
+        general = p.decode(data)
+        general_strict = p.decode(data, strict=True)
+    finally:
+        p.set_fast_paths(old)
+    assert pk.diagnostics == general.diagnostics and len(pk.diagnostics) == 3
+    assert pk.body["localisation_method"] == 3
+    assert p.decode(data, strict=True).diagnostics == general_strict.diagnostics
+    assert not p.decode(data, strict=True).ok and p.decode(data).ok
+    again = p.decode(data)
+    again.diagnostics.append(general.diagnostics[0])
+    assert len(again.diagnostics) == 4
+    again.diagnostics = []
+    assert again.diagnostics == [] and again == again and again != pk
+    clean = p.decode(p.encode_reply(0x17, {"x": 1.0}, sequence=1))
+    assert clean.diagnostics == [] and clean.derived == {} and "diagnostics=[]" in repr(clean)
+
+
+@pytest.mark.parametrize("offset", range(0x10, 0x1C + 192))
+def test_every_single_byte_change_of_0x17_decodes_the_same_both_ways(offset):
+    """Header and body bytes one at a time, to values that fail each kind of check."""
+    data = example_bytes("5.5-reply")
+    for byte in (0x00, 0x01, 0x07, 0x08, 0x80, 0xFF):
+        bad = bytearray(data)
+        bad[offset] = byte
+        same(*both(bytes(bad)))

@@ -7,6 +7,10 @@ failed field's `take` (`slots.py`), so only the fields that failed are noted, wi
 codes, messages, offsets and order as the general path. Nothing is unpacked twice and no
 other fast path is tried.
 
+A whole-datagram decoder (`datagram.py`) goes one step further: it does not name the findings
+at all while decoding; `Packet.diagnostics` runs the same generated findings over the raw bytes
+when first read.
+
 The rules themselves (what is enum-unknown, reserved-nonzero, not-ascii, out-of-range) live
 once, in the slots' `take` methods; the whole-datagram findings (length quirks, trailing bytes,
 padding) in `kctool.protocol.codec`.
