@@ -174,8 +174,9 @@ def main(argv: list[str] | None = None) -> int:
 
     args = sys.argv[1:] if argv is None else argv
     language = args[0] if args else "zh_CN"
-    out = Path(args[1]) if len(args) > 1 else (
-        Path(__file__).resolve().parents[1] / "resources" / "i18n" / f"kctool_protocol_{language}.ts")
+    from kctool.resources import resource_path
+
+    out = Path(args[1]) if len(args) > 1 else resource_path("i18n", f"kctool_protocol_{language}.ts")
     from kctool.fileio import atomic_write_text
 
     atomic_write_text(out, catalogue_ts(language))
