@@ -61,6 +61,10 @@ def device_scale(painter: QPainter) -> float:
     return math.sqrt(abs(t.m11() * t.m22() - t.m12() * t.m21())) or 1.0
 
 
+#: half the device-pixel box a vehicle and its text box keep free of point labels
+RESERVED_W, RESERVED_H = 150.0, 28.0
+
+
 def to_device(painter: QPainter, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     t = painter.transform()
     return (t.m11() * x + t.m21() * y + t.dx(), t.m12() * x + t.m22() * y + t.dy())
@@ -571,6 +575,9 @@ class LabelLayer(MapLayer):
         self.xy = np.zeros((0, 2))
         self.ids: list[str] = []
         self.names: list[str] = []
+        #: map positions that outrank point labels (the vehicles): no point label is drawn over one
+        #: of them or its text box (priority thinning: vehicle first, then points)
+        self.reserved: list[tuple[float, float]] = []
         self._font = _label_font(8.0)
         self._metrics = QFontMetricsF(self._font)
         self._pen = QPen(colour(text_spec))
@@ -608,6 +615,10 @@ class LabelLayer(MapLayer):
         view = self.viewRect()
         gx, gy = (0.0, 0.0) if view is None else (float(v) for v in to_device(p, np.array(view.left()),
                                                                                np.array(view.top())))
+        reserved: list[tuple[float, float]] = []
+        if self.reserved:  # in device pixels, before the transform is reset
+            rx, ry = to_device(p, np.array([r[0] for r in self.reserved]), np.array([r[1] for r in self.reserved]))
+            reserved = list(zip(rx.tolist(), ry.tolist()))
         p.save()
         p.resetTransform()
         p.setFont(self._font)
@@ -615,6 +626,10 @@ class LabelLayer(MapLayer):
         p.setRenderHint(QPainter.RenderHint.TextAntialiasing, True)
         taken: set[tuple[int, int]] = set()
         cell = 16.0  # overlap filter: a label claims the grid cells its box touches
+        for x, y in reserved:  # the vehicles and their text boxes (either side of the marker) come first
+            for cx in range(int((x - gx - RESERVED_W) // cell), int((x - gx + RESERVED_W) // cell) + 1):
+                for cy in range(int((y - gy - RESERVED_H) // cell), int((y - gy + RESERVED_H) // cell) + 1):
+                    taken.add((cx, cy))
         back = QBrush(colour(self._back))
         p.setPen(QPen(colour(self._text)))
         p.setBrush(back)

@@ -540,6 +540,7 @@ class MapView(pg.PlotWidget):
         v.item.set_pose(x, y, theta)
         v.trail.add(x, y)
         v.item.set_text(self._vehicle_text(v))
+        self.labels.reserved = [(w.item.x, w.item.y) for w in self._vehicles.values()]  # labels give way
 
     def _vehicle_text(self, v: _Vehicle) -> str:
         from kctool.ui.i18n import lang

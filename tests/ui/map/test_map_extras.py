@@ -106,3 +106,22 @@ def test_every_map_tool_reachable_at_1280x720(qtbot, app):
         elif not a.toolTip():
             hidden.append(a.text() + " (no tooltip)")
     assert not hidden, hidden  # nothing behind "»"
+
+
+def test_point_labels_give_way_to_the_vehicle(qtbot, app):
+    window, controller = app
+    view = controller.map.view
+    ext = extras_of(controller)
+    qtbot.waitUntil(lambda: view.vehicle_item(ext.vehicle_id) is not None, timeout=5000)
+    item = view.vehicle_item(ext.vehicle_id)
+    assert (item.x, item.y) in view.labels.reserved
+    ext.act_follow.setChecked(False)
+    view.view_box.setRange(xRange=(item.x - 10, item.x + 10), yRange=(item.y - 6, item.y + 6), padding=0)
+    saved = list(view.labels.reserved)
+    view.labels.reserved = []
+    view.grab()
+    free = view.labels.last_count
+    view.labels.reserved = saved
+    view.labels.update()
+    view.grab()
+    assert 0 < view.labels.last_count < free, (view.labels.last_count, free)  # labels near the vehicle gave way
