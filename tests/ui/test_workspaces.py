@@ -129,3 +129,15 @@ def test_reply_values_elide_in_the_middle_and_copy_whole(qtbot, app):
     from PySide6.QtWidgets import QApplication
 
     assert panel.copy_value(item) == item.text(1) == QApplication.clipboard().text()
+
+
+def test_the_connection_status_text_is_never_cut(qtbot, app):
+    window, controller, _make = app
+    from kctool.ui.connection import AMBER
+
+    bar = controller.bar
+    for short in ("exec 0x80", "no reply", "nothing to stop", "3 tries"):
+        bar.set_status(AMBER, "why", short)
+        qtbot.wait(10)
+        label = bar.status_text
+        assert label.isVisible() and label.width() >= label.fontMetrics().horizontalAdvance(short), short
