@@ -19,6 +19,7 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 QUICK = "--quick" in sys.argv or os.environ.get("KCTOOL_BENCH_QUICK") == "1"
 
@@ -89,3 +90,24 @@ def header(title: str) -> None:
     print(title)
     print(f"(min and median over interleaved blocks; {'--quick' if QUICK else 'full'} run, Python "
           f"{sys.version.split()[0]}, {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f})")
+
+
+def profile_top(fn: Callable[[], object], calls: int, top: int = 6, *, indent: str = "    ") -> list[str]:
+    """Where `fn`'s time goes: cProfile's top entries by own time over `calls` calls, per call
+    (profiling inflates each Python call alike; read the shares, not the absolute figures)."""
+    import cProfile
+    import pstats
+
+    prof = cProfile.Profile()
+    prof.enable()
+    for _ in range(calls):
+        fn()
+    prof.disable()
+    stats = pstats.Stats(prof).stats  # type: ignore[attr-defined]
+    rows = sorted(stats.items(), key=lambda kv: kv[1][2], reverse=True)
+    total = sum(v[2] for _, v in rows) or 1e-12
+    out = []
+    for (file, line, name), (_cc, nc, tt, _ct, _callers) in rows[:top]:
+        where = name if file == "~" else f"{Path(file).name}:{line} {name}"
+        out.append(f"{indent}{tt / total:5.1%} own time  {nc / calls:5.1f} call(s)/op  {where}")
+    return out

@@ -12,6 +12,11 @@ Each line states its goal and prints PASS or MISS (issue 18 §1/§6):
   0xF5 encode, 30 segments given as dicts (ours checks every range)         ≤ 3x struct
   0xF5 encode, 1 segment (the fixed per-call overhead)                      ≤ 3x struct
   0xF5 encode, 30 segments, ``unchecked=True``                              info
+  0x17 spec example, decode and read ``packet.diagnostics``                 info
+
+Findings of a whole-datagram decode are named when ``packet.diagnostics`` is first read (the
+general path's code over the raw bytes); the info line shows what a reader of them pays. A
+MISS line is followed by where that case's time goes (cProfile's top entries per call) and why.
 
 The baselines are what a competent hand-written decoder/encoder does with precompiled
 ``struct.Struct`` objects: one unpack of the header and of each fixed run, header and body built
@@ -36,7 +41,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from _harness import header, interleaved, verdict  # noqa: E402
+from _harness import header, interleaved, profile_top, verdict  # noqa: E402
 
 from kctool import protocol as p  # noqa: E402
 
@@ -169,6 +174,11 @@ def struct_encode_0xF5(body: dict, sequence: int) -> bytes:
 # --------------------------------------------------------------------------------------------
 # Measuring.
 
+#: printed under a MISS line, beside its profile
+WHY = ("what is left beyond the baseline is the work the baseline skips, each a Python-level "
+       "step: the dispatch by command, the checks (merged into one expression), the Packet "
+       "object; one unpack and the dict literals are already the baseline's own")
+
 
 def spec_0x17_example() -> bytes:
     """The spec's §5.5 reply, bytes as printed (tests/protocol/spec_examples.py)."""
@@ -228,17 +238,21 @@ def main(argv: list[str] | None = None) -> int:
         ("0xF5 encode, 30 segments, unchecked=True", None,
          lambda: p.encode_request(0xF5, LONG_QR_TASK, sequence=1, unchecked=True),
          lambda: struct_encode_0xF5(LONG_QR_TASK, 1)),
+        ("0x17 spec example, decode + read diagnostics", None,
+         lambda: p.decode(spec17).diagnostics, lambda: struct_decode_0x17(spec17)),
     ]
     results = []
     for name, target, ours, base in cases:
         pair = interleaved(ours, base)
         ratio = pair.ratio_min
+        met = None if target is None else ratio <= target
         results.append({
+            "profile": [] if met is not False else profile_top(ours, 2000),
             "case": name, "ours_us": min(pair.subject) * 1e6, "struct_us": min(pair.baseline) * 1e6,
             "ours_median_us": statistics.median(pair.subject) * 1e6,
             "struct_median_us": statistics.median(pair.baseline) * 1e6,
             "ratio": round(ratio, 2), "ratio_median": round(pair.ratio_median, 2), "target": target,
-            "met": None if target is None else ratio <= target,
+            "met": met,
         })
 
     if args.json:
@@ -253,6 +267,10 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{r['case']:<{w}} | {r['ours_us']:7.2f} ({r['ours_median_us']:6.2f}) | "
                   f"{r['struct_us']:8.2f} ({r['struct_median_us']:7.2f}) | {r['ratio']:5.2f}× ({r['ratio_median']:4.2f}) | "
                   f"{tgt:>5} | {verdict(r['met'])}")
+            if r["profile"]:
+                print("  where it goes (cProfile, own time per call):")
+                print("\n".join(r["profile"]))
+                print(f"  why: {WHY}")
         print("Baselines: header and body as dict literals from one unpack each, no checks, no Packet; "
               "0xF5: plain pack, no range checks.")
     for msg in warnings:

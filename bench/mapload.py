@@ -11,7 +11,9 @@ ratio of the minima. Peak
 memory is measured in a fresh child process (RSS high-water mark above the state after imports).
 
 Goals (issue 18 §2): the 50k map ≤ 1.5x the floor, ≤ 1.5 s on a quiet machine, ≤ 400 MB;
-the 600-point field-like map ≤ 0.15 s. Each goal line prints PASS or MISS.
+the 600-point field-like map ≤ 0.15 s. Each goal line prints PASS or MISS; a MISS line is
+followed by where the time goes: a measured breakdown (our XML stream alone, then reading the
+attributes the model needs, against the floor) and cProfile's top entries of one load.
 """
 
 from __future__ import annotations
@@ -57,6 +59,58 @@ def floor(data: bytes) -> int:
             while el.getprevious() is not None:
                 del root[0]
     return n
+
+
+def _stream(data: bytes) -> None:
+    """Our hardened XML stream alone (lxml parse, each top-level element freed once read)."""
+    from kctool.maps.safexml import iter_top_level
+
+    for _ in iter_top_level(data, max_bytes=1 << 31):
+        pass
+
+
+def _walk(data: bytes) -> None:
+    """The stream plus reading every attribute the model needs (names, values, children's
+    coordinates and ids): what lxml charges before any model object exists."""
+    from kctool.maps.safexml import iter_top_level
+
+    for _, _, el in iter_top_level(data, max_bytes=1 << 31):
+        el.keys()
+        el.values()
+        for child in el:
+            child.get("x"), child.get("y"), child.get("id")
+            for grandchild in child:
+                grandchild.get("x"), grandchild.get("y")
+
+
+def _breakdown(data: bytes, path: Path, floor_s: float, load_s: float) -> list[str]:
+    """Printed under a MISS line: where the load's time goes, measured and profiled."""
+    import cProfile
+    import pstats
+
+    stream = min(_best(lambda: _stream(data), 1) for _ in range(2))
+    walk = min(_best(lambda: _walk(data), 1) for _ in range(2))
+    out = ["  where it goes (process CPU s, min of 2):",
+           f"    lxml floor (iterparse, every element's attributes)       {floor_s:6.3f}",
+           f"    our XML stream alone (parse + free each element)         {stream:6.3f}",
+           f"    + reading the attributes the model needs                 {walk:6.3f}  ({walk / floor_s:.2f}x floor)",
+           f"    load_map: + typed values, ~110k model objects, lists     {load_s:6.3f}  "
+           f"(+{load_s - walk:.3f} s Python over the reading)",
+           "  cProfile, one load, own time:"]
+    prof = cProfile.Profile()
+    prof.enable()
+    load_map(path, max_bytes=1 << 31)
+    prof.disable()
+    rows = sorted(pstats.Stats(prof).stats.items(), key=lambda kv: kv[1][2], reverse=True)  # type: ignore[attr-defined]
+    total = sum(v[2] for _, v in rows) or 1e-12
+    for (file, line, name), (_cc, nc, tt, _ct, _callers) in rows[:7]:
+        where = name if file == "~" else f"{Path(file).name}:{line} {name}"
+        out.append(f"    {tt / total:5.1%}  {nc:7d} calls  {where}")
+    out.append(f"  why: the lxml part (stream and reading) is {walk / floor_s:.2f}x the floor; the rest is one "
+               "typed conversion and one frozen model object per element (110k), each a Python-level "
+               "step, already generated per attribute layout and built without the dataclass __init__; "
+               "what is left would need the model built outside Python (a C extension)")
+    return out
 
 
 def _best(fn, repeat: int) -> float:  # noqa: ANN001
@@ -150,6 +204,8 @@ def main() -> int:
         print(f"{name:<20} {len(data) / 1e6:6.2f} {len(site.points):7d} {len(site.curves):7d} "
               f"{base:8.3f} ({statistics.median(base_t):6.3f}) {t:8.3f} ({statistics.median(load_t):6.3f}) "
               f"{t / base:6.2f} {peak:8.1f}  {goal}")
+        if goal.endswith("MISS"):
+            print("\n".join(_breakdown(data, path, base, t)))
     for p in tmp.iterdir():
         p.unlink()
     tmp.rmdir()
