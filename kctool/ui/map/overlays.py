@@ -10,10 +10,11 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QPointF, QRectF, Qt
 from PySide6.QtGui import QBrush, QColor, QFontMetricsF, QPainter, QPainterPath, QPen, QPolygonF
+from PySide6.QtWidgets import QGraphicsItem
 
 from kctool.maps import SiteMap, geometry_of
 from kctool.ui.map import style
-from kctool.ui.map.layers import _label_font, colour, path_from_arrays
+from kctool.ui.map.layers import _label_font, colour, device_scale, path_from_arrays
 from kctool.ui.map.trail import Trail
 
 
@@ -62,12 +63,22 @@ class PixelItem(pg.GraphicsObject):
         super().__init__()
         self._anchors = np.zeros((0, 2))
         self._px: float | None = None
+        self._x_right: bool | None = None
 
     def pixel(self) -> float:
         """Map metres per screen pixel, kept until the view transform changes."""
         if self._px is None:
             self._px = _pixel(self)
         return self._px
+
+    def x_grows_right(self) -> bool:
+        """Does map x grow to the right on screen? (kept until the view transform changes)"""
+        if self._x_right is None:
+            try:
+                self._x_right = self.deviceTransform().m11() >= 0
+            except Exception:  # noqa: BLE001 - no view yet
+                return True
+        return self._x_right
 
     def _set_anchors(self, xy: np.ndarray) -> None:
         self.prepareGeometryChange()
@@ -77,7 +88,7 @@ class PixelItem(pg.GraphicsObject):
 
     def viewTransformChanged(self) -> None:  # noqa: N802 - pyqtgraph hook
         super().viewTransformChanged()
-        self._px = None
+        self._px = self._x_right = None
         self.prepareGeometryChange()
 
     def boundingRect(self) -> QRectF:  # noqa: N802
@@ -152,12 +163,14 @@ class VehicleItem(PixelItem):
             return QRectF()
         px = self.pixel()
         reach = self._reach_px(px)
-        half_w = half_h = reach + self.PAD_PX
+        back = ahead = half_h = reach + self.PAD_PX
         if self.text:  # the box is kept while labels are hidden: showing them needs no new rect
             tw, th = self._text_box
-            half_w = max(half_w, reach + 6 + tw + self.PAD_PX)  # either side: any view flip
+            ahead = reach + 6 + tw + self.PAD_PX  # the box sits right of the body on screen
             half_h = max(half_h, th / 2 + self.PAD_PX)
-        return QRectF(self.x - half_w * px, self.y - half_h * px, 2 * half_w * px, 2 * half_h * px)
+        if not self.x_grows_right():
+            back, ahead = ahead, back
+        return QRectF(self.x - back * px, self.y - half_h * px, (back + ahead) * px, 2 * half_h * px)
 
     def paint(self, p: QPainter, *args: object) -> None:
         length, width = self.footprint
@@ -219,6 +232,9 @@ class TrailItem(pg.GraphicsObject):
         self.trail = Trail(max_age=style.TRAIL_SECONDS)
         self._clock = clock
         self._rect = QRectF()
+        # paint() gets the exposed part: a repaint under the vehicle strokes the few segments
+        # there, not the whole 30 s trail
+        self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemUsesExtendedStyleOption, True)
 
     def add(self, x: float, y: float) -> None:
         """Add a position: repaints the newest segment only, while the trail stays inside its
@@ -261,9 +277,10 @@ class TrailItem(pg.GraphicsObject):
             return
         age = np.clip((now - s[:, 0]) / self.trail.max_age, 0.0, 1.0)
         bucket = np.minimum((age * self.BUCKETS).astype(int), self.BUCKETS - 1)
+        shown = self._exposed_segments(p, s, args[0] if args else None)
         p.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         for b in range(self.BUCKETS):
-            seg = np.nonzero(bucket[1:] == b)[0]  # segment i runs from sample i to i + 1
+            seg = np.nonzero((bucket[1:] == b) & shown)[0]  # segment i runs from sample i to i + 1
             if not seg.size:
                 continue
             x = np.stack([s[seg, 1], s[seg + 1, 1]], axis=1).ravel()
@@ -277,6 +294,20 @@ class TrailItem(pg.GraphicsObject):
             pen.setCapStyle(Qt.PenCapStyle.RoundCap)
             p.setPen(pen)
             p.drawPath(path_from_arrays(x, y, conn))
+
+
+    @staticmethod
+    def _exposed_segments(p: QPainter, s: np.ndarray, option: object) -> np.ndarray:
+        """Per segment: does it touch the exposed rect (with the pen's width around it)?"""
+        rect = getattr(option, "exposedRect", None)
+        n = len(s) - 1
+        if rect is None or rect.isEmpty():
+            return np.ones(n, dtype=bool)
+        m = 4.0 / device_scale(p)  # the 2.2 px pen and its antialiasing, in metres
+        x0, x1 = np.minimum(s[:-1, 1], s[1:, 1]), np.maximum(s[:-1, 1], s[1:, 1])
+        y0, y1 = np.minimum(s[:-1, 2], s[1:, 2]), np.maximum(s[:-1, 2], s[1:, 2])
+        return ((x1 >= rect.left() - m) & (x0 <= rect.right() + m)
+                & (y1 >= rect.top() - m) & (y0 <= rect.bottom() + m))
 
 
 class RouteItem(pg.GraphicsObject):
