@@ -22,7 +22,7 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QGuiApplication, QKeyEvent
-from PySide6.QtWidgets import QMenu, QWidget
+from PySide6.QtWidgets import QGraphicsItem, QMenu, QWidget
 
 from kctool.maps import MapFileError, Point, RouteError, SiteMap, geometry_of, load_map
 from kctool.maps.model import AREA_CLASSES
@@ -197,6 +197,9 @@ class MapView(pg.PlotWidget):
             ax.setPen(pg.mkPen(colour(self._theme.axis)))
             ax.setTextPen(pg.mkPen(colour(self._theme.axis)))
             ax.setStyle(tickLength=-5)
+            # the grid is drawn by the axes over the whole canvas: blitted from a cache when a
+            # vehicle moves, drawn again when the range or the pens change
+            ax.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self.setBackground(colour(self._theme.background))
 
     def set_theme(self, name: str) -> None:

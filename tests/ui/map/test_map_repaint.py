@@ -158,10 +158,17 @@ def test_the_cached_layers_look_as_drawn_directly(warehouse_view, clock, qtbot) 
     from PySide6.QtWidgets import QGraphicsItem
 
     view = warehouse_view
-    _drive(view, clock, 20)
+    _drive(view, clock, 10)
+    _settle(qtbot)
+    view.view_box.scaleBy((0.7, 0.7))  # caches made for one view, then the view zoomed and panned
+    view.view_box.translateBy(x=2.5, y=-1.5)
+    _settle(qtbot)
+    _drive(view, clock, 10, start=10)
     _settle(qtbot)
     cached = _pixels(_image(view))
-    layers = [view.curves, view.forbidden, view.arrows, view.labels, *view.points.values(), *view.areas.values()]
+    axes = [view.getPlotItem().getAxis(name) for name in ("left", "bottom")]
+    layers = [view.curves, view.forbidden, view.arrows, view.labels, *view.points.values(), *view.areas.values(),
+              *axes]
     assert all(x.cacheMode() is QGraphicsItem.CacheMode.DeviceCoordinateCache for x in layers)
     for layer in layers:
         layer.setCacheMode(QGraphicsItem.CacheMode.NoCache)
