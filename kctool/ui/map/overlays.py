@@ -225,6 +225,9 @@ class TrailItem(pg.GraphicsObject):
     """The last `style.TRAIL_SECONDS` of a vehicle's positions, fading with age."""
 
     BUCKETS = 8
+    #: At most this long (s) between two repaints of the whole trail while positions come in
+    #: (the older segments' fade; without positions the map dock's timer refreshes it).
+    REFADE_S = 1.0
 
     def __init__(self, colour_spec: str, clock: Callable[[], float]) -> None:
         super().__init__()
@@ -232,6 +235,7 @@ class TrailItem(pg.GraphicsObject):
         self.trail = Trail(max_age=style.TRAIL_SECONDS)
         self._clock = clock
         self._rect = QRectF()
+        self._faded_at = -math.inf
         # paint() gets the exposed part: a repaint under the vehicle strokes the few segments
         # there, not the whole 30 s trail
         self.setFlag(QGraphicsItem.GraphicsItemFlag.ItemUsesExtendedStyleOption, True)
@@ -240,8 +244,9 @@ class TrailItem(pg.GraphicsObject):
         """Add a position: repaints the newest segment only, while the trail stays inside its
         rect (grown with room ahead, so that is most of the time); the older segments fade on
         the periodic refresh (`update()`, `MapView.refresh_trails`)."""
-        self.trail.add(self._clock(), x, y)
-        s = self.trail.samples(self._clock())
+        now = self._clock()
+        self.trail.add(now, x, y)
+        s = self.trail.samples(now)
         if not len(s):
             if not self._rect.isEmpty():
                 self.prepareGeometryChange()
@@ -253,6 +258,10 @@ class TrailItem(pg.GraphicsObject):
         roomy = tight.adjusted(-grow, -grow, grow, grow)
         area = self._rect.width() * self._rect.height()
         if self._rect.contains(tight) and area <= 2.0 * roomy.width() * roomy.height():
+            if now - self._faded_at >= self.REFADE_S:
+                self._faded_at = now
+                self.update()
+                return
             last = s[-2:, 1:]
             (lx0, ly0), (lx1, ly1) = last.min(axis=0), last.max(axis=0)
             self.update(QRectF(lx0 - 1, ly0 - 1, lx1 - lx0 + 2, ly1 - ly0 + 2))

@@ -180,3 +180,35 @@ def test_the_cached_layers_look_as_drawn_directly(warehouse_view, clock, qtbot) 
     # (measured: at most 30 in a channel); a missing, moved or other label differs by ~200
     off = int((delta > 48).sum())
     assert off <= 20, f"{off} pixels differ between cached and direct drawing (worst {delta.max()})"
+
+
+def _on_screen(view) -> np.ndarray | None:  # noqa: ANN001
+    """What the window shows now (its backing store), not a fresh render."""
+    shot = view.screen().grabWindow(view.winId()).toImage()
+    if shot.isNull() or shot.width() < view.width():
+        return None
+    return _pixels(shot.convertToFormat(QImage.Format.Format_RGB32))
+
+
+def test_moving_leaves_no_smears(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    """After 15 s of small repaints (vehicle, label, trail) the canvas on screen is what a full
+    repaint draws: nothing left behind where the vehicle or its label was."""
+    import pytest
+
+    view = warehouse_view
+    for i in range(300):
+        clock.now += 0.05
+        t = i * 0.05
+        view.update_vehicle("agv", 30 + 8 * math.cos(t / 3), 20 + 8 * math.sin(t / 3), t / 3 + 1.57,
+                            confidence=0.9, task_status=2, label="vehicle label")
+        QApplication.processEvents()
+    incremental = _on_screen(view)
+    if incremental is None:
+        pytest.skip("this platform cannot grab the window's backing store")
+    view.viewport().repaint()
+    QApplication.processEvents()
+    full = _on_screen(view)
+    delta = np.abs(incremental.view(np.uint8).astype(int) - full.view(np.uint8).astype(int))
+    delta = delta.reshape(incremental.shape + (4,)).max(axis=2)
+    off = int((delta > 48).sum())  # the trail's fade is at most 1 s behind: a few pixels
+    assert off <= 30, f"{off} pixels on screen differ from a full repaint (worst {delta.max()})"
