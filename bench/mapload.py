@@ -88,14 +88,31 @@ def _breakdown(data: bytes, path: Path, floor_s: float, load_s: float) -> list[s
     import cProfile
     import pstats
 
+    from kctool.maps import parser
+    from kctool.maps.model import CurveEnd
+
     stream = min(_best(lambda: _stream(data), 1) for _ in range(2))
     walk = min(_best(lambda: _walk(data), 1) for _ in range(2))
+
+    def end_without_copy(reader, el):  # noqa: ANN001, ANN202 - what skipping the copies would save
+        text = el.get("id")
+        point_id = reader.point_ids.get(text)
+        point_id = reader.curve_end_id(el, text) if point_id is None else point_id
+        return parser._new_tuple(CurveEnd, (point_id, None, None))  # noqa: SLF001
+
+    real = parser._Reader.curve_end  # noqa: SLF001
+    parser._Reader.curve_end = end_without_copy  # noqa: SLF001
+    try:
+        no_copy = min(_best(lambda: load_map(path, max_bytes=1 << 31), 1) for _ in range(2))
+    finally:
+        parser._Reader.curve_end = real  # noqa: SLF001
     out = ["  where it goes (process CPU s, min of 2):",
            f"    lxml floor (iterparse, every element's attributes)       {floor_s:6.3f}",
            f"    our XML stream alone (parse + free each element)         {stream:6.3f}",
            f"    + reading the attributes the model needs                 {walk:6.3f}  ({walk / floor_s:.2f}x floor)",
            f"    load_map: + typed values, ~110k model objects, lists     {load_s:6.3f}  "
            f"(+{load_s - walk:.3f} s Python over the reading)",
+           f"    load_map not reading curve ends' embedded copies (no stale check possible) {no_copy:6.3f}",
            "  cProfile, one load, own time:"]
     prof = cProfile.Profile()
     prof.enable()
@@ -106,10 +123,12 @@ def _breakdown(data: bytes, path: Path, floor_s: float, load_s: float) -> list[s
     for (file, line, name), (_cc, nc, tt, _ct, _callers) in rows[:7]:
         where = name if file == "~" else f"{Path(file).name}:{line} {name}"
         out.append(f"    {tt / total:5.1%}  {nc:7d} calls  {where}")
-    out.append(f"  why: the lxml part (stream and reading) is {walk / floor_s:.2f}x the floor; the rest is one "
-               "typed conversion and one frozen model object per element (110k), each a Python-level "
-               "step, already generated per attribute layout and built without the dataclass __init__; "
-               "what is left would need the model built outside Python (a C extension)")
+    out.append(f"  why: reading what the model needs through lxml is already {walk / floor_s:.2f}x the floor "
+               "(each attribute read makes a str, each child a proxy); the embedded copies' coordinate "
+               "texts are parsed once per distinct text (a dict hit), so resolving ends by id saves only "
+               f"their reading, {load_s - no_copy:+.3f} s, and loses the stale-copy check; the rest is "
+               "one typed conversion and one frozen model object per element (110k), each a Python "
+               "step, generated per attribute layout and built without the dataclass __init__")
     return out
 
 

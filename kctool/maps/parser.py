@@ -84,8 +84,10 @@ def _builder(cls: type) -> Callable[[list[Any]], Any]:
     map). Here the fields are stored into an instance of a mutable twin class with the same
     slots (plain slot stores, a few ns each), and the instance then becomes a `cls` by
     ``__class__`` assignment, which Python allows between classes with identical layouts
-    (it raises TypeError otherwise, checked once below). Nothing else differs: the model
-    classes have no ``__post_init__`` and the caller passes a value for every field."""
+    (it raises TypeError otherwise, checked once below; the twin is not frozen, so a plain
+    ``obj.__class__ = cls`` does it, at a quarter of ``object.__setattr__``'s cost). Nothing
+    else differs: the model classes have no ``__post_init__`` and the caller passes a value
+    for every field."""
     fields = dataclasses.fields(cls)
     names = tuple(f.name for f in fields)
     if getattr(cls, "__slots__", None) != names or cls.__bases__ != (object,) or hasattr(
@@ -101,10 +103,10 @@ def _builder(cls: type) -> Callable[[list[Any]], Any]:
         "def build(values):\n"
         "    obj = new(twin)\n"
         f"    {targets}, = values\n"
-        "    set_attr(obj, '__class__', cls)\n"
+        "    obj.__class__ = cls\n"
         "    return obj\n"
     )
-    scope = {"new": _new, "twin": twin, "cls": cls, "set_attr": object.__setattr__}
+    scope = {"new": _new, "twin": twin, "cls": cls}
     exec(code, scope)  # noqa: S102 - code built above from the dataclass's own field names
     build = scope["build"]
     build.__doc__ = f"{cls.__name__} from the values of its {len(names)} fields, in order"
