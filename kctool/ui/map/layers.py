@@ -63,6 +63,9 @@ def device_scale(painter: QPainter) -> float:
 
 #: half the device-pixel box a vehicle and its text box keep free of point labels
 RESERVED_W, RESERVED_H = 150.0, 28.0
+#: how far (device px) a vehicle moves before the labels are thinned again around it: the label
+#: layer is cached, a pose update does not repaint it below this (the grid cell of the thinning)
+RESERVED_STEP_PX = 16.0
 
 
 def to_device(painter: QPainter, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -589,6 +592,24 @@ class LabelLayer(MapLayer):
         self._pen = QPen(colour(text_spec))
         self.update()
 
+    @property
+    def reserved(self) -> list[tuple[float, float]]:
+        return self._reserved
+
+    @reserved.setter
+    def reserved(self, points: list[tuple[float, float]]) -> None:
+        """Set on every pose update: the labels are drawn again (from their cache otherwise)
+        only once a vehicle is `RESERVED_STEP_PX` from where the last drawing kept free."""
+        self._reserved = points = list(points)
+        drawn = getattr(self, "_reserved_drawn", None)
+        if drawn is None:  # not drawn yet
+            return
+        scale = self._drawn_scale
+        if len(points) != len(drawn) or any(math.hypot(x - a, y - b) * scale >= RESERVED_STEP_PX
+                                             for (x, y), (a, b) in zip(points, drawn)):
+            self._reserved_drawn = None  # one update until the next paint
+            self.update()
+
     def set_points(self, xy: np.ndarray, ids: list[str], names: list[str]) -> None:
         self.xy = np.asarray(xy, dtype=float).reshape(-1, 2)
         self.ids, self.names = ids, names
@@ -605,6 +626,7 @@ class LabelLayer(MapLayer):
 
     def paint(self, p: QPainter, *args: object) -> None:
         self.last_count = 0
+        self._reserved_drawn, self._drawn_scale = list(self._reserved), device_scale(p)
         idx = self.visible_indices(self.viewRect())
         if idx is None or not idx.size:
             return

@@ -58,6 +58,7 @@ def test_a_pose_update_repaints_a_small_part_and_not_the_static_layers(warehouse
     view = warehouse_view
     view.fit_to_map()
     _drive(view, clock, 40)
+    view.labels.update()  # thinned around the vehicle where it is now
     _settle(qtbot)
     vp = view.viewport()
     rec = PaintRecorder(vp)
@@ -212,3 +213,19 @@ def test_moving_leaves_no_smears(warehouse_view, clock, qtbot) -> None:  # noqa:
     delta = delta.reshape(incremental.shape + (4,)).max(axis=2)
     off = int((delta > 48).sum())  # the trail's fade is at most 1 s behind: a few pixels
     assert off <= 30, f"{off} pixels on screen differ from a full repaint (worst {delta.max()})"
+
+
+def test_labels_give_way_again_only_once_the_vehicle_moved_a_cell(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    view = warehouse_view
+    view.update_vehicle("agv", 30, 20, 0.0)
+    view.labels.update()
+    _settle(qtbot)
+    px = view.pixel_size()
+    _sentinels(view)
+    view.update_vehicle("agv", 30 + 3 * px, 20, 0.0)  # 3 px: the same cells stay free
+    _settle(qtbot)
+    assert view.labels.last_count == -1, "the labels were drawn again for a 3 px move"
+    view.update_vehicle("agv", 30 + 40 * px, 20, 0.0)  # 40 px: thinned around the new place
+    _settle(qtbot)
+    assert view.labels.last_count != -1, "the labels did not make room at the vehicle's new place"
+    assert view.curves.last_level is None, "only the labels are drawn again, not the curves"
