@@ -35,8 +35,9 @@ class StopNow(CodeTable):
     AT_ONCE = 1, "立即平缓停止", "stop at once, gently"
 
 
-PAUSE, RESUME, CANCEL, FORK_LIFT, TRAY_LIFT = (ActionType.PAUSE, ActionType.RESUME, ActionType.CANCEL,
-                                               ActionType.FORK_LIFT, ActionType.TRAY_LIFT)
+#: plain ints (they end up in widgets' item data, where an enum member would not compare equal)
+PAUSE, RESUME, CANCEL, FORK_LIFT, TRAY_LIFT = (int(m) for m in (ActionType.PAUSE, ActionType.RESUME, ActionType.CANCEL,
+                                                               ActionType.FORK_LIFT, ActionType.TRAY_LIFT))
 ACTION_TYPES = choices(ActionType)
 EXEC_MODES = choices(ExecMode)
 STOP_NOW = choices(StopNow)

@@ -15,7 +15,7 @@ from kctool.protocol.commands.dispatch import ActionState, ActionStatus, AgvStat
 from kctool.protocol.events import describe_event
 from kctool.protocol.schema import schema_of
 
-AGV_IDLE = AgvState.IDLE
+AGV_IDLE = int(AgvState.IDLE)
 
 
 def _label_table(layout, name: str) -> dict[int, tuple[str, str]]:
@@ -26,7 +26,8 @@ def _label_table(layout, name: str) -> dict[int, tuple[str, str]]:
 
 AGV_STATES = _label_table(RunningStatus, "agv_state")
 ACTION_STATES = _label_table(ActionStatus, "state")
-ACTION_FINISHED, ACTION_FAILED, ACTION_CANCELLED = ActionState.FINISHED, ActionState.FAILED, ActionState.CANCELLED
+ACTION_FINISHED, ACTION_FAILED, ACTION_CANCELLED = (int(s) for s in (ActionState.FINISHED, ActionState.FAILED,
+                                                                     ActionState.CANCELLED))
 
 
 def label(table: dict[int, tuple[str, str]], code: int, lang: str = "en") -> str:
