@@ -46,7 +46,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Any
 
-from PySide6.QtCore import QObject, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QTimer, Signal
 from PySide6.QtWidgets import QApplication
 
 from kctool.errors import KctoolError, LocalProtocolError
@@ -58,6 +58,7 @@ from kctool.protocol.registry import Command, Effect
 from kctool.session.events import Exchange, ExchangeState
 from kctool.session.profile import ConnectionProfile
 from kctool.ui import i18n
+from kctool.ui.live_text import Msg, render
 from kctool.ui.connection import AMBER, GOOD, IDLE, RED, SIMULATOR_KEY, ConnectionBar, ProfileStore
 from kctool.ui.connection.doctor import FAIL, Check, ConnectionDoctor, DoctorDialog
 from kctool.ui.connection.network import local_ipv4
@@ -74,6 +75,28 @@ GATED_EFFECTS = frozenset({Effect.MOTION, Effect.WRITE})
 LASER, QR, MAGNETIC, ORDER = N.LASER, N.QR, N.MAGNETIC, N.ORDER
 STOP_ACTION_BASE = N.STOP_ACTION_BASE
 motion_effect, is_cancel, MotionTracker = N.motion_effect, N.is_cancel, N.MotionTracker
+
+
+CTX = "AppController"  # the catalogue context of this class's texts
+
+
+def _msg(source: str) -> Msg:
+    """A short text of this class kept as a record (sources marked where they are written)."""
+    return Msg(CTX, source)
+
+
+def _command_name(command: Command):
+    """'0x16 Navigate' in the language current when it is shown."""
+    return lambda: f"{command.hex} {command.name(i18n.lang())}"
+
+
+# short texts passed through `_msg`, marked for lupdate
+_MARKED = (
+    QT_TRANSLATE_NOOP("AppController", "no socket"), QT_TRANSLATE_NOOP("AppController", "stopped"),
+    QT_TRANSLATE_NOOP("AppController", "nothing to stop"), QT_TRANSLATE_NOOP("AppController", "no reply"),
+    QT_TRANSLATE_NOOP("AppController", "retrying"), QT_TRANSLATE_NOOP("AppController", "socket error"),
+    QT_TRANSLATE_NOOP("AppController", " (navigation unknown: every cancel)"),
+)
 
 
 class _Tag:
@@ -253,9 +276,9 @@ class AppController(QObject):
                 self.window.show_sending(first.command, first.sequence)
         names = ", ".join(f"{ex.command.hex}" for ex in rnd.exchanges)
         self._stop_outcome = None
-        self.window.statusBar().showMessage(  # stays until the outcome replaces it
-            self.tr("STOP: sent {names}{more}").format(
-                names=names or "—", more=self.tr(" (navigation unknown: every cancel)") if unknown else ""))
+        self.window.show_status(  # stays until the outcome replaces it
+            Msg(CTX, QT_TRANSLATE_NOOP("AppController", "STOP: sent {names}{more}"), names=names or "—",
+                more=_msg(" (navigation unknown: every cancel)") if unknown else ""))
         self._update_preview()
         return rnd
 
@@ -283,7 +306,7 @@ class AppController(QObject):
         if self.profiles.is_simulator() and not self.simulator.running:
             return False, self.tr("The built-in simulator is stopped: Simulator ▸ Start simulator")
         if self._socket_problem:
-            return False, self._socket_problem
+            return False, render(self._socket_problem)
         return True, ""
 
     def _disarmed_reason(self) -> str:
@@ -303,8 +326,8 @@ class AppController(QObject):
         self.window.set_connected(ok, why)
         self.connected_changed.emit(ok)
         if not ok:
-            self.bar.set_status(RED if self._socket_problem else IDLE, why,
-                                self.tr("no socket") if self._socket_problem else self.tr("stopped"))
+            self.bar.set_status(RED if self._socket_problem else IDLE, Msg(None, "{why}", why=lambda: self.connected()[1]),
+                                _msg("no socket") if self._socket_problem else _msg("stopped"))
 
     def _update_preview(self) -> None:
         self.window.set_preview_header(sequence=self.bridge.session.peek_sequence(),
@@ -323,13 +346,15 @@ class AppController(QObject):
                     self.motion = MotionTracker()
             self._socket_problem = ""
             if self.bridge.local_port == 0:
-                self._socket_problem = self.tr("Cannot send from adapter {ip}: it is not an address of this "
-                                               "machine").format(ip=p.bind_address or "any")
+                self._socket_problem = Msg(CTX, QT_TRANSLATE_NOOP(
+                    "AppController", "Cannot send from adapter {ip}: it is not an address of this machine"),
+                    ip=p.bind_address or "any")
         if disarm and self._armed:
             self._armed = False
             self.armed_changed.emit(False)
         if changed:
-            self.bar.set_status(IDLE, self.tr("Idle: nothing sent to {name} yet").format(name=p.name))
+            self.bar.set_status(IDLE, Msg(CTX, QT_TRANSLATE_NOOP("AppController", "Idle: nothing sent to {name} yet"),
+                                          name=p.name))
         self._update_arming()
         self._update_connected()
         self._update_preview()
@@ -339,21 +364,24 @@ class AppController(QObject):
     # status light -------------------------------------------------------------------------------
     def _light_for_reply(self, ex: Exchange, packet: Packet, rtt: float) -> None:
         when = time.strftime("%H:%M:%S")
-        name = f"{ex.command.hex} {ex.command.name(i18n.lang())}"
+        name = _command_name(ex.command)  # kept as a record: rendered again in a new language
         code = packet.exec_code
         if ex.tag is self._stop_tag and code == NOTHING_TO_CANCEL:  # a cancel with nothing to cancel: calm
-            self.bar.set_status(GOOD, self.tr("{cmd}: nothing to stop at {when}").format(cmd=name, when=when),
-                                self.tr("nothing to stop"))
+            self.bar.set_status(GOOD, Msg(CTX, QT_TRANSLATE_NOOP("AppController", "{cmd}: nothing to stop at {when}"),
+                                          cmd=name, when=when), _msg("nothing to stop"))
         elif code not in (0, None):
-            self.bar.set_status(AMBER, self.tr("{cmd}: answered exec 0x{code:02X} ({meaning}) at {when}").format(
-                cmd=name, code=code, meaning=packet.exec_meaning(i18n.lang()), when=when), f"exec 0x{code:02X}")
+            self.bar.set_status(AMBER, Msg(CTX, QT_TRANSLATE_NOOP(
+                "AppController", "{cmd}: answered exec 0x{code:02X} ({meaning}) at {when}"),
+                cmd=name, code=code, meaning=lambda: packet.exec_meaning(i18n.lang()), when=when),
+                f"exec 0x{code:02X}")
         elif ex.attempts > 1:
-            self.bar.set_status(AMBER, self.tr("{cmd}: answered after {n} attempts ({ms} ms) at {when}").format(
+            self.bar.set_status(AMBER, Msg(CTX, QT_TRANSLATE_NOOP(
+                "AppController", "{cmd}: answered after {n} attempts ({ms} ms) at {when}"),
                 cmd=name, n=ex.attempts, ms=f"{rtt * 1000:.1f}", when=when),
-                self.tr("{n} tries").format(n=ex.attempts))
+                Msg(CTX, QT_TRANSLATE_NOOP("AppController", "{n} tries"), n=ex.attempts))
         else:
-            self.bar.set_status(GOOD, self.tr("{cmd}: answered in {ms} ms at {when}").format(
-                cmd=name, ms=f"{rtt * 1000:.1f}", when=when), f"{rtt * 1000:.1f} ms")
+            self.bar.set_status(GOOD, Msg(CTX, QT_TRANSLATE_NOOP("AppController", "{cmd}: answered in {ms} ms at {when}"),
+                                          cmd=name, ms=f"{rtt * 1000:.1f}", when=when), f"{rtt * 1000:.1f} ms")
 
     # slots ------------------------------------------------------------------------------------
     def on_window_send_requested(self, command: Command, body: dict) -> None:
@@ -392,16 +420,17 @@ class AppController(QObject):
 
     def on_bridge_timed_out(self, ex: Exchange) -> None:
         self.motion.observe(ex.command, ex.body, "timeout")
-        self.bar.set_status(RED, self.tr("{cmd}: no reply from {ep} within {ms} ms ({n} attempt(s)) at {when}").format(
-            cmd=f"{ex.command.hex} {ex.command.name(i18n.lang())}", ep=ex.endpoint, ms=int(ex.timeout * 1000),
-            n=ex.attempts, when=time.strftime("%H:%M:%S")), self.tr("no reply"))
+        self.bar.set_status(RED, Msg(CTX, QT_TRANSLATE_NOOP(
+            "AppController", "{cmd}: no reply from {ep} within {ms} ms ({n} attempt(s)) at {when}"),
+            cmd=_command_name(ex.command), ep=ex.endpoint, ms=int(ex.timeout * 1000),
+            n=ex.attempts, when=time.strftime("%H:%M:%S")), _msg("no reply"))
         if ex is self._shown and ex.tag is not self._stop_tag:
             self.window.show_timeout(ex.command, ex.timeout * 1000.0, ex.attempts)
         self._check_stop_done()
 
     def on_bridge_retrying(self, ex: Exchange, attempt: int) -> None:
-        self.bar.set_status(AMBER, self.tr("{cmd}: no reply yet, attempt {n}").format(cmd=ex.command.hex, n=attempt),
-                            self.tr("retrying"))
+        self.bar.set_status(AMBER, Msg(CTX, QT_TRANSLATE_NOOP("AppController", "{cmd}: no reply yet, attempt {n}"),
+                                       cmd=ex.command.hex, n=attempt), _msg("retrying"))
 
     def on_bridge_cancelled(self, ex: Exchange) -> None:
         if ex is self._shown:
@@ -411,8 +440,9 @@ class AppController(QObject):
         self._check_stop_done()
 
     def on_bridge_socket_error(self, message: str) -> None:
-        self.bar.set_status(RED, self.tr("Socket error: {why}").format(why=message), self.tr("socket error"))
-        self.window.statusBar().showMessage(self.tr("Socket error: {why}").format(why=message), 10000)
+        text = Msg(CTX, QT_TRANSLATE_NOOP("AppController", "Socket error: {why}"), why=message)
+        self.bar.set_status(RED, text, _msg("socket error"))
+        self.window.show_status(text, 10000)
 
     def on_bridge_datagram_sent(self, _event) -> None:
         self._update_preview()

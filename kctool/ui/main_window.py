@@ -25,7 +25,9 @@ Public API for the session wiring (the lead's `session_bridge`)::
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, Signal
+import time
+
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QDockWidget, QLabel, QMainWindow, QPushButton, QSizePolicy, QToolBar, QWidget,
@@ -37,6 +39,7 @@ from kctool.protocol.codec import Packet
 from kctool.protocol.registry import Command
 from kctool.ui import i18n
 from kctool.ui.commands.view import CommandTree
+from kctool.ui.live_text import Msg, render
 from kctool.ui.presets.dock import PresetsPanel
 from kctool.ui.settings import LAYOUT_VERSION, Settings
 from kctool.ui.stopkeys import StopKeyFilter
@@ -278,7 +281,8 @@ class MainWindow(QMainWindow):
                 self.tr("Preset “{name}” loaded; {n} value(s) no longer fit: they are marked in the "
                         "form and block Send until fixed:").format(name=_esc(preset.name), n=len(res.dropped))
                 + f"<ul style='margin:2px 0 0 -20px'>{items}{more}</ul>", "warning")
-        self.statusBar().showMessage(self.tr("Loaded preset “{name}”").format(name=preset.name), 5000)
+        self.show_status(Msg("MainWindow", QT_TRANSLATE_NOOP("MainWindow", "Loaded preset “{name}”"),
+                             name=preset.name), 5000)
         return res.dropped
 
     def _show_dropped_values(self, preset: Preset, dropped: list[Dropped]) -> None:
@@ -373,9 +377,31 @@ class MainWindow(QMainWindow):
 
     # translation ------------------------------------------------------------------------------
 
+    def show_status(self, text: Msg | str, timeout_ms: int = 0) -> None:
+        """A status-bar line kept as its record (a `Msg`): a language switch shows it again in the
+        new language, for the time it has left."""
+        until = time.monotonic() + timeout_ms / 1000.0 if timeout_ms else None
+        shown = render(text)
+        self._status_record = (text, shown, until)
+        self.statusBar().showMessage(shown, timeout_ms)
+
+    def _retranslate_status(self) -> None:
+        bar = self.statusBar()
+        rec = getattr(self, "_status_record", None)
+        current = bar.currentMessage()
+        if rec is not None and current and current == rec[1]:
+            text, _shown, until = rec
+            left = 0 if until is None else int((until - time.monotonic()) * 1000)
+            if until is None or left > 0:
+                self.show_status(text, left)
+                return
+        if current:  # a line handed over as plain text (no record): it cannot follow the language
+            bar.clearMessage()
+
     def retranslate(self, *_args) -> None:
-        # a status line written in the old language goes (owners that can, re-write theirs: STOP)
-        self.statusBar().clearMessage()
+        # a status line kept as a record is shown in the new language; a plain one goes
+        # (owners that can re-write theirs: STOP's outcome)
+        self._retranslate_status()
         self.setWindowTitle(self.tr("kctool — MRC workbench (UDP 2.0)"))
         for key, dock in self.docks.items():
             dock.setWindowTitle(self._dock_titles[key]())
@@ -419,7 +445,7 @@ class MainWindow(QMainWindow):
 
     def on_stop_button_clicked(self) -> None:
         self.workbench.stop_repeat()
-        self.statusBar().showMessage(self.tr("STOP requested"))  # before: what was sent replaces it
+        self.show_status(Msg("MainWindow", QT_TRANSLATE_NOOP("MainWindow", "STOP requested")))  # what was sent replaces it
         self.stop_requested.emit()
 
     def on_find_shortcut_activated(self) -> None:

@@ -12,6 +12,7 @@ from PySide6.QtWidgets import (
     QAbstractButton, QComboBox, QDockWidget, QGroupBox, QHeaderView, QLabel, QLineEdit, QTabBar, QTabWidget,
 )
 
+from kctool.protocol import REGISTRY
 from kctool.resources import resource_path
 from kctool.ui import i18n
 from kctool.ui.workspaces import WORKSPACES
@@ -100,3 +101,41 @@ def test_the_vehicle_label_follows_the_language(qtbot, app):
     qtbot.waitUntil(lambda: view.vehicle_item(vid).text.startswith("Built-in simulator"), timeout=3000)
     i18n.set_language("zh")
     qtbot.waitUntil(lambda: view.vehicle_item(vid).text.startswith("内置仿真器"), timeout=3000)
+
+
+def test_text_written_before_the_switch_follows_it(qtbot, app, store, tmp_path):
+    """Live text kept as records: the status bar, the task log, the task status line and the
+    connection light's text, all written in English, read Chinese after the switch."""
+    window, controller = app
+    window.workspaces.switch("tasks")
+    qr = controller.tasks.qr
+    qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, heading=0, speed=80) for i in range(2)])
+    with qtbot.waitSignal(qr.upload_finished, timeout=10000):
+        assert qr.send()
+    assert qr.save_to(tmp_path / "task.json")
+    with qtbot.waitSignal(controller.bridge.reply_received, timeout=5000):
+        controller.send(0x17)
+    qtbot.waitUntil(lambda: "answered" in controller.bar.status()[1], timeout=3000)
+    preset = store.create("", "p1", REGISTRY.get(0x17), {})
+    window.load_preset(preset)
+    log_en, status_en = qr.log.toPlainText(), qr.status_label.text()
+    assert "acknowledged" in log_en and "saved" in log_en and "acknowledged" in status_en
+    assert "Loaded preset" in window.statusBar().currentMessage()
+    light_en = controller.bar.status_light.toolTip()
+    assert "answered" in light_en
+
+    window.set_language("zh")
+    # the task log: the same lines, none left in English
+    log_zh = qr.log.toPlainText()
+    assert len(log_zh.splitlines()) == len(log_en.splitlines())
+    assert not ENGLISH.findall(log_zh.replace(str(tmp_path), "")), log_zh
+    assert "已确认" in log_zh and "已保存" in log_zh and str(tmp_path) in log_zh
+    assert "已确认" in qr.status_label.text() and "acknowledged" not in qr.status_label.text()
+    # the status bar line is still there, re-rendered
+    assert window.statusBar().currentMessage() == "已加载预设“p1”"
+    # the connection light's tooltip keeps its time and numbers, in Chinese
+    light_zh = controller.bar.status_light.toolTip()
+    assert "answered" not in light_zh and "应答" in light_zh
+    assert light_en.split(": ")[-1].split()[-1] in light_zh  # the same time stamp
+    window.set_language("en")  # and back
+    assert qr.log.toPlainText() == log_en and controller.bar.status_light.toolTip() == light_en

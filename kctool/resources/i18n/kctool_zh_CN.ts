@@ -121,7 +121,6 @@
     <name>AppController</name>
     <message>
         <source>STOP: sent {names}{more}</source>
-        <extracomment>what arming gates the navigation rules (what starts / ends which navigation, STOP&apos;s cancels) are declared with the commands and derived, Qt-free, in kctool.protocol.navigation</extracomment>
         <translation>停车：已发送 {names}{more}</translation>
     </message>
     <message>
@@ -138,6 +137,7 @@
     </message>
     <message>
         <source>no socket</source>
+        <extracomment>what arming gates the navigation rules (what starts / ends which navigation, STOP&apos;s cancels) are declared with the commands and derived, Qt-free, in kctool.protocol.navigation</extracomment>
         <translation>无套接字</translation>
     </message>
     <message>
@@ -2845,8 +2845,40 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>任务命令</translation>
     </message>
     <message>
+        <source>{cmd}: {n} packet(s)…</source>
+        <translation>{cmd}：{n} 个数据包…</translation>
+    </message>
+    <message>
+        <source>{kind}: {segments} segment(s) in {packets} packet(s)</source>
+        <translation>{kind}：{segments} 个任务段，分 {packets} 个数据包</translation>
+    </message>
+    <message>
+        <source>packet {n}/{total}{at}, {segments} segment(s): sent</source>
+        <translation>数据包 {n}/{total}{at}，{segments} 个任务段：已发送</translation>
+    </message>
+    <message>
+        <source>packet {n}/{total}{at}, {segments} segment(s): acknowledged ({ms} ms)</source>
+        <translation>数据包 {n}/{total}{at}，{segments} 个任务段：已确认（{ms} ms）</translation>
+    </message>
+    <message>
         <source>{packets} packet(s), {segments} segment(s) acknowledged</source>
         <translation>{packets} 个数据包、{segments} 个任务段已确认</translation>
+    </message>
+    <message>
+        <source>saved {path}</source>
+        <translation>已保存 {path}</translation>
+    </message>
+    <message>
+        <source>loaded {path}</source>
+        <translation>已加载 {path}</translation>
+    </message>
+    <message>
+        <source>{n} segment(s) did not fit {cmd} and were left out</source>
+        <translation>{n} 个任务段不适用于 {cmd}，已略去</translation>
+    </message>
+    <message>
+        <source>built {n} segment(s) from map points {ids}</source>
+        <translation>已由地图点 {ids} 生成 {n} 个任务段</translation>
     </message>
 </context>
 <context>
@@ -3083,6 +3115,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     <name>Workbench</name>
     <message>
         <source>Repeat every</source>
+        <extracomment>(code, body) -&gt; True for requests arming never gates (cancels); set by the controller</extracomment>
         <translation>循环发送，间隔</translation>
     </message>
     <message>

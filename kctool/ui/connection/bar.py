@@ -31,6 +31,7 @@ from kctool.ui import i18n
 from kctool.ui.connection.endpoints import EndpointsDialog
 from kctool.ui.connection.network import LocalAddress, local_ipv4
 from kctool.ui.connection.profiles import SIMULATOR_KEY, ProfileStore
+from kctool.ui.live_text import Msg, render
 
 AUTH_RE = re.compile(r"^[0-9A-Fa-f]{32}$")
 IDLE, GOOD, AMBER, RED = "idle", "ok", "warn", "error"
@@ -241,15 +242,17 @@ class ConnectionBar(QWidget):
         self._update_arm_text()
         self._update_status_light()
 
-    def set_status(self, state: str, why: str, short: str = "") -> None:
+    def set_status(self, state: str, why: Msg | str, short: Msg | str = "") -> None:
         """The status light: IDLE (grey), GOOD (green), AMBER or RED, with `why` as its tooltip
-        and `short` (a few characters: "3.2 ms", "exec 0x80", "no reply") beside it."""
+        and `short` (a few characters: "3.2 ms", "exec 0x80", "no reply") beside it. A `Msg` is
+        kept as such and rendered again on a language change."""
         self._status = (state, why)
         self._short = short
         self._update_status_light()
 
     def status(self) -> tuple[str, str]:
-        return self._status
+        state, why = self._status
+        return state, render(why)
 
     def set_armed(self, armed: bool, allowed: bool = True) -> None:
         """Show the arming state; `allowed` False (the simulator) disables the button."""
@@ -371,10 +374,10 @@ class ConnectionBar(QWidget):
         state, why = self._status
         self.status_light.setProperty("state", state)
         self._repolish(self.status_light)
-        tip = why or self.tr("Idle: nothing sent yet")
+        tip = render(why) or self.tr("Idle: nothing sent yet")
         self.status_light.setToolTip(tip)
         self.status_text.setToolTip(tip)
-        text = self._short or (self.tr("idle") if state == IDLE else "")
+        text = render(self._short) or (self.tr("idle") if state == IDLE else "")
         self.status_text.setText(text)
         # never cut mid-word ("exec 0x8…"): the label is at least as wide as its text
         self.status_text.setMinimumWidth(max(56, self.status_text.fontMetrics().horizontalAdvance(text) + 6))

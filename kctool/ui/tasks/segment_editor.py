@@ -19,10 +19,11 @@ Signals (both editors):
 
 from __future__ import annotations
 
+from collections import deque
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
     QComboBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem,
     QMessageBox, QPlainTextEdit, QProgressBar, QPushButton, QSplitter, QStyle, QVBoxLayout, QWidget,
@@ -42,8 +43,9 @@ from kctool.ui import i18n
 from kctool.ui.forms import editors as E
 from kctool.ui.forms.form import field_tooltip
 from kctool.ui.hexview.panel import HexPanel
+from kctool.ui.live_text import Msg, concat, render
 from kctool.ui.tasks.segment_list import SegmentListEditor
-from kctool.ui.tasks.texts import tr
+from kctool.ui.tasks.texts import CONTEXT, tr
 from kctool.ui.tasks.upload_bridge import BridgeUpload
 
 QR_KINDS = (TaskKind.QR, TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS, TaskKind.SPLICE_QR)
@@ -135,6 +137,7 @@ class TaskEditor(QWidget):
         self.log = QPlainTextEdit()
         self.log.setReadOnly(True)
         self.log.setMaximumBlockCount(500)
+        self._log_records: deque[Msg | str] = deque(maxlen=500)  # what the log shows, as records
         self.log.setMaximumHeight(90)
         lay.addWidget(self.log)
         self._build_params()
@@ -287,7 +290,7 @@ class TaskEditor(QWidget):
     # problems ---------------------------------------------------------------------------------
     def show_problem(self, title: str, text: str) -> None:
         """A message box that does not block (the event loop, and tests, go on)."""
-        self.log_line(f"{title}: {text}")
+        self.log_line(concat(title, ": ", text))
         if self.message_box is not None:
             self.message_box.close()
         box = QMessageBox(QMessageBox.Icon.Warning, title, text, QMessageBox.StandardButton.Ok, self)
@@ -295,8 +298,22 @@ class TaskEditor(QWidget):
         box.open()
         self.message_box = box
 
-    def log_line(self, text: str) -> None:
-        self.log.appendPlainText(text)
+    def log_line(self, text: Msg | str) -> None:
+        """One line of the task log, kept as its record: a language switch shows the log again
+        in the new language."""
+        self._log_records.append(text)
+        self.log.appendPlainText(render(text))
+
+    def _retranslate_log(self) -> None:
+        if self._log_records:
+            self.log.setPlainText("\n".join(render(t) for t in self._log_records))
+            self.log.verticalScrollBar().setValue(self.log.verticalScrollBar().maximum())
+
+    def _set_status(self, text: Msg | str, error: bool = False) -> None:
+        """The status line beside Send task, kept as its record (shown again after a switch)."""
+        self._status_record = text
+        self.status_label.setStyleSheet("color: #c62828;" if error else "")
+        self.status_label.setText(render(text))
 
     # sending ----------------------------------------------------------------------------------
     def set_bridge(self, bridge) -> None:
@@ -329,10 +346,11 @@ class TaskEditor(QWidget):
         up.finished.connect(self.on_upload_finished)
         self.progress.setRange(0, len(packets))
         self.progress.setValue(0)
-        self.status_label.setStyleSheet("")
-        self.status_label.setText(f"{self.kind.hex}: {len(packets)} packet(s)…")
-        self.log_line(f"{self.kind.label(i18n.lang())}: {len(self.task.segments)} segment(s) in "
-                      f"{len(packets)} packet(s)")
+        self._set_status(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "{cmd}: {n} packet(s)…"),
+                             cmd=self.kind.hex, n=len(packets)))
+        kind = self.kind
+        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "{kind}: {segments} segment(s) in {packets} packet(s)"),
+                          kind=lambda: kind.label(i18n.lang()), segments=len(self.task.segments), packets=len(packets)))
         self.cancel_button.setEnabled(True)
         self.send_button.setEnabled(False)
         up.start()
@@ -342,27 +360,28 @@ class TaskEditor(QWidget):
         if self.upload is not None:
             self.upload.cancel()
 
-    def _packet_text(self, index: int) -> str:
+    def _packet_args(self, index: int) -> dict[str, Any]:
         st = self.upload.status[index]
-        at = f" ({st.position})" if st.position else ""
-        return f"packet {index + 1}/{len(self.upload.status)}{at}, {st.segments} segment(s)"
+        return dict(n=index + 1, total=len(self.upload.status), at=f" ({st.position})" if st.position else "",
+                    segments=st.segments)
 
     def on_upload_packet_sent(self, index: int) -> None:
-        self.log_line(self._packet_text(index) + ": sent")
+        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "packet {n}/{total}{at}, {segments} segment(s): sent"),
+                          **self._packet_args(index)))
 
     def on_upload_packet_acked(self, index: int, progress) -> None:
         rtt = self.upload.status[index].rtt
         self.progress.setValue(progress.packets_done)
-        self.log_line(self._packet_text(index) + f": acknowledged ({(rtt or 0) * 1000:.0f} ms)")
+        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP(
+            "TaskEditor", "packet {n}/{total}{at}, {segments} segment(s): acknowledged ({ms} ms)"),
+            ms=f"{(rtt or 0) * 1000:.0f}", **self._packet_args(index)))
 
     def on_upload_finished(self, result: UploadFinished) -> None:
         self.progress.setValue(result.progress.packets_done)
         self.cancel_button.setEnabled(False)
         self._last_result = result
-        text = self._result_text(result)
-        ok = result.state is UploadState.DONE
-        self.status_label.setStyleSheet("" if ok else "color: #c62828;")
-        self.status_label.setText(text)
+        text = Msg(None, "{t}", t=lambda: self._result_text(result))
+        self._set_status(text, error=result.state is not UploadState.DONE)
         self.log_line(text)
         self.recheck()
         self.upload_finished.emit(result)
@@ -381,9 +400,10 @@ class TaskEditor(QWidget):
         return text
 
     def _retranslate_status(self) -> None:
-        result = getattr(self, "_last_result", None)
-        if result is not None and self.upload is not None and self.upload.uploader.finished:
-            self.status_label.setText(self._result_text(result))
+        if getattr(self, "_status_record", None) is not None:
+            self.status_label.setText(render(self._status_record))
+        if hasattr(self, "_log_records"):
+            self._retranslate_log()
 
     def on_send_clicked(self) -> None:
         self.send()
@@ -412,9 +432,9 @@ class TaskEditor(QWidget):
         if ex is not getattr(self, "_start_exchange", None):
             return
         self.bridge.reply_received.disconnect(self._on_start_reply)
-        meaning = packet.exec_meaning(i18n.lang())
-        text = f"0x{ex.command.code:02X}: exec 0x{packet.exec_code:02X} {meaning}"
-        self.status_label.setText(text)
+        text = Msg(None, "0x{cmd:02X}: exec 0x{code:02X} {meaning}", cmd=ex.command.code, code=packet.exec_code,
+                   meaning=lambda: packet.exec_meaning(i18n.lang()))
+        self._set_status(text)
         self.log_line(text)
 
     def on_cancel_clicked(self) -> None:
@@ -427,7 +447,7 @@ class TaskEditor(QWidget):
         except (KctoolError, OSError) as e:
             self.show_problem(tr("Save…"), f"{path}: {e}")
             return False
-        self.log_line(f"saved {path}")
+        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "saved {path}"), path=str(path)))
         return True
 
     def load_from(self, path: str | Path) -> bool:
@@ -444,7 +464,7 @@ class TaskEditor(QWidget):
             self.show_problem(tr("Load…"), f"{path}: a {task.kind.label(i18n.lang())} task does not belong here")
             return False
         self.set_task(task)
-        self.log_line(f"loaded {path}")
+        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "loaded {path}"), path=str(path)))
         return True
 
     # presets ----------------------------------------------------------------------------------
@@ -478,7 +498,7 @@ class TaskEditor(QWidget):
             self.show_problem(tr("Load…"), f"{source}: a {task.kind.label(i18n.lang())} task does not belong here")
             return False
         self.set_task(task)
-        self.log_line(f"loaded {source}")
+        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "loaded {path}"), path=str(source)))
         return True
 
     def on_save_clicked(self) -> None:
@@ -558,7 +578,8 @@ class QrTaskEditor(TaskEditor):
             except TaskError:
                 dropped += 1
         if dropped:
-            self.log_line(f"{dropped} segment(s) did not fit {kind.hex} and were left out")
+            self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "{n} segment(s) did not fit {cmd} and were left out"),
+                              n=dropped, cmd=kind.hex))
         self.set_task(new)
 
     def on_kind_combo_currentIndexChanged(self, i: int) -> None:
@@ -595,7 +616,8 @@ class QrTaskEditor(TaskEditor):
         except KctoolError as e:
             self.show_problem(tr("Build from map"), str(e))
             return False
-        self.log_line(f"built {len(segs)} segment(s) from map points {ids}")
+        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "built {n} segment(s) from map points {ids}"),
+                          n=len(segs), ids=ids))
         return True
 
     def on_map_button_clicked(self) -> None:
