@@ -332,7 +332,7 @@ class Workbench(QWidget):
         self.problem_list.set_problems(problems)
         pv = self._preview
         if pv.data is not None:
-            self.hex_panel.set_packet(pv.data, pv.packet)
+            self.hex_panel.set_packet(pv.data, pv.packet, notes=self.form.conversions())
             self.hex_panel.mark_error_path(None)
             self.form.set_error(None)
             self._tooltip_timer.start()

@@ -215,6 +215,19 @@ class NumberEditor(_EditorMixin, QWidget):
     def on_unit_button_clicked(self) -> None:
         self.set_degrees(not self._degrees)
 
+    def conversion(self) -> str | None:
+        """What the hex view notes beside this field's bytes: "90° = 1.5708 rad" where a rad
+        angle is typed in degrees, "900 × 0.1° = 90.0°" for a heading in 0.1°; None otherwise
+        (or while the text is invalid)."""
+        value, why = self._read()
+        if why is not None or value is None:
+            return None
+        if self._unit == RADIANS and self._degrees:
+            return f"{math.degrees(value):.6g}° = {value:.6g} rad"
+        if self._unit == TENTH_DEGREES:
+            return f"{value:g} × 0.1° = {value / 10:.1f}°"
+        return None
+
     # display ---------------------------------------------------------------------------------
     def set_invalid(self, message: str | None) -> None:
         if message == self._invalid:

@@ -853,6 +853,17 @@ class CommandForm(QWidget):
         if self.root is not None:
             self.root.update_tooltips(spans)
 
+    def conversions(self) -> dict[str, str]:
+        """Span path ("body.heading") → the unit conversion the engineer typed through (an angle
+        typed in degrees for a rad field: "90° = 1.5708 rad"), for the hex view's notes."""
+        out: dict[str, str] = {}
+        for ed in self.root.leaf_editors() if self.root is not None else ():
+            conv = getattr(ed, "conversion", None)
+            text = conv() if callable(conv) else None
+            if text:
+                out["body." + ed.kc_path()] = text
+        return out
+
     def locate(self, path: str, select: bool = True) -> QWidget | None:
         if self.root is None:
             return None

@@ -26,12 +26,14 @@ def innermost(spans: list[Span], offset: int) -> Span | None:
     return hits[-1] if hits else None
 
 
-def span_text(span: Span, lang: str) -> str:
+def span_text(span: Span, lang: str, note: str = "") -> str:
+    """One field's bytes named: path, label, wire type, offset, size, value, and `note` (the
+    conversion the engineer typed through: "90° = 1.5708 rad")."""
     meta = span.meta if isinstance(span.meta, FieldMeta) else FieldMeta("", "")
     label = meta.label(lang) or span.path.rsplit(".", 1)[-1]
     value = value_text(meta, span.value, lang)
     text = f"{span.path}  ·  {label}  ·  {span.wire} @0x{span.offset:04X}, {span.size} B"
-    return text + (f"  =  {value}" if value else "")
+    return text + (f"  =  {value}" if value else "") + (f"  ·  {note}" if note else "")
 
 
 class HexPanel(QWidget):
@@ -48,6 +50,7 @@ class HexPanel(QWidget):
     def __init__(self, parent: QWidget | None = None, *, title: str = "") -> None:
         super().__init__(parent)
         self._packet = None
+        self._notes: dict[str, str] = {}
         self._spans: list[Span] = []
         self._by_path: dict[str, Span] = {}
         self._explain_dirty = True
@@ -110,8 +113,10 @@ class HexPanel(QWidget):
 
     # content ----------------------------------------------------------------------------------
 
-    def set_packet(self, data: bytes, packet=None) -> None:
-        """Show `data`; `packet` (decoded with ``explain=True``) supplies the field spans."""
+    def set_packet(self, data: bytes, packet=None, notes: dict[str, str] | None = None) -> None:
+        """Show `data`; `packet` (decoded with ``explain=True``) supplies the field spans; `notes`
+        (span path → text) are shown with a field's bytes (a unit conversion: "90° = 1.5708 rad")."""
+        self._notes = dict(notes or {})
         self._packet = packet
         self._spans = list(packet.spans or []) if packet is not None else []
         self._by_path = {s.path: s for s in self._spans}
@@ -119,13 +124,17 @@ class HexPanel(QWidget):
         sel = self.hex.selection()
         if sel is not None and sel[0] + sel[1] > len(data):
             self.hex.set_selection(None)
+        elif sel is not None:  # the selected field's line follows its new value (and note)
+            hit = next((sp for sp in reversed(self._spans) if (sp.offset, sp.size) == sel), None)
+            if hit is not None:
+                self.status.setText(self.describe(hit))
         self._update_size_label()
         self._explain_dirty = True
         self._refresh_explain()
 
     def clear(self) -> None:
         self._packet = None
-        self._spans, self._by_path = [], {}
+        self._spans, self._by_path, self._notes = [], {}, {}
         self.hex.set_data(b"")
         self.hex.set_selection(None)
         self.explain.clear()
@@ -140,6 +149,14 @@ class HexPanel(QWidget):
 
     def span(self, path: str) -> Span | None:
         return self._by_path.get(path)
+
+    def note(self, path: str) -> str:
+        """The note shown with span `path`'s bytes ("" if none)."""
+        return self._notes.get(path, "")
+
+    def describe(self, span: Span) -> str:
+        """The line under the bytes (and the hex view's tooltip) for `span`."""
+        return span_text(span, i18n.lang(), self._notes.get(span.path, ""))
 
     def _update_size_label(self) -> None:
         n = len(self.hex.data())
@@ -171,7 +188,7 @@ class HexPanel(QWidget):
             self.hex.set_selection(None)
             return False
         self.hex.set_selection(span.offset, span.size)
-        self.status.setText(span_text(span, i18n.lang()))
+        self.status.setText(self.describe(span))
         return True
 
     def mark_error_path(self, path: str | None) -> None:
@@ -187,13 +204,15 @@ class HexPanel(QWidget):
         span = innermost(self._spans, offset) if offset >= 0 else None
         if span is None:
             self.hex.set_hover(None)
+            self.hex.viewport().setToolTip("")
             sel = self.hex.selection()
             hit = next((s for s in reversed(self._spans) if sel and (s.offset, s.size) == sel), None)
-            self.status.setText(span_text(hit, i18n.lang()) if hit else "")
+            self.status.setText(self.describe(hit) if hit else "")
             self.field_hovered.emit("")
             return
         self.hex.set_hover(span.offset, span.size)
-        self.status.setText(span_text(span, i18n.lang()))
+        self.status.setText(self.describe(span))
+        self.hex.viewport().setToolTip(self.describe(span))
         self.field_hovered.emit(span.path)
 
     def on_byte_clicked(self, offset: int) -> None:
@@ -201,7 +220,7 @@ class HexPanel(QWidget):
         if span is None:
             return
         self.hex.set_selection(span.offset, span.size, scroll=False)
-        self.status.setText(span_text(span, i18n.lang()))
+        self.status.setText(self.describe(span))
         self.field_clicked.emit(span.path)
 
     def on_copy_clicked(self) -> None:
