@@ -1429,6 +1429,10 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>查找点：编号或名称</translation>
     </message>
     <message>
+        <source>Find a point by its id or name; Enter centres the map on it</source>
+        <translation>按编号或名称查找点；回车将地图居中到该点</translation>
+    </message>
+    <message>
         <source>Legend</source>
         <translation>图例</translation>
     </message>

@@ -96,6 +96,7 @@ class MapPanel(QWidget):
         self.toolbar.addSeparator()
 
         self.search = QLineEdit(self)
+        self.search.setObjectName("mapSearch")
         self.search.setClearButtonEnabled(True)
         self.search.setMinimumWidth(110)
         self.search.setMaximumWidth(260)
@@ -188,8 +189,13 @@ class MapPanel(QWidget):
         if not self._legend_chosen:  # a narrow dock gives the canvas all the room
             self.act_legend.setChecked(self.width() >= 760)
         # every tool reachable in a narrow dock: icons with tooltips instead of the "»" overflow
-        self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon if self.width() >= 1100
-                                        else Qt.ToolButtonStyle.ToolButtonIconOnly)
+        # (the open and vehicles buttons too; the search box gives up width before anything hides)
+        wide = self.width() >= 1100
+        tool_style = Qt.ToolButtonStyle.ToolButtonTextBesideIcon if wide else Qt.ToolButtonStyle.ToolButtonIconOnly
+        self.toolbar.setToolButtonStyle(tool_style)
+        self.open_button.setToolButtonStyle(tool_style)
+        self.vehicles_button.setToolButtonStyle(tool_style)
+        self.search.setMinimumWidth(110 if wide else 72)
 
     def retranslate(self, *args: object) -> None:
         self.act_open.setText(self.tr("Open map…"))
@@ -221,6 +227,7 @@ class MapPanel(QWidget):
         self.vehicles_button.setText(self.tr("Vehicles"))
         self.vehicles_button.setToolTip(self.tr("Watch other vehicles on the map (status only)"))
         self.search.setPlaceholderText(self.tr("Find point: id or name"))
+        self.search.setToolTip(self.tr("Find a point by its id or name; Enter centres the map on it"))
         self.act_legend.setText(self.tr("Legend"))
         self.act_legend.setToolTip(self.tr("Show or hide the legend and layer switches"))
         self.layers.retranslate()
