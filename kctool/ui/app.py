@@ -14,6 +14,7 @@ from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtWidgets import QApplication
 
 from kctool.ui import i18n
+from kctool.ui.parts import AppParts, DockParts
 from kctool.ui.settings import APPLICATION, ORGANISATION, Settings
 from kctool.ui.style import apply_style
 
@@ -43,11 +44,12 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     return args
 
 
-def create_main(settings: Settings | None = None, *, demo: bool = False, store=None, docks: bool = True):
-    """The main window with its controller, started (`demo`: on the built-in simulator).
+def create_main(settings: Settings | None = None, *, demo: bool = False, store=None,
+                docks: bool = True) -> AppParts:
+    """The main window with its controller, started (`demo`: on the built-in simulator), and the
+    docks around them: the application's parts, built here once (kctool.ui.parts).
     `docks=False` leaves out the traffic log and the map (whose live status adds its own
-    traffic), for tests of the controller alone. Returns ``(window, controller)``; call
-    ``controller.shutdown()`` when done."""
+    traffic), for tests of the controller alone. Call ``parts.controller.shutdown()`` when done."""
     from kctool.ui.controller import AppController
     from kctool.ui.main_window import MainWindow
 
@@ -55,14 +57,12 @@ def create_main(settings: Settings | None = None, *, demo: bool = False, store=N
     window = MainWindow(settings, store)
     controller = AppController(window, settings)
     controller.start(demo=demo)
-    if docks:
-        attach_docks(window, controller, settings)
-    return window, controller
+    return AppParts(window, controller, attach_docks(window, controller, settings) if docks else None)
 
 
-def attach_docks(window, controller, settings: Settings) -> None:
+def attach_docks(window, controller, settings: Settings) -> DockParts:
     """The traffic log and the site map, both fed by the controller's session bridge; the map
-    also shows the watched vehicles (`controller.fleet`, kctool.ui.map.fleet)."""
+    also shows the watched vehicles (`DockParts.fleet`, kctool.ui.map.fleet)."""
     from kctool.resources import resource_path
     from kctool.ui.map.fleet import MapFleet
     from kctool.ui.tasks import TaskDock
@@ -74,40 +74,39 @@ def attach_docks(window, controller, settings: Settings) -> None:
     log.attach(controller.bridge)
     window.set_dock_widget("traffic_log", log)
     site = controller.server or resource_path("maps", "demo-warehouse.xmap")
-    controller.map = attach_map(window, controller.bridge, site=site, vehicle_id=controller.profile.name,
-                                connected=controller.connected()[0], qsettings=settings.qsettings)
+    site_map = attach_map(window, controller.bridge, site=site, vehicle_id=controller.profile.name,
+                          connected=controller.connected()[0], qsettings=settings.qsettings)
     # other vehicles (watched profiles, the simulator's fleet): the fleet passes the profile and
     # connection changes on to the map, after taking care of its own vehicles
-    controller.fleet = fleet = MapFleet(controller.map, controller.profiles, controller.simulator)
+    fleet = MapFleet(site_map, controller.profiles, controller.simulator)
     controller.on_shutdown(fleet.close)  # watched vehicles' sockets and subscriptions end with the app
     controller.profile_changed.connect(fleet.on_profile_changed)
-    controller.simulator_changed.connect(controller.map.on_simulator_changed)
+    controller.simulator_changed.connect(site_map.on_simulator_changed)
     controller.simulator_changed.connect(fleet.on_simulator_changed)
     controller.connected_changed.connect(fleet.set_connected)
-    controller.traffic_log = log
 
     # the task editors (QR and magnetic segments, dispatch orders), tabbed with the traffic log
-    controller.tasks = TaskDock(controller.bridge, controller.map.view)
-    orders = OrderEditor(controller.bridge, lambda: controller.map.view.site)
-    orders.connect_map(controller.map.view)
-    controller.tasks.add_tab(orders, lambda: QCoreApplication.translate("MainWindow", "Dispatch order"))
-    controller.orders = orders
+    tasks = TaskDock(controller.bridge, site_map.view)
+    orders = OrderEditor(controller.bridge, lambda: site_map.view.site)
+    orders.connect_map(site_map.view)
+    tasks.add_tab(orders, lambda: QCoreApplication.translate("MainWindow", "Dispatch order"))
     controller.on_shutdown(orders.shutdown)
     from kctool.ui.presets.tasks import attach_task_presets  # task presets: editors ↔ Presets dock
 
-    attach_task_presets(window, window.presets, controller.tasks,
-                        [controller.tasks.qr, controller.tasks.magnetic, orders])
-    dock = window.add_dock("tasks", lambda: QCoreApplication.translate("MainWindow", "Tasks"), controller.tasks,
-                           Qt.DockWidgetArea.BottomDockWidgetArea)
+    attach_task_presets(window, window.presets, tasks, [tasks.qr, tasks.magnetic, orders])
+    window.add_dock("tasks", lambda: QCoreApplication.translate("MainWindow", "Tasks"), tasks,
+                    Qt.DockWidgetArea.BottomDockWidgetArea)
     from kctool.ui.plots.attach import attach_live  # plots, events, status strip (issue 15)
 
-    controller.live = attach_live(window, controller, settings)
-    log.capture.set_views(controller.map, controller.live.live)  # imports, replays, relays: map and plots too
+    live = attach_live(window, controller, settings, log)
+    log.capture.set_views(site_map, live.live)  # imports, replays, relays: map and plots too
     controller.on_shutdown(log.capture.shutdown)
     from kctool.ui.checklists import attach_checklists  # the Checklists dock (issue 16)
 
-    controller.checklists = attach_checklists(window, controller)
+    checklists = attach_checklists(window, controller)
     window.workspaces.apply()  # every dock exists now: the workspace's saved or default layout
+    return DockParts(traffic_log=log, map=site_map, fleet=fleet, tasks=tasks, orders=orders, live=live,
+                     checklists=checklists)
 
 
 def run(argv: list[str] | None = None) -> int:
@@ -120,19 +119,19 @@ def run(argv: list[str] | None = None) -> int:
     args = parse_args(app.arguments()[1:])
     settings = Settings()
     start_language(settings)
-    window, controller = create_main(settings, demo=args.demo)
+    parts = create_main(settings, demo=args.demo)
     from kctool.ui.support import attach_support  # crash dialog, Help ▸ Create support bundle…
 
-    attach_support(window, controller)
+    attach_support(parts)
     if args.self_test:
         from kctool.ui.support.selftest import arm_self_test
 
-        arm_self_test(window, controller)
-    window.show()
+        arm_self_test(parts)
+    parts.window.show()
     try:
         return app.exec()
     finally:
-        controller.shutdown()
+        parts.controller.shutdown()
 
 
 def main() -> None:  # console-script entry point

@@ -7,6 +7,19 @@ import socket
 from PySide6.QtCore import QCoreApplication, QEvent
 
 from kctool.ui.app import create_main
+from kctool.ui.parts import AppParts, DockParts
+
+_BUILT: dict[int, AppParts] = {}  # id(controller) -> the application's parts, while it runs
+
+
+def parts_of(controller) -> AppParts:
+    """The parts `create_main` built around `controller` (made by `app_window_factory`)."""
+    return _BUILT[id(controller)]
+
+
+def docks_of(controller) -> DockParts:
+    """The docks (map, traffic log, task editors, …) of `controller`'s window."""
+    return parts_of(controller).require_docks()
 
 
 def unused_port() -> int:
@@ -19,6 +32,7 @@ def unused_port() -> int:
 
 
 def close_app(window, controller, *, flush: bool = True) -> None:
+    _BUILT.pop(id(controller), None)
     controller.shutdown()
     window.close()
     window.deleteLater()
@@ -27,11 +41,14 @@ def close_app(window, controller, *, flush: bool = True) -> None:
 
 
 def app_window_factory(qtbot, settings, store, *, docks: bool):
-    """(make, cleanup): make(demo=True, settings_=None) -> (window, controller), shown."""
+    """(make, cleanup): make(demo=True, settings_=None) -> (window, controller), shown; its other
+    parts through `parts_of(controller)` / `docks_of(controller)`."""
     made = []
 
     def make(demo=True, settings_=None):
-        window, controller = create_main(settings_ or settings, demo=demo, store=store, docks=docks)
+        parts = create_main(settings_ or settings, demo=demo, store=store, docks=docks)
+        window, controller = parts.window, parts.controller
+        _BUILT[id(controller)] = parts
         qtbot.addWidget(window)
         window.show()
         qtbot.waitExposed(window)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtWidgets import (
     QAbstractButton, QComboBox, QDockWidget, QGroupBox, QHeaderView, QLabel, QLineEdit, QTabBar, QTabWidget,
 )
@@ -75,7 +75,7 @@ def test_no_english_left_after_switching_to_chinese(qtbot, app):
     window, controller = app
     window.select_command(0x16)
     controller.send(0x17)
-    qr = controller.tasks.qr  # an upload's status line, written in English first
+    qr = docks_of(controller).tasks.qr  # an upload's status line, written in English first
     qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, heading=0, speed=80) for i in range(2)])
     with qtbot.waitSignal(qr.upload_finished, timeout=10000):
         assert qr.send()
@@ -95,7 +95,7 @@ def test_no_english_left_after_switching_to_chinese(qtbot, app):
 def test_the_vehicle_label_follows_the_language(qtbot, app):
     window, controller = app
     window.workspaces.switch("drive")
-    view = controller.map.view
+    view = docks_of(controller).map.view
     qtbot.waitUntil(lambda: view.vehicle_ids() != [], timeout=5000)
     vid = view.vehicle_ids()[0]
     qtbot.waitUntil(lambda: view.vehicle_item(vid).text.startswith("Built-in simulator"), timeout=3000)
@@ -108,7 +108,7 @@ def test_text_written_before_the_switch_follows_it(qtbot, app, store, tmp_path):
     connection light's text, all written in English, read Chinese after the switch."""
     window, controller = app
     window.workspaces.switch("tasks")
-    qr = controller.tasks.qr
+    qr = docks_of(controller).tasks.qr
     qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, heading=0, speed=80) for i in range(2)])
     with qtbot.waitSignal(qr.upload_finished, timeout=10000):
         assert qr.send()

@@ -53,7 +53,8 @@ def test_demo_is_connected_and_0x17_shows_its_fields(qtbot, demo):
 
 
 def test_first_start_without_profiles_opens_on_the_simulator(qtbot, settings, store):
-    window, controller = create_main(settings, demo=False, store=store)
+    parts = create_main(settings, demo=False, store=store)
+    window, controller = parts.window, parts.controller
     qtbot.addWidget(window)
     try:
         assert controller.profiles.current_key == SIMULATOR_KEY and controller.server is not None

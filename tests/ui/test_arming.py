@@ -7,7 +7,7 @@ from __future__ import annotations
 import socket
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtCore import Qt
 
 from kctool import protocol as p
@@ -101,7 +101,7 @@ def test_window_send_ctrl_enter_repeat_and_preset_send_are_refused(qtbot, extern
 
 def test_task_editors_send_and_start_are_refused(qtbot, external, listener):
     _window, controller = external
-    qr, mag = controller.tasks.qr, controller.tasks.magnetic
+    qr, mag = docks_of(controller).tasks.qr, docks_of(controller).tasks.magnetic
     qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, heading=0, speed=80) for i in range(3)])
     for kind in (TaskKind.QR, TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS, TaskKind.SPLICE_QR):
         qr.set_kind(kind)
@@ -125,8 +125,8 @@ def test_task_editors_send_and_start_are_refused(qtbot, external, listener):
 
 def test_order_builder_send_extend_pause_resume_are_refused_cancel_passes(qtbot, external, listener):
     _window, controller = external
-    ed = controller.orders
-    site = controller.map.view.site
+    ed = docks_of(controller).orders
+    site = docks_of(controller).map.view.site
     g = RouteGraph(site)
     start = site.points[0].id
     nxt = next(pt.id for pt in site.points[1:] if _reach(g, start, pt.id))

@@ -63,7 +63,8 @@ def shared_demo(qapp, tmp_path_factory):
 
     i18n.set_language("en")
     tmp = tmp_path_factory.mktemp("registry")
-    window, controller = create_main(Settings(path=tmp / "kctool.ini"), demo=True, store=PresetStore(tmp / "presets"))
+    parts = create_main(Settings(path=tmp / "kctool.ini"), demo=True, store=PresetStore(tmp / "presets"))
+    window, controller = parts.window, parts.controller
     window.show()
     yield window, controller
     close_app(window, controller)

@@ -5,7 +5,7 @@ the box; the STOP's cancels leave first, 50 ms apart, ahead of anything queued."
 from __future__ import annotations
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication, QDialog, QLineEdit, QMessageBox, QVBoxLayout
 
@@ -66,7 +66,7 @@ def test_stop_key_in_a_non_modal_dialog_with_a_text_field(qtbot, window):
 
 def test_stop_from_a_task_editor_message_box_sends_the_cancels_first(qtbot, app_window):
     window, controller = app_window
-    qr = controller.tasks.qr
+    qr = docks_of(controller).tasks.qr
     qr.show_problem("Send task", "something the engineer must read")
     box = qr.message_box
     box.setWindowModality(Qt.WindowModality.ApplicationModal)

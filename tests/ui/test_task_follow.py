@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtCore import QPoint, QPointF, Qt
 
 from kctool.maps import RouteError, RouteGraph
@@ -50,7 +50,7 @@ def switch_simulator(qtbot, controller, map_path) -> None:
     server = controller.server
     assert server is not None and server.running if hasattr(server, "running") else server is not None
     assert server.config.time_scale == TIME_SCALE
-    view = controller.map.view
+    view = docks_of(controller).map.view
     qtbot.waitUntil(lambda: view.site is not None and view.site.header.name == server.sim.site.site.header.name,
                     timeout=3000)
     assert controller.connected()[0]
@@ -65,7 +65,7 @@ def start_point(controller):
 
 
 def marker(controller):
-    return controller.map.view.vehicle_item(controller.profile.name)
+    return docks_of(controller).map.view.vehicle_item(controller.profile.name)
 
 
 def marker_xy(controller):
@@ -118,7 +118,7 @@ def show_tab(controller, widget) -> None:
     window = controller.window
     window.docks["tasks"].show()
     window.docks["tasks"].raise_()
-    tabs = controller.tasks.tabs
+    tabs = docks_of(controller).tasks.tabs
     for i in range(tabs.count()):
         if tabs.widget(i).widget() is widget:
             tabs.setCurrentIndex(i)
@@ -164,12 +164,12 @@ def neighbour_chain(site, start: int, n: int) -> list[int]:
 def test_qr_task_built_on_the_map_is_followed(qtbot, app):
     window, controller = app
     switch_simulator(qtbot, controller, QR_MAP)
-    view = controller.map.view
+    view = docks_of(controller).map.view
     start, start_xy = start_point(controller)
     wait_marker_at(qtbot, controller, start_xy)
 
     chain = neighbour_chain(view.site, start, 4)
-    qr = controller.tasks.qr
+    qr = docks_of(controller).tasks.qr
     show_tab(controller, qr)
     assert qr.kind is TaskKind.LONG_QR and qr.map_view is view
     view.fit_to_map()
@@ -236,12 +236,12 @@ def type_fields(form, **values):
 def test_magnetic_task_is_followed(qtbot, app):
     window, controller = app
     switch_simulator(qtbot, controller, QR_MAP)
-    view = controller.map.view
+    view = docks_of(controller).map.view
     start, start_xy = start_point(controller)
     wait_marker_at(qtbot, controller, start_xy)
     chain = neighbour_chain(view.site, start, 3)  # magnetic tags = the map's point ids
 
-    mag = controller.tasks.magnetic
+    mag = docks_of(controller).tasks.magnetic
     show_tab(controller, mag)
     lm, tg = mag.lists["landmarks"], mag.lists["tagmarks"]
     for sid in (1, 2):
@@ -283,7 +283,7 @@ def test_dispatch_order_with_a_fork_lift_is_followed(qtbot, app):
     window, controller = app
     switch_simulator(qtbot, controller, QR_MAP)  # as a user who did the QR task first
     switch_simulator(qtbot, controller, WAREHOUSE)
-    view = controller.map.view
+    view = docks_of(controller).map.view
     assert view.site.header.name == "demo-warehouse"
     start, start_xy = start_point(controller)
     wait_marker_at(qtbot, controller, start_xy)
@@ -299,7 +299,7 @@ def test_dispatch_order_with_a_fork_lift_is_followed(qtbot, app):
     far = next(pt.id for pt in view.site.points if pt.id != start and reach(pt.id))
     ids = [start, g.route(start, far).steps[0].end, far]
 
-    orders = controller.orders
+    orders = docks_of(controller).orders
     show_tab(controller, orders)
     orders.point_edit.setText(", ".join(map(str, ids)))
     qtbot.mouseClick(orders.add_button, Qt.MouseButton.LeftButton)
@@ -342,13 +342,13 @@ def test_dispatch_order_with_a_fork_lift_is_followed(qtbot, app):
 
 def send_order_and_follow(qtbot, controller):
     switch_simulator(qtbot, controller, WAREHOUSE)
-    view = controller.map.view
+    view = docks_of(controller).map.view
     start, start_xy = start_point(controller)
     wait_marker_at(qtbot, controller, start_xy)
     g = RouteGraph(view.site)
     far = next(pt.id for pt in view.site.points if pt.id != start and _reach(g, start, pt.id))
     ids = [start, g.route(start, far).steps[0].end, far]
-    orders = controller.orders
+    orders = docks_of(controller).orders
     show_tab(controller, orders)
     orders.add_points(ids)
     last = orders.draft.points[-1]["sequence"]
@@ -382,9 +382,9 @@ def test_follow_pushes_reach_the_order_editor_while_the_map_is_live(qtbot, app):
 def test_a_second_qr_task_starts_where_the_first_ended(qtbot, app):
     window, controller = app
     switch_simulator(qtbot, controller, QR_MAP)
-    view = controller.map.view
+    view = docks_of(controller).map.view
     start, start_xy = start_point(controller)
-    qr = controller.tasks.qr
+    qr = docks_of(controller).tasks.qr
     first = neighbour_chain(view.site, start, 3)
     for chain in (first, neighbour_chain(view.site, first[-1], 3)):
         assert qr.build_from_map(chain)

@@ -12,7 +12,7 @@ from kctool.protocol import REGISTRY
 from kctool.tasks import Task, TaskKind, split_task
 from kctool.ui.presets.tasks import editor_for
 
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 
 
 @pytest.fixture
@@ -29,7 +29,7 @@ def a_qr_task() -> Task:
 
 def test_qr_task_preset_survives_a_new_window(qtbot, make_app, store):
     window, controller = make_app()
-    qr = controller.tasks.qr
+    qr = docks_of(controller).tasks.qr
     qr.set_task(a_qr_task())
     before = split_task(None, qr.task)
     assert qr.preset_button.isVisibleTo(qr)
@@ -39,31 +39,31 @@ def test_qr_task_preset_survives_a_new_window(qtbot, make_app, store):
     assert data["format_version"] == 2
 
     window2, controller2 = make_app()
-    qr2 = controller2.tasks.qr
+    qr2 = docks_of(controller2).tasks.qr
     assert qr2.task.kind != TaskKind.QR or len(qr2.task.segments) == 0
     preset = store.get("Site A", "qr 1")
     window2.presets.select(preset)
     window2.presets.on_load_button_clicked()
     assert qr2.kind == TaskKind.QR and qr2.kind_combo.currentData() == 0xF1
     assert split_task(None, qr2.task) == before
-    tabs = controller2.tasks.tabs
+    tabs = docks_of(controller2).tasks.tabs
     assert tabs.widget(tabs.currentIndex()).widget() is qr2
 
 
 def test_order_preset_and_magnetic_preset_find_their_editor(qtbot, make_app, store):
     window, controller = make_app()
-    orders, mag = controller.orders, controller.tasks.magnetic
+    orders, mag = docks_of(controller).orders, docks_of(controller).tasks.magnetic
     orders.set_targets([1])
     doc = orders.order_dict()
     window.presets.save_task("one point", doc)
     mag.set_task(Task.new(0xE0, [dict(segment_id=1, length=100)], [dict(segment_id=1, tag_id=5)]))
     window.presets.save_task("mag", mag.task_dict())
-    editors = [controller.tasks.qr, mag, orders]
+    editors = [docks_of(controller).tasks.qr, mag, orders]
     assert editor_for(doc, editors) is orders and editor_for(mag.task_dict(), editors) is mag
     orders.on_clear_clicked()
     window.presets.activate(store.get("", "one point"))
     assert orders.targets == [1] and orders.draft is not None
-    tabs = controller.tasks.tabs
+    tabs = docks_of(controller).tasks.tabs
     assert tabs.widget(tabs.currentIndex()).widget() is orders
     # the form's preset loader is not asked about task presets
     assert resolve(store.get("", "mag")).command is None
@@ -91,7 +91,7 @@ def test_old_command_preset_still_loads(qtbot, make_app, store):
 
 def test_order_editor_save_and_load_restores_the_draft(qtbot, make_app, tmp_path):
     _window, controller = make_app()
-    orders = controller.orders
+    orders = docks_of(controller).orders
     site = orders.site_provider()
     ids = [p.id for p in site.points[:1]]
     orders.set_targets(ids)

@@ -7,7 +7,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtCore import Qt
 
 from kctool.ui.traffic.model import ROW_ROLE
@@ -28,7 +28,7 @@ def shown_rows(log):
 
 def test_background_traffic_is_hidden_by_default_counted_and_shown_on_request(qtbot, app):
     window, controller = app
-    log = controller.traffic_log
+    log = docks_of(controller).traffic_log
     assert not log.background_check.isChecked()
     qtbot.waitUntil(lambda: (log.model.flush() or True) and log.model.background >= 4, timeout=5000)
     window.select_command(0x15)
@@ -49,7 +49,7 @@ def test_background_traffic_is_hidden_by_default_counted_and_shown_on_request(qt
 
 def test_wall_clock_timestamps_with_ms(qtbot, app):
     window, controller = app
-    log = controller.traffic_log
+    log = docks_of(controller).traffic_log
     log.background_check.setChecked(True)
     qtbot.waitUntil(lambda: (log.model.flush() or True) and log.model.rowCount() > 0, timeout=5000)
     log.proxy.finish()
@@ -61,7 +61,7 @@ def test_wall_clock_timestamps_with_ms(qtbot, app):
 
 def test_the_detail_pane_collapses_when_nothing_is_selected(qtbot, app):
     window, controller = app
-    log = controller.traffic_log
+    log = docks_of(controller).traffic_log
     log.background_check.setChecked(True)
     qtbot.waitUntil(lambda: (log.model.flush() or True) and log.proxy.rowCount() > 0, timeout=5000)
     window.workspaces.switch("traffic")

@@ -5,7 +5,7 @@ workspace; at 1280×720 nothing essential is below the fold."""
 from __future__ import annotations
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtCore import QPoint, Qt
 from PySide6.QtWidgets import QWidget
 
@@ -100,7 +100,7 @@ def test_nothing_essential_below_the_fold_at_1280x720(qtbot, app):
     window.workspaces.switch("tasks")
     window.reset_layout()
     qtbot.wait(50)
-    qr = controller.tasks.qr
+    qr = docks_of(controller).tasks.qr
     lst = qr.segment_list
     for w in (lst.store_button, lst.update_button, lst.delete_button, lst.up_button, lst.down_button,
               lst.duplicate_button, qr.send_button, qr.progress):

@@ -3,7 +3,7 @@ the built-in simulator's fleet.
 
 `attach_docks` (kctool.ui.app) wires it::
 
-    controller.fleet = fleet = MapFleet(controller.map, controller.profiles, controller.simulator)
+    fleet = MapFleet(site_map, controller.profiles, controller.simulator)  # DockParts.fleet
     controller.profile_changed.connect(fleet.on_profile_changed)      # calls map.on_profile_changed
     controller.connected_changed.connect(fleet.set_connected)         # calls map.set_connected
     controller.simulator_changed.connect(fleet.on_simulator_changed)  # after map.on_simulator_changed

@@ -29,7 +29,8 @@ def _title(text: str):
     return lambda: QCoreApplication.translate("MainWindow", text)
 
 
-def attach_live(window: Any, controller: Any, settings: Any) -> LiveParts:
+def attach_live(window: Any, controller: Any, settings: Any, traffic_log: Any = None) -> LiveParts:
+    """`traffic_log`: the traffic log dock, whose detail pane's "Plot this field" feeds the plots."""
     live = LiveValues(settings.get("plots/buffer_samples"), window)
     live.attach(controller.bridge)
     plots = PlotDock(live, settings)
@@ -55,9 +56,8 @@ def attach_live(window: Any, controller: Any, settings: Any) -> LiveParts:
 
     window.workbench.reply_panel.plot_requested.connect(plots.plot_field)
     strip.plot_requested.connect(plots.plot_field)
-    log = getattr(controller, "traffic_log", None)
-    if log is not None:
-        log.detail.plot_requested.connect(plots.plot_field)
+    if traffic_log is not None:
+        traffic_log.detail.plot_requested.connect(plots.plot_field)
     plots.message.connect(lambda text: window.statusBar().showMessage(text, 8000))
     controller.profile_changed.connect(live.forget_vehicle)
     controller.on_shutdown(live.detach)

@@ -14,27 +14,29 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox, QWidget
 
 from kctool.support.bundle import BundleInput, build_bundle
 from kctool.support.paths import settings_file
+from kctool.ui.parts import AppParts
 
 log = logging.getLogger("kctool.ui")
 
 
-def bundle_input(controller) -> BundleInput:
+def bundle_input(parts: AppParts) -> BundleInput:
     """What the running application has: its settings file, logs, traffic and map."""
     given = BundleInput.defaults()
-    settings = getattr(controller, "settings", None)
+    docks = parts.docks
+    settings = getattr(parts.controller, "settings", None)
     qs = getattr(settings, "qsettings", None)
     if qs is not None:
         qs.sync()
         given.settings_file = Path(qs.fileName())
     else:
         given.settings_file = settings_file()
-    traffic = getattr(controller, "traffic_log", None)
-    if traffic is not None and hasattr(traffic, "export_csv"):
+    traffic = docks.traffic_log if docks is not None else None
+    if traffic is not None:
         with tempfile.TemporaryDirectory() as tmp:
             path = Path(tmp) / "traffic.csv"
             traffic.export_csv(path)
             given.traffic_csv = path.read_text(encoding="utf-8")
-    site = getattr(getattr(getattr(controller, "map", None), "view", None), "site", None)
+    site = docks.map.view.site if docks is not None else None
     if site is not None:
         name = getattr(getattr(site, "header", None), "attrs", {}).get("name") or getattr(site, "name", None)
         src = getattr(site, "path", None)
@@ -51,7 +53,7 @@ def default_name() -> str:
     return f"kctool-support-{datetime.now():%Y%m%d-%H%M%S}.zip"
 
 
-def create_support_bundle(parent: QWidget, controller, path: str | Path | None = None) -> Path | None:
+def create_support_bundle(parent: QWidget, parts: AppParts, path: str | Path | None = None) -> Path | None:
     """Ask where (unless `path` is given), write the bundle, say where it is. Returns its path."""
     title = QCoreApplication.translate("SupportBundle", "Create support bundle")
     if path is None:
@@ -61,7 +63,7 @@ def create_support_bundle(parent: QWidget, controller, path: str | Path | None =
             return None
         path = chosen
     try:
-        out = build_bundle(path, bundle_input(controller))
+        out = build_bundle(path, bundle_input(parts))
     except OSError as exc:
         log.warning("support bundle %s not written: %s", path, exc)
         QMessageBox.warning(parent, title, QCoreApplication.translate(

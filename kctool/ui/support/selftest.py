@@ -13,6 +13,7 @@ from PySide6.QtCore import QEvent, QLibraryInfo, QObject, QTimer, QTranslator
 from PySide6.QtWidgets import QApplication
 
 from kctool.resources import resource_path
+from kctool.ui.parts import AppParts
 
 TIMEOUT_MS = 60_000
 
@@ -24,9 +25,10 @@ def translations() -> dict[str, bool]:
             "qtbase_zh_CN": qt.load("qtbase_zh_CN", QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath))}
 
 
-def report(window, controller) -> dict:
-    site = getattr(getattr(getattr(controller, "map", None), "view", None), "site", None)
-    server = getattr(controller, "server", None)
+def report(parts: AppParts) -> dict:
+    window = parts.window
+    site = parts.docks.map.view.site if parts.docks is not None else None
+    server = parts.controller.server
     attrs = getattr(getattr(site, "header", None), "attrs", {}) if site is not None else {}
     from kctool.ui import i18n
 
@@ -50,9 +52,9 @@ def report(window, controller) -> dict:
 
 
 class _FirstPaint(QObject):
-    def __init__(self, window, controller) -> None:
-        super().__init__(window)
-        self.window, self.controller, self.done = window, controller, False
+    def __init__(self, parts: AppParts) -> None:
+        super().__init__(parts.window)
+        self.parts, self.done = parts, False
 
     def eventFilter(self, obj, event) -> bool:  # noqa: N802 - Qt's name
         if event.type() == QEvent.Type.Paint and not self.done:
@@ -61,7 +63,7 @@ class _FirstPaint(QObject):
         return False
 
     def finish(self, timed_out: bool = False) -> None:
-        result = {"painted": False, "ok": False} if timed_out else report(self.window, self.controller)
+        result = {"painted": False, "ok": False} if timed_out else report(self.parts)
         line = "self-test: " + json.dumps(result, ensure_ascii=False)
         print(line, flush=True)
         report_to = os.environ.get("KCTOOL_SELF_TEST_REPORT")  # a windowed build has no stdout
@@ -71,7 +73,7 @@ class _FirstPaint(QObject):
         QApplication.exit(0 if result["ok"] else 1)
 
 
-def arm_self_test(window, controller) -> None:
-    watcher = _FirstPaint(window, controller)
-    window.installEventFilter(watcher)
+def arm_self_test(parts: AppParts) -> None:
+    watcher = _FirstPaint(parts)
+    parts.window.installEventFilter(watcher)
     QTimer.singleShot(TIMEOUT_MS, lambda: watcher.done or watcher.finish(timed_out=True))

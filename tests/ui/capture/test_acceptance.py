@@ -18,7 +18,7 @@ import time
 from collections import defaultdict
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtCore import Qt
 
 from kctool import protocol as p
@@ -153,8 +153,8 @@ def app(qtbot, settings, store):
 
 def test_import_shows_the_same_rows_and_the_trail_and_a_5x_replay_drives_map_and_plots(qtbot, app, session):
     window, controller = app
-    log, live = controller.traffic_log, controller.live.live
-    feed = controller.map.feed()  # the controller's vehicle on the map
+    log, live = docks_of(controller).traffic_log, docks_of(controller).live.live
+    feed = docks_of(controller).map.feed()  # the controller's vehicle on the map
     log.clear()
     log.capture.import_capture(session["cap"])
     rows = [r for r in log.model.rows() if r.direction is not Direction.ANOMALY and r.data[0x15] in

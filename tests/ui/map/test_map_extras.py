@@ -7,7 +7,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QToolButton
 
@@ -26,7 +26,7 @@ def app(qtbot, settings, store):
 
 
 def extras_of(controller):
-    return controller.map.view.map_extras
+    return docks_of(controller).map.view.map_extras
 
 
 def test_a_map_that_is_not_the_vehicles_is_a_warning_on_the_canvas(qtbot, app):
@@ -34,18 +34,18 @@ def test_a_map_that_is_not_the_vehicles_is_a_warning_on_the_canvas(qtbot, app):
     ext = extras_of(controller)
     qtbot.waitUntil(lambda: ext.reported is not None, timeout=5000)  # the map's own 0x17 polls
     assert ext.reported == "demo-warehouse" and not ext.banner.isVisible()
-    controller.map.load_site(resource_path("maps", "demo-qr.xmap"))  # the engineer opens another map
+    docks_of(controller).map.load_site(resource_path("maps", "demo-qr.xmap"))  # the engineer opens another map
     qtbot.waitUntil(ext.banner.isVisible, timeout=3000)
     assert "demo-warehouse" in ext.banner.text() and "demo-qr" in ext.banner.text()
-    assert ext.banner.width() > controller.map.view.width() // 2
-    controller.map.load_site(resource_path("maps", "demo-warehouse.xmap"))
+    assert ext.banner.width() > docks_of(controller).map.view.width() // 2
+    docks_of(controller).map.load_site(resource_path("maps", "demo-warehouse.xmap"))
     assert not ext.banner.isVisible()
 
 
 def test_follow_vehicle_keeps_it_centred(qtbot, app):
     window, controller = app
     ext = extras_of(controller)
-    view = controller.map.view
+    view = docks_of(controller).map.view
     qtbot.waitUntil(lambda: view.vehicle_item(ext.vehicle_id) is not None, timeout=5000)
     view.view_box.translateBy(x=30, y=30)
     ext.act_follow.trigger()
@@ -63,7 +63,7 @@ def test_measure_gives_distance_and_angle(qtbot, app):
     d, a = ext.measure((0.0, 0.0), (3.0, 4.0))
     assert d == pytest.approx(5.0) and a == pytest.approx(math.atan2(4, 3))
     assert "5.000 m" in ext.measure_text.toPlainText() and "53.1°" in ext.measure_text.toPlainText()
-    view = controller.map.view
+    view = docks_of(controller).map.view
     vb = view.view_box
     for x, y in ((10.0, 10.0), (10.0, 20.0)):  # two clicks on the canvas
         pos = view.mapFromScene(vb.mapViewToScene(__import__("PySide6.QtCore", fromlist=["QPointF"]).QPointF(x, y)))
@@ -96,7 +96,7 @@ def test_every_map_tool_reachable_at_1280x720(qtbot, app):
     window, controller = app
     qtbot.wait(50)
     hidden = []
-    for tb in (controller.map.dock.panel.toolbar, extras_of(controller).toolbar):
+    for tb in (docks_of(controller).map.dock.panel.toolbar, extras_of(controller).toolbar):
       for a in tb.actions():
         if a.isSeparator() or not a.isVisible() or not a.text():
             continue
@@ -110,7 +110,7 @@ def test_every_map_tool_reachable_at_1280x720(qtbot, app):
 
 def test_point_labels_give_way_to_the_vehicle(qtbot, app):
     window, controller = app
-    view = controller.map.view
+    view = docks_of(controller).map.view
     ext = extras_of(controller)
     qtbot.waitUntil(lambda: view.vehicle_item(ext.vehicle_id) is not None, timeout=5000)
     item = view.vehicle_item(ext.vehicle_id)

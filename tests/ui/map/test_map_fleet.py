@@ -20,14 +20,15 @@ STATUS_ONLY = {0x15, 0x17, 0x1D, 0xAF, 0xB1}
 
 @pytest.fixture
 def app(qtbot, settings, store):
-    window, controller = create_main(settings, demo=True, store=store)
+    parts = create_main(settings, demo=True, store=store)
+    window, controller = parts.window, parts.controller
     qtbot.addWidget(window)
     window.resize(1600, 1000)
     window.show()
     qtbot.waitExposed(window)
     window.workspaces.switch("drive")  # the workspace with the map
-    assert controller.map.map_visible()
-    yield window, controller
+    assert parts.require_docks().map.map_visible()
+    yield parts
     controller.shutdown()  # closes the fleet too
     window.close()
     window.deleteLater()
@@ -65,8 +66,8 @@ def menu_action(menu, key):  # noqa: ANN001
 
 def test_watching_a_profile_adds_its_vehicle_in_another_colour_and_only_asks_its_status(
         app, second_sim, qtbot):  # noqa: ANN001
-    window, controller = app
-    fleet, view = controller.fleet, controller.map.view
+    window, controller, docks = app.window, app.controller, app.require_docks()
+    fleet, view = docks.fleet, docks.map.view
     main_id = controller.profile.name
     host, port = second_sim.addresses[0]
     key = controller.profiles.add("test", "second", ConnectionProfile.single(host, port))
@@ -102,7 +103,7 @@ def test_watching_a_profile_adds_its_vehicle_in_another_colour_and_only_asks_its
 
 
 def test_the_first_datagrams_of_a_watched_vehicle_are_status_queries(app, second_sim, monkeypatch):  # noqa: ANN001
-    _window, controller = app
+    controller, docks = app.controller, app.require_docks()
     from kctool.ui.map import fleet as fleet_module
 
     sent: list[int] = []
@@ -114,25 +115,25 @@ def test_the_first_datagrams_of_a_watched_vehicle_are_status_queries(app, second
 
     monkeypatch.setattr(fleet_module.ReadOnlyBridge, "__init__", init)
     host, port = second_sim.addresses[0]
-    controller.fleet.watch_profile("x/y", ConnectionProfile.single(host, port, name="y"))
+    docks.fleet.watch_profile("x/y", ConnectionProfile.single(host, port, name="y"))
     assert sent and set(sent) <= STATUS_ONLY  # the subscription and the first 0x17 / 0x1D
 
 
 def test_a_watched_profile_that_becomes_the_active_one_is_no_longer_watched(app, second_sim):  # noqa: ANN001
-    _window, controller = app
+    controller, docks = app.controller, app.require_docks()
     host, port = second_sim.addresses[0]
     key = controller.profiles.add("test", "second", ConnectionProfile.single(host, port))
-    member = controller.fleet.watch(key)
+    member = docks.fleet.watch(key)
     controller.profiles.select(key)
-    assert key not in controller.fleet.members and member.closed
-    assert FleetId(key, "second") not in controller.map.view.vehicle_ids()
-    controller.fleet.menu.aboutToShow.emit()
-    assert key not in [a.data() for a in controller.fleet.watch_menu.actions()]
+    assert key not in docks.fleet.members and member.closed
+    assert FleetId(key, "second") not in docks.map.view.vehicle_ids()
+    docks.fleet.menu.aboutToShow.emit()
+    assert key not in [a.data() for a in docks.fleet.watch_menu.actions()]
 
 
 def test_a_simulator_fleet_of_three_puts_three_vehicles_on_the_map(app, qtbot):  # noqa: ANN001
-    window, controller = app
-    fleet, view, control = controller.fleet, controller.map.view, controller.simulator
+    window, controller, docks = app.window, app.controller, app.require_docks()
+    fleet, view, control = docks.fleet, docks.map.view, controller.simulator
     dialog = SimulatorDialog(control, window)
     qtbot.addWidget(dialog)
     dialog.vehicles_spin.setValue(3)

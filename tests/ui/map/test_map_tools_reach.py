@@ -5,7 +5,7 @@ Legend included; each shows a tooltip (icons-only rows name their tool there).""
 from __future__ import annotations
 
 import pytest
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of
 from PySide6.QtWidgets import QToolBar, QToolButton
 
 from kctool.ui import i18n
@@ -50,7 +50,7 @@ def test_every_map_tool_reachable_in_the_tasks_workspace(qtbot, app, lang):
     window.workspaces.switch("tasks")
     window.reset_layout()  # the workspace as on first start (the screenshots' layout)
     qtbot.wait(100)
-    panel = controller.map.dock.panel
+    panel = docks_of(controller).map.dock.panel
     assert panel.isVisible() and panel.width() < 700  # the narrow dock this is about
     assert panel.search.isVisible() and panel.search.width() >= 100
     bad = unreachable(panel)

@@ -14,7 +14,7 @@ import pytest
 from PySide6.QtCore import Qt
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from apphelpers import app_window_factory  # noqa: E402
+from apphelpers import app_window_factory, docks_of  # noqa: E402
 
 from kctool.live.export import read_csv  # noqa: E402
 from kctool.ui.simcontrol import SimulatorDialog  # noqa: E402
@@ -54,7 +54,7 @@ def values(track):
 
 def test_plot_drive_pause_export_and_events(qtbot, demo, tmp_path):
     window, controller = demo
-    parts = controller.live
+    parts = docks_of(controller).live
     plots, strip, events = parts.plots, parts.strip, parts.events
     assert window.findChild(type(plots), "plotDock") is plots
     assert window.findChild(type(strip), "statusStrip") is strip
@@ -113,7 +113,7 @@ def test_plot_drive_pause_export_and_events(qtbot, demo, tmp_path):
 
     # "Plot this field" from the traffic log's detail: a pushed 0xAF's nested speed
     window.workspaces.switch("traffic")
-    log = controller.traffic_log
+    log = docks_of(controller).traffic_log
     log.model.flush()
     qtbot.mouseClick(log.background_check, Qt.MouseButton.LeftButton)  # the map's pushes are background
     qtbot.waitUntil(lambda: any(r.code == 0xAF for r in log.visible_rows()), timeout=3000)

@@ -50,7 +50,9 @@ def test_a_0x02_reply_shows_members_by_name_identical_to_the_traffic_log(qtbot, 
     assert not any(r[1] == "words" for r in rows)
     assert "members" in [r[1] for r in rows]
 
-    log = controller.traffic_log
+    from apphelpers import docks_of  # on sys.path: the fixture put it there
+
+    log = docks_of(controller).traffic_log
     log.model.flush()
     seq = panel.packet().header["sequence"]
     visible = log.visible_rows()

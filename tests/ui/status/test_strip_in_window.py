@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
-from apphelpers import app_window_factory  # noqa: E402
+from apphelpers import app_window_factory, docks_of  # noqa: E402
 
 from kctool.ui.status.strip import StatusStrip  # noqa: E402
 from kctool.ui.workspaces import WORKSPACES  # noqa: E402
@@ -24,7 +24,7 @@ def demo(qtbot, settings, store):
 def test_the_strip_is_under_the_connection_bar_in_every_workspace(qtbot, demo):
     window, controller = demo
     strip = window.findChild(StatusStrip, "statusStrip")
-    bar = controller.live.strip_bar
+    bar = docks_of(controller).live.strip_bar
     assert window.toolBarArea(bar) == window.toolBarArea(window.top_toolbar)
     assert window.toolBarBreak(bar)  # its own row, below the connection bar
     for name in WORKSPACES:

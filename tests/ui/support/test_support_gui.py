@@ -18,7 +18,7 @@ from kctool.support import logs
 from kctool.ui.support.attach import attach_support
 from kctool.ui.support.crash import CrashReporter
 
-from apphelpers import app_window_factory
+from apphelpers import app_window_factory, docks_of, parts_of
 
 AUTH = "0123456789abcdef0123456789abcdef"
 
@@ -87,7 +87,7 @@ def test_a_second_exception_while_the_dialog_is_open_is_logged_only(qtbot, log_d
 
 def test_help_create_support_bundle_writes_traffic_map_and_masked_settings(qtbot, app_window, log_dir, tmp_path):
     window, controller = app_window(demo=True)
-    attach_support(window, controller, crash_dialog=False)
+    attach_support(parts_of(controller), crash_dialog=False)
     controller.settings.qsettings.setValue("connection/profiles", json.dumps([{"name": "site", "auth_code": AUTH}]))
     window.select_command(0x17)
     with qtbot.waitSignal(controller.bridge.reply_received, timeout=5000):
@@ -114,7 +114,7 @@ def test_help_create_support_bundle_writes_traffic_map_and_masked_settings(qtbot
     assert any(n.startswith("logs/") for n in names)
     assert "get run status" in traffic or "0x17" in traffic
     assert AUTH not in settings_text and "********" in settings_text
-    site = controller.map.view.site
+    site = docks_of(controller).map.view.site
     expected = hashlib.sha256(open(site.path, "rb").read()).hexdigest() if site.path else None
     assert mapinfo["name"] == "demo-warehouse" and (expected is None or mapinfo["sha256"] == expected)
     assert versions["pyside6"]
