@@ -45,21 +45,43 @@ from kctool.maps.model import (
 from kctool.maps.safexml import DEFAULT_MAX_BYTES, iter_top_level, read_limited
 from kctool.maps.schema import AttrField
 
-__all__ = ["load_map", "parse_map", "DEFAULT_MAX_BYTES"]
+__all__ = ["load_map", "parse_map", "estimate_elements", "Cancelled", "DEFAULT_MAX_BYTES",
+           "PROGRESS_EVERY"]
+
+#: a `progress` callback is called once per this many top-level elements
+PROGRESS_EVERY = 2048
 
 
-def load_map(path: str | os.PathLike[str], *, max_bytes: int = DEFAULT_MAX_BYTES) -> SiteMap:
+class Cancelled(Exception):
+    """Raised by a `progress` callback to stop a parse (the user pressed Cancel)."""
+
+
+def load_map(path: str | os.PathLike[str], *, max_bytes: int = DEFAULT_MAX_BYTES,
+             progress: Callable[[int], None] | None = None) -> SiteMap:
     """Read a map file. Raises MapFileError naming file, line and element on any problem;
-    files over `max_bytes` are refused before parsing."""
+    files over `max_bytes` are refused before parsing. `progress`: see `parse_map`."""
     data = read_limited(path, max_bytes)
-    return parse_map(data, source=str(path), max_bytes=max_bytes)
+    return parse_map(data, source=str(path), max_bytes=max_bytes, progress=progress)
+
+
+def estimate_elements(data: bytes) -> int:
+    """About how many top-level elements `data` holds (points and curves, as written in
+    lower case), for a progress bar; at least 1."""
+    return max(1, data.count(b"<advanced_point") + data.count(b"<advanced_curve"))
 
 
 def parse_map(
-    data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES
+    data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES,
+    progress: Callable[[int], None] | None = None,
 ) -> SiteMap:
-    """Parse map bytes; `source` names them in error messages."""
+    """Parse map bytes; `source` names them in error messages.
+
+    `progress(n)` is called with the number of top-level elements read so far, every
+    `PROGRESS_EVERY` of them (from the parsing thread); it may raise `Cancelled` (or anything)
+    to stop the parse, which then raises that. Without it the parse takes its fast path."""
     stream = iter_top_level(data, source=source, max_bytes=max_bytes)
+    if progress is not None:
+        stream = _reporting(stream, progress)
     # The model is acyclic; pausing the cyclic GC while building ~10^5 objects saves ~30 %.
     was_enabled = gc.isenabled()
     gc.disable()
@@ -68,6 +90,17 @@ def parse_map(
     finally:
         if was_enabled:
             gc.enable()
+
+
+def _reporting(stream, progress: Callable[[int], None]):  # noqa: ANN001, ANN202 - iter_top_level()
+    """`stream`, calling `progress` every `PROGRESS_EVERY` elements: a generator step per
+    element only when someone asked for progress (the GUI's loader), none on the fast path."""
+    every = PROGRESS_EVERY
+    for item in stream:
+        index = item[1]
+        if index > 0 and not index % every:
+            progress(index)
+        yield item
 
 
 _new_tuple = tuple.__new__  # Vec2(x, y) without NamedTuple's Python-level __new__

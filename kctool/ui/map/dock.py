@@ -15,11 +15,11 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from PySide6.QtCore import QModelIndex, QSettings, QSize, Qt, QTimer
+from PySide6.QtCore import QModelIndex, QSettings, QSize, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import (
     QCompleter, QDockWidget, QFileDialog, QHBoxLayout, QLabel, QLineEdit, QMenu, QSizePolicy,
-    QSplitter, QStyle, QToolBar, QToolButton, QTreeView, QVBoxLayout, QWidget,
+    QProgressBar, QSplitter, QStyle, QToolBar, QToolButton, QTreeView, QVBoxLayout, QWidget,
 )
 
 from kctool.maps import SiteMap
@@ -27,6 +27,7 @@ from kctool.ui.map import style
 from kctool.ui.map.models import (
     LayerModel, PointSearchModel, arrow_icon, flag_icon, path_icon, pose_icon, select_icon, spot_icon,
 )
+from kctool.ui.map.loader import MapLoader
 from kctool.ui.map.recent import RecentMaps
 from kctool.ui.map.view import CLEAR_KEY_TEXT, MapView, Tool, point_class_key
 
@@ -41,7 +42,14 @@ _TOOL_ICONS = {
 
 class MapPanel(QWidget):
     """Toolbar (open, recent, fit, picking tools, clear, search, legend), the `MapView`, the
-    legend / layer tree and a status line with the cursor's coordinates."""
+    legend / layer tree and a status line with the cursor's coordinates.
+
+    Signals:
+        load_finished(bool): a file load (`open_file`) ended: True shown, False failed or
+            cancelled (the map shown before stays).
+    """
+
+    load_finished = Signal(bool)
 
     def __init__(self, parent: QWidget | None = None, *, qsettings: QSettings | None = None,
                  theme: str = "dark", clock: Callable[[], float] = time.monotonic) -> None:
@@ -150,6 +158,24 @@ class MapPanel(QWidget):
         status.setContentsMargins(6, 2, 6, 2)
         status.addWidget(self.coords)
         status.addWidget(self.info, 1)
+        # a map file loads in a worker thread (kctool.ui.map.loader): progress and Cancel here
+        self.loader = MapLoader(self)
+        self.load_progress = QProgressBar(self)
+        self.load_progress.setRange(0, 100)
+        self.load_progress.setMaximumWidth(160)
+        self.load_progress.hide()
+        self.cancel_button = QToolButton(self)
+        self.cancel_button.clicked.connect(self.loader.cancel)
+        self.cancel_button.hide()
+        status.addWidget(self.load_progress)
+        status.addWidget(self.cancel_button)
+        self.loader.started.connect(self.on_loader_started)
+        self.loader.progress.connect(self.load_progress.setValue)
+        self.loader.loaded.connect(self.on_loader_loaded)
+        self.loader.failed.connect(self.on_loader_failed)
+        self.loader.cancelled.connect(self.on_loader_cancelled)
+        self.loader.finished.connect(self.on_loader_finished)
+        self.view.file_opener = self.open_file  # a file dropped on the canvas loads here too
 
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
@@ -232,6 +258,9 @@ class MapPanel(QWidget):
         self.act_legend.setToolTip(self.tr("Show or hide the legend and layer switches"))
         self.layers.retranslate()
         self.recent_menu.setTitle(self.tr("Recent maps"))
+        self.cancel_button.setText(self.tr("Cancel"))
+        self.cancel_button.setToolTip(self.tr("Stop loading this map; the map shown stays"))
+        self.load_progress.setToolTip(self.tr("Reading the map file"))
         self.on_recent_changed(self.recent.paths())
         if not self.coords.text():
             self.coords.setText(self.tr("no map"))
@@ -246,8 +275,37 @@ class MapPanel(QWidget):
             self.open_file(path)
 
     def open_file(self, path: str | os.PathLike[str]) -> bool:
-        """Open a map file; on failure the reason shows in the status line. True on success."""
-        return self.view.open_file(path)
+        """Start loading a map file in the worker (progress and Cancel in the status line); the
+        GUI goes on meanwhile. The outcome: `view.map_loaded`, or the reason (file and line) in
+        the status line and `view.load_failed`; then `load_finished(ok)`. The map shown stays
+        until the new one is read. Returns True (the load started)."""
+        self.loader.load(path)
+        return True
+
+    # -- the worker's reports ---------------------------------------------------------------------
+    def on_loader_started(self, path: str) -> None:
+        self.load_progress.setValue(0)
+        self.load_progress.show()
+        self.cancel_button.show()
+        self.on_message(self.tr("Loading {0}…").format(Path(path).name))
+
+    def on_loader_loaded(self, site: SiteMap) -> None:
+        self.view.load_map(site)
+        self.load_finished.emit(True)
+
+    def on_loader_failed(self, reason: str) -> None:
+        self.view.load_failed.emit(reason)
+        self.view.message.emit(reason)
+        self.load_finished.emit(False)
+
+    def on_loader_cancelled(self, path: str) -> None:
+        self.on_message(self.tr("Loading {0} cancelled; the map shown is unchanged").format(Path(path).name))
+        self.load_finished.emit(False)
+
+    def on_loader_finished(self) -> None:
+        if not self.loader.busy:
+            self.load_progress.hide()
+            self.cancel_button.hide()
 
     def load_map(self, source: SiteMap | str | os.PathLike[str]) -> SiteMap:
         """`MapView.load_map` (raises MapFileError)."""

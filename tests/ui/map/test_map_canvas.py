@@ -118,10 +118,11 @@ def test_legend_check_boxes_drive_the_view(panel) -> None:  # noqa: ANN001
     assert "(145)" in panel.layers._items["point:LandMark"].text()
 
 
-def test_open_file_updates_the_persisted_recent_list(panel, qsettings, tmp_path) -> None:  # noqa: ANN001
-    assert panel.open_file(WAREHOUSE)
-    assert panel.open_file(QR)
-    assert panel.open_file(WAREHOUSE)
+def test_open_file_updates_the_persisted_recent_list(panel, qsettings, qtbot, tmp_path) -> None:  # noqa: ANN001
+    for path in (WAREHOUSE, QR, WAREHOUSE):  # each file loads in the worker; wait for it
+        with qtbot.waitSignal(panel.load_finished, timeout=10_000) as done:
+            assert panel.open_file(path)
+        assert done.args == [True]
     again = RecentMaps(qsettings)
     assert again.paths() == [str(WAREHOUSE), str(QR)]
     assert [a.text() for a in panel.recent_menu.actions()][:2] == ["demo-warehouse.xmap", "demo-qr.xmap"]
@@ -130,8 +131,8 @@ def test_open_file_updates_the_persisted_recent_list(panel, qsettings, tmp_path)
 def test_a_bad_file_is_reported_not_raised(panel, qtbot, tmp_path) -> None:  # noqa: ANN001
     bad = tmp_path / "broken.xmap"
     bad.write_text("<root><advanced_point id='x'", encoding="utf-8")
-    with qtbot.waitSignal(panel.view.load_failed, timeout=2000):
-        assert not panel.open_file(bad)
+    with qtbot.waitSignal(panel.view.load_failed, timeout=5000):
+        panel.open_file(bad)  # the load starts in the worker, the failure arrives as a signal
     assert panel.view.site is None
     assert "broken.xmap" in panel.info.text()
 

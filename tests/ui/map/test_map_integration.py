@@ -298,6 +298,7 @@ def test_a_refused_or_silent_subscription_falls_back_to_polling(window, qtbot): 
     fake = FakeBridge()
     window.workspaces.switch("drive")  # the map shown: its live status runs
     m = attach_map(window, fake, site=WAREHOUSE)
+    qtbot.waitUntil(lambda: m.view.site is not None, timeout=10_000)  # loaded in the worker
     try:
         feed = m.feed()
         assert feed.live_mode == LIVE_SUBSCRIPTION
@@ -335,6 +336,7 @@ def _agv_status(x: float, y: float) -> dict:
 def test_an_idle_0xaf_keeps_the_0x1d_route_but_an_order_route_replaces_it(window, qtbot):  # noqa: ANN001
     fake = FakeBridge()
     m = attach_map(window, fake, site=WAREHOUSE, live=False)
+    qtbot.waitUntil(lambda: m.view.site is not None, timeout=10_000)  # loaded in the worker
     try:
         nav = p.decode(p.encode_reply(0x1D, {"status": 2, "target_id": 4, "passed_points": [1],
                                              "remaining_points": [2, 3, 4]}))
@@ -371,6 +373,7 @@ def test_the_simulators_map_is_loaded_when_it_changes(window, qtbot):  # noqa: A
 def test_the_field_sample_renders_in_the_window(window, qtbot, field_map_path):  # noqa: ANN001
     window.workspaces.switch("drive")
     m = attach_map(window, None, site=field_map_path)
+    qtbot.waitUntil(lambda: m.view.site is not None, timeout=10_000)  # loaded in the worker
     roomy(window)
     try:
         assert m.view.site is not None and m.view.site.path

@@ -1,0 +1,199 @@
+"""Map files are read and parsed off the GUI thread: `MapLoader` runs one load at a time in a
+`QThread`, reports progress, can be cancelled, and hands the finished `SiteMap` back to the
+GUI thread.
+
+    loader = MapLoader(parent)
+    loader.loaded.connect(view.load_map)       # a SiteMap, parsed and its geometry computed
+    loader.failed.connect(show_reason)         # "…/site.xmap, line 12 (advanced_point id=4): …"
+    loader.progress.connect(bar.setValue)      # 0..100
+    loader.load(path); loader.cancel()
+
+The parser stays Qt-free (`kctool.maps.parser.parse_map(progress=…)`): the worker's progress
+callback emits the percentage and raises `Cancelled` once `cancel()` was asked for, so a
+cancelled load stops within a few thousand elements and nothing reaches the view — the map
+shown before stays. A new `load` cancels the one running; results of a superseded load are
+dropped. Only one object crosses threads: the finished SiteMap (immutable).
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from pathlib import Path
+
+from PySide6.QtCore import QCoreApplication, QObject, QThread, Qt, Signal
+
+from kctool.maps.errors import MapFileError
+from kctool.maps.parser import Cancelled, estimate_elements, parse_map
+from kctool.maps.safexml import DEFAULT_MAX_BYTES, read_limited
+
+
+class _LoadJob(QThread):
+    """One file: read, parse (with progress and cancel), compute the drawing geometry."""
+
+    progress_made = Signal(int)
+    done = Signal(object)
+    error = Signal(str)
+    stopped = Signal()
+
+    def __init__(self, path: str, max_bytes: int, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self.path = path
+        self.max_bytes = max_bytes
+        self.cancel_event = threading.Event()
+        self._last_percent = -1
+
+    def _tick(self, n: int, total: int) -> None:
+        if self.cancel_event.is_set():
+            raise Cancelled
+        percent = min(95, 5 + n * 90 // total)  # 5 %: read; 95 %: parsed; the rest: geometry
+        if percent != self._last_percent:
+            self._last_percent = percent
+            self.progress_made.emit(percent)
+
+    def run(self) -> None:  # noqa: D102 - QThread's entry point, runs in the worker thread
+        try:
+            data = read_limited(self.path, self.max_bytes)
+            if self.cancel_event.is_set():
+                raise Cancelled
+            self.progress_made.emit(5)
+            total = estimate_elements(data)
+            site = parse_map(data, source=self.path, max_bytes=self.max_bytes,
+                             progress=lambda n: self._tick(n, total))
+            del data
+            if self.cancel_event.is_set():
+                raise Cancelled
+            self.progress_made.emit(95)
+            from kctool.maps.geometry import geometry_of  # cached on the map: the view reuses it
+
+            geometry_of(site)
+            if self.cancel_event.is_set():
+                raise Cancelled
+            self.progress_made.emit(100)
+            self.done.emit(site)
+        except Cancelled:
+            self.stopped.emit()
+        except MapFileError as exc:
+            self.error.emit(str(exc))
+        except MemoryError:
+            self.error.emit(QCoreApplication.translate(
+                "MapLoader", "{0}: not enough memory to load this map").format(self.path))
+        except Exception as exc:  # noqa: BLE001 - a worker must report, never die with a traceback
+            self.error.emit(QCoreApplication.translate(
+                "MapLoader", "{0}: cannot load the map: {1}").format(self.path, exc))
+
+
+class MapLoader(QObject):
+    """Loads map files in a worker thread, one at a time.
+
+    Signals (all in the GUI thread):
+        started(str): a load of this path began.
+        progress(int): percent done, 0..100.
+        loaded(object): the SiteMap, parsed (its geometry computed too).
+        failed(str): why it could not be loaded (names the file, and the line where known).
+        cancelled(str): the load of this path was cancelled; nothing changed.
+        finished(): the current load ended, whichever way.
+    """
+
+    started = Signal(str)
+    progress = Signal(int)
+    loaded = Signal(object)
+    failed = Signal(str)
+    cancelled = Signal(str)
+    finished = Signal()
+
+    def __init__(self, parent: QObject | None = None, *, max_bytes: int = DEFAULT_MAX_BYTES) -> None:
+        super().__init__(parent)
+        self.max_bytes = max_bytes
+        self._job: _LoadJob | None = None
+        self._jobs: set[_LoadJob] = set()  # running threads stay referenced until they end
+        app = QCoreApplication.instance()
+        if app is not None:
+            app.aboutToQuit.connect(self.shutdown)
+
+    @property
+    def busy(self) -> bool:
+        return self._job is not None
+
+    @property
+    def path(self) -> str | None:
+        """The file being loaded, or None."""
+        return self._job.path if self._job is not None else None
+
+    def load(self, path: str | os.PathLike[str]) -> None:
+        """Start loading `path` (a load still running is cancelled; its result is dropped)."""
+        self._abandon()
+        job = _LoadJob(os.fspath(path), self.max_bytes)
+        queued = Qt.ConnectionType.QueuedConnection
+        job.progress_made.connect(lambda p, j=job: self._on_progress(j, p), queued)
+        job.done.connect(lambda site, j=job: self._on_done(j, site), queued)
+        job.error.connect(lambda reason, j=job: self._on_error(j, reason), queued)
+        job.stopped.connect(lambda j=job: self._on_stopped(j), queued)
+        job.finished.connect(lambda j=job: self._on_thread_finished(j))
+        self._job = job
+        self._jobs.add(job)
+        self.started.emit(job.path)
+        self.progress.emit(0)
+        job.start()
+
+    def cancel(self) -> bool:
+        """Stop the current load (the map shown stays); False if there was none."""
+        job = self._job
+        if job is None:
+            return False
+        job.cancel_event.set()
+        self._job = None
+        self.cancelled.emit(job.path)
+        self.finished.emit()
+        return True
+
+    def wait(self, msecs: int = 30_000) -> bool:
+        """Block until every worker thread ended (shutdown, tests); True if they did."""
+        return all(job.wait(msecs) for job in list(self._jobs))
+
+    def shutdown(self) -> None:
+        """Cancel and wait: no worker outlives the application."""
+        self._abandon()
+        self.wait(10_000)
+
+    # -- internals --------------------------------------------------------------------------------
+    def _abandon(self) -> None:
+        if self._job is not None:
+            self._job.cancel_event.set()
+            self._job = None
+
+    def _current(self, job: _LoadJob) -> bool:
+        return job is self._job
+
+    def _on_progress(self, job: _LoadJob, percent: int) -> None:
+        if self._current(job):
+            self.progress.emit(percent)
+
+    def _on_done(self, job: _LoadJob, site: object) -> None:
+        if self._current(job):
+            self._job = None
+            self.loaded.emit(site)
+            self.finished.emit()
+
+    def _on_error(self, job: _LoadJob, reason: str) -> None:
+        if self._current(job):
+            self._job = None
+            self.failed.emit(reason)
+            self.finished.emit()
+
+    def _on_stopped(self, job: _LoadJob) -> None:
+        if self._current(job):  # cancelled from elsewhere than cancel() (not expected)
+            self._job = None
+            self.cancelled.emit(job.path)
+            self.finished.emit()
+
+    def _on_thread_finished(self, job: _LoadJob) -> None:
+        self._jobs.discard(job)
+        job.deleteLater()
+
+
+def file_name(path: str) -> str:
+    return Path(path).name or path
+
+
+__all__ = ["MapLoader"]
