@@ -13,7 +13,7 @@ import sys
 from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtWidgets import QApplication
 
-from kctool.ui import i18n
+from kctool.ui import gc_guard, i18n
 from kctool.ui.parts import AppParts, DockParts
 from kctool.ui.settings import APPLICATION, ORGANISATION, Settings
 from kctool.ui.style import apply_style
@@ -25,6 +25,7 @@ def make_app(argv: list[str] | None = None) -> QApplication:
     app.setApplicationName(APPLICATION)
     app.setApplicationDisplayName("kctool")
     apply_style(app)
+    gc_guard.install(app)  # cyclic garbage is collected on this thread only (see gc_guard)
     return app
 
 
@@ -57,7 +58,11 @@ def create_main(settings: Settings | None = None, *, demo: bool = False, store=N
     window = MainWindow(settings, store)
     controller = AppController(window, settings)
     controller.start(demo=demo)
-    return AppParts(window, controller, attach_docks(window, controller, settings) if docks else None)
+    parts = AppParts(window, controller, attach_docks(window, controller, settings) if docks else None)
+    from kctool.ui.startup_files import start_files  # bad settings listed, crash leftovers removed
+
+    start_files(window, settings)
+    return parts
 
 
 def attach_docks(window, controller, settings: Settings) -> DockParts:

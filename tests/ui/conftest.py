@@ -6,7 +6,7 @@ import pytest
 from PySide6.QtCore import QCoreApplication, QEvent
 
 from kctool.presets import PresetStore
-from kctool.ui import i18n
+from kctool.ui import gc_guard, i18n
 from kctool.ui.settings import Settings
 
 
@@ -37,6 +37,7 @@ def styled(qapp):
     from kctool.ui.style import apply_style
 
     apply_style(qapp)  # once: a style sheet re-polishes every widget alive
+    gc_guard.install(qapp)  # as the application does: no Qt object is collected off the GUI thread
 
 
 @pytest.fixture(autouse=True)
