@@ -33,6 +33,9 @@ STALE_SECONDS = 60.0
 #: Windows refuses to replace a file another process holds open (retried, see `_replace`)
 _WINDOWS = os.name == "nt"
 _REPLACE_DELAYS = (0.01, 0.02, 0.05, 0.1, 0.1, 0.2, 0.2, 0.3)
+#: told the folder of every save before its temp file is made (the GUI remembers the folders,
+#: so its next start cleans what a kill left there: kctool.ui.startup_files); must not raise
+save_listeners: list[Any] = []
 
 
 def temp_path_for(path: Path) -> Path:
@@ -81,6 +84,9 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "wb", **open_kw: Any) 
         raise ValueError(f"atomic_open writes whole files: mode 'w' or 'wb', not {mode!r}")
     target = Path(path)
     target.parent.mkdir(parents=True, exist_ok=True)
+    for listener in list(save_listeners):
+        with contextlib.suppress(Exception):
+            listener(target.parent)
     _clean_siblings(target)
     keep = _mode_for(target)
     tmp = temp_path_for(target)

@@ -364,11 +364,21 @@ class MapPanel(QWidget):
 
     def on_recent_changed(self, paths: list[str]) -> None:
         self.recent_menu.clear()
+        self.recent_menu.setToolTipsVisible(True)
         for path in paths:
-            act = self.recent_menu.addAction(Path(path).name)
-            act.setToolTip(path)
-            act.setStatusTip(path)
+            missing = self.recent.missing(path)
+            name = Path(path).name or path
+            act = self.recent_menu.addAction(self.tr("{0} (not found)").format(name) if missing else name)
+            tip = self.tr("{0}: the file is not there (any more)").format(path) if missing else path
+            act.setToolTip(tip)
+            act.setStatusTip(tip)
+            act.setEnabled(not missing)
             act.triggered.connect(lambda _=False, p=path: self.open_file(p))
+        problems = self.recent.problems()
+        if problems:  # entries of a damaged list: named with their reason, dropped (as the presets dock does)
+            act = self.recent_menu.addAction(self.tr("{n} entries could not be read").format(n=len(problems)))
+            act.setToolTip("\n".join(problems[:20]))
+            act.setEnabled(False)
         if paths:
             self.recent_menu.addSeparator()
             self.recent_menu.addAction(self.tr("Clear list"), self.recent.clear)

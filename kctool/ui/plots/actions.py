@@ -28,7 +28,7 @@ class PlotPresets:
             return {}
         try:
             data = json.loads(self.settings.get("plots/presets") or "{}")
-        except ValueError:
+        except (ValueError, RecursionError):  # a damaged settings file: nested 100,000 deep
             return {}
         return data if isinstance(data, dict) else {}
 

@@ -288,7 +288,7 @@ class PlotDock(QWidget):
         if text:
             try:
                 data = json.loads(text)
-            except ValueError:
+            except (ValueError, RecursionError):  # a damaged settings file: nested 100,000 deep
                 data = None
             self.apply_setup(PlotSetup.from_json(data))
         else:
