@@ -1353,6 +1353,38 @@ Help ▸ Create support bundle… collects it for support.</source>
 <context>
     <name>MapPanel</name>
     <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stop loading this map; the map shown stays</source>
+        <translation>停止加载此地图；当前显示的地图保持不变</translation>
+    </message>
+    <message>
+        <source>Reading the map file</source>
+        <translation>正在读取地图文件</translation>
+    </message>
+    <message>
+        <source>Loading {0}…</source>
+        <translation>正在加载 {0}…</translation>
+    </message>
+    <message>
+        <source>Loading {0} cancelled; the map shown is unchanged</source>
+        <translation>已取消加载 {0}；当前显示的地图未改变</translation>
+    </message>
+    <message>
+        <source>{0} (not found)</source>
+        <translation>{0}（未找到）</translation>
+    </message>
+    <message>
+        <source>{0}: the file is not there (any more)</source>
+        <translation>{0}：文件不存在（已被移动或删除）</translation>
+    </message>
+    <message>
+        <source>{n} entries could not be read</source>
+        <translation>{n} 个条目无法读取</translation>
+    </message>
+    <message>
         <source>Open map…</source>
         <translation>打开地图…</translation>
     </message>
@@ -3204,6 +3236,24 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>Loaded task preset “{name}”</source>
         <translation>已加载任务预设“{name}”</translation>
+    </message>
+</context>
+<context>
+    <name>MapLoader</name>
+    <message>
+        <source>{0}: not enough memory to load this map</source>
+        <translation>{0}：内存不足，无法加载此地图</translation>
+    </message>
+    <message>
+        <source>{0}: cannot load the map: {1}</source>
+        <translation>{0}：无法加载地图：{1}</translation>
+    </message>
+</context>
+<context>
+    <name>StartFiles</name>
+    <message>
+        <source>{n} setting(s) could not be read: {first}</source>
+        <translation>{n} 项设置无法读取：{first}</translation>
     </message>
 </context>
 </TS>

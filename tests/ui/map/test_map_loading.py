@@ -127,3 +127,18 @@ def test_a_dropped_file_loads_through_the_worker(panel, qtbot) -> None:  # noqa:
         view.dropEvent(ev)
     assert started == [str(WAREHOUSE)]
     assert view.site is not None and view.site.path == str(WAREHOUSE)
+
+
+def test_the_loading_controls_speak_chinese(panel, qtbot, big_map) -> None:  # noqa: ANN001
+    from kctool.ui import i18n
+
+    i18n.set_language("zh")
+    try:
+        assert panel.cancel_button.text() == "取消"
+        panel.open_file(big_map)
+        assert panel.info.text() == "正在加载 synthetic-50k.xmap…"
+        with qtbot.waitSignal(panel.load_finished, timeout=30_000):
+            panel.loader.cancel()
+        assert panel.info.text() == "已取消加载 synthetic-50k.xmap；当前显示的地图未改变"
+    finally:
+        i18n.set_language("en")
