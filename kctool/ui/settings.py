@@ -20,6 +20,8 @@ from typing import Any
 
 from PySide6.QtCore import QByteArray, QSettings
 
+from kctool.ui.workspaces import WORKSPACES
+
 ORGANISATION = "kctool"
 APPLICATION = "kctool"
 SCHEMA_VERSION = 1
@@ -43,11 +45,11 @@ _DECLARED = [
     Setting("window/geometry", QByteArray, None, "main window geometry (QWidget.saveGeometry)"),
     Setting(f"window/state_v{LAYOUT_VERSION}", QByteArray, None,
             "docks and toolbars (QMainWindow.saveState), versioned by LAYOUT_VERSION"),
-    Setting("workspace/current", str, "commands", "the workspace shown (commands, drive, tasks, traffic)"),
+    Setting("workspace/current", str, "commands", "the workspace shown (" + ", ".join(WORKSPACES) + ")"),
     *[Setting(f"workspace/{ws}/state_v{LAYOUT_VERSION}", QByteArray, None,
-              f"the {ws} workspace's docks (QMainWindow.saveState)") for ws in ("commands", "drive", "tasks", "traffic")],
+              f"the {ws} workspace's docks (QMainWindow.saveState)") for ws in WORKSPACES],
     *[Setting(f"workspace/{ws}/central", bool, None, f"the workbench shown in the {ws} workspace")
-      for ws in ("commands", "drive", "tasks", "traffic")],
+      for ws in WORKSPACES],
     Setting("workbench/splitter_main", QByteArray, None, "form | hex/reply splitter"),
     Setting("workbench/splitter_right", QByteArray, None, "hex view / reply panel splitter"),
     Setting("workbench/last_command", str, "run_status", "key of the command selected at exit"),

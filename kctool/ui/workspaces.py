@@ -1,4 +1,4 @@
-"""Workspaces: one window, four jobs — Commands, Drive, Tasks, Traffic (Ctrl+1 … Ctrl+4).
+"""Workspaces: one window, five jobs — Commands, Drive, Tasks, Traffic, Checklists (Ctrl+1 … Ctrl+5).
 
 Each workspace is a dock layout of the same main window, so all of them share one connection,
 one session and one STOP. Switching saves the layout the engineer left (which docks, where, how
@@ -35,7 +35,7 @@ class Layout:
     heights: dict[str, float] = field(default_factory=dict)  # share of the window height
 
 
-WORKSPACES = ("commands", "drive", "tasks", "traffic")
+WORKSPACES = ("commands", "drive", "tasks", "traffic", "checklists")
 DEFAULTS: dict[str, Layout] = {
     "commands": Layout(QT_TRANSLATE_NOOP("Workspaces", "Commands"), True,
                        ((L, ("commands", "presets")),), widths={"commands": 0.2}),
@@ -46,6 +46,10 @@ DEFAULTS: dict[str, Layout] = {
                     ((L, ("tasks", "checklists")), (R, ("map",))), widths={"tasks": 0.64}),
     "traffic": Layout(QT_TRANSLATE_NOOP("Workspaces", "Traffic"), False,
                       ((L, ("traffic_log",)),)),
+    # a run beside the form its steps open ("send this by hand") and the vehicle on the map
+    "checklists": Layout(QT_TRANSLATE_NOOP("Workspaces", "Checklists"), True,
+                         ((B, ("checklists",)), (R, ("map",))),
+                         widths={"map": 0.34}, heights={"checklists": 0.42}),
 }
 #: docks added by other parts, and the workspace they belong to
 DOCK_HOME = {"plots": "drive", "events": "drive", "checklists": "tasks"}
@@ -57,7 +61,7 @@ def _tr(text: str) -> str:
 
 class Workspaces:
     """The window's workspaces: `switch(name)`, `reset()`, `save()`; the tab bar in the menu
-    bar's corner and the View ▸ Workspace actions (Ctrl+1 … Ctrl+4)."""
+    bar's corner and the View ▸ Workspace actions (Ctrl+1 … Ctrl+5)."""
 
     def __init__(self, window: QMainWindow, settings) -> None:
         self.window = window

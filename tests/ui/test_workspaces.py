@@ -1,4 +1,4 @@
-"""Workspaces (issue 13 §4): Commands, Drive, Tasks, Traffic one click or Ctrl+1…4 away, each
+"""Workspaces (issue 13 §4, 16 §2): Commands, Drive, Tasks, Traffic, Checklists one click or Ctrl+1…5 away, each
 with its own saved dock layout, one connection and STOP; Reset layout shows every dock of the
 workspace; at 1280×720 nothing essential is below the fold."""
 
@@ -44,14 +44,17 @@ def visible_docks(window) -> set[str]:
     return {k for k, d in window.docks.items() if d.isVisible()}
 
 
-def test_ctrl_1_to_4_switch_and_each_keeps_its_own_layout(qtbot, app):
+def test_ctrl_1_to_5_switch_and_each_keeps_its_own_layout(qtbot, app):
     window, controller, _make = app
     for i, name in enumerate(WORKSPACES, start=1):
         qtbot.keyClick(window, Qt.Key(Qt.Key.Key_0 + i), Qt.KeyboardModifier.ControlModifier)
         assert window.workspaces.current == name
         assert window.workspaces.tabs.currentIndex() == i - 1
         assert window.stop_button.isVisible() and controller.bar.isVisible()  # shared STOP, connection
-    assert visible_docks(window) == {"traffic_log"}
+        if name == "traffic":
+            assert visible_docks(window) == {"traffic_log"}
+    assert window.workspaces.current == "checklists"  # Ctrl+5: a run beside the form and the map
+    assert {"checklists", "map"} <= visible_docks(window) and window.workbench.isVisible()
     window.workspaces.switch("drive")
     assert {"map", "events"} <= visible_docks(window) and window.workbench.isVisible()
     window.docks["events"].hide()  # the engineer's own change to Drive …
