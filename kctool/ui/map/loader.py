@@ -83,6 +83,11 @@ class _LoadJob(QThread):
                 "MapLoader", "{0}: cannot load the map: {1}").format(self.path, exc))
 
 
+#: every worker thread still running, whichever loader started it: a thread object must outlive
+#: its thread (Qt aborts on destroying a running QThread), even if its loader went first
+_RUNNING: set[_LoadJob] = set()
+
+
 class MapLoader(QObject):
     """Loads map files in a worker thread, one at a time.
 
@@ -106,7 +111,7 @@ class MapLoader(QObject):
         super().__init__(parent)
         self.max_bytes = max_bytes
         self._job: _LoadJob | None = None
-        self._jobs: set[_LoadJob] = set()  # running threads stay referenced until they end
+        self._jobs: set[_LoadJob] = set()  # this loader's threads still running
         app = QCoreApplication.instance()
         if app is not None:
             app.aboutToQuit.connect(self.shutdown)
@@ -132,6 +137,7 @@ class MapLoader(QObject):
         job.finished.connect(lambda j=job: self._on_thread_finished(j))
         self._job = job
         self._jobs.add(job)
+        _RUNNING.add(job)
         self.started.emit(job.path)
         self.progress.emit(0)
         job.start()
@@ -163,7 +169,14 @@ class MapLoader(QObject):
             self._job = None
 
     def _current(self, job: _LoadJob) -> bool:
-        return job is self._job
+        if job is not self._job:
+            return False
+        try:
+            self.objectName()  # raises RuntimeError once the loader itself was deleted
+        except RuntimeError:
+            job.cancel_event.set()
+            return False
+        return True
 
     def _on_progress(self, job: _LoadJob, percent: int) -> None:
         if self._current(job):
@@ -188,6 +201,7 @@ class MapLoader(QObject):
             self.finished.emit()
 
     def _on_thread_finished(self, job: _LoadJob) -> None:
+        _RUNNING.discard(job)
         self._jobs.discard(job)
         job.deleteLater()
 

@@ -142,3 +142,17 @@ def test_the_loading_controls_speak_chinese(panel, qtbot, big_map) -> None:  # n
         assert panel.info.text() == "已取消加载 synthetic-50k.xmap；当前显示的地图未改变"
     finally:
         i18n.set_language("en")
+
+
+def test_closing_the_panel_mid_load_leaves_no_thread_behind(qtbot, qsettings, big_map) -> None:  # noqa: ANN001
+    from PySide6.QtCore import QCoreApplication, QEvent
+
+    from kctool.ui.map import loader as loader_module
+    from kctool.ui.map.dock import MapPanel
+
+    panel = MapPanel(qsettings=qsettings)
+    panel.open_file(big_map)
+    qtbot.wait(50)
+    panel.deleteLater()  # the dock goes while the worker parses
+    QCoreApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+    qtbot.waitUntil(lambda: not loader_module._RUNNING, timeout=30_000)  # it stopped at the next tick
