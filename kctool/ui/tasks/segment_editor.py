@@ -5,8 +5,8 @@ The vendor tool's workflow, with the arithmetic done for the user: fill one segm
 set the few task parameters; read the findings of `check_task`; Send. Offsets, counts, path
 sequence numbers and the split into packets come from `kctool.tasks`, never typed.
 
-Widgets never touch sockets: an upload is a `BridgeUpload` (upload_bridge.py) over the
-controller's `SessionBridge`.
+Widgets never touch sockets: Send task / Start / Cancel are `TaskSender` (task_sender.py), an
+upload a `BridgeUpload` (upload_bridge.py) over the controller's `SessionBridge`.
 
 Files and presets: Save…/Load… write and read a task JSON file (`kctool.tasks.jsonfile`);
 Save as preset… hands `task_dict()` to the saver the app wires (`set_preset_saver`; the
@@ -23,7 +23,7 @@ from collections import deque
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtWidgets import (
     QComboBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem,
     QMessageBox, QPlainTextEdit, QProgressBar, QPushButton, QSplitter, QStyle, QVBoxLayout, QWidget,
@@ -31,12 +31,11 @@ from PySide6.QtWidgets import (
 
 from kctool import protocol as p
 from kctool.errors import KctoolError
-from kctool.protocol import labels
 from kctool.protocol.commands.magnetic import MagneticControl
 from kctool.protocol.commands.qr import QrControl
 from kctool.protocol.diagnostics import Severity
 from kctool.tasks import (
-    Finding, Task, TaskError, TaskFileError, TaskKind, UploadFinished, UploadState, check_task, load_task,
+    Finding, Task, TaskError, TaskFileError, TaskKind, check_task, load_task,
     packet_ranges, save_task, segments_from_map, split_task, task_from_dict, task_to_dict,
 )
 from kctool.ui import i18n
@@ -46,6 +45,7 @@ from kctool.ui.hexview.panel import HexPanel
 from kctool.ui.live_text import Msg, concat, render
 from kctool.ui.tasks.segment_list import SegmentListEditor
 from kctool.ui.tasks.texts import CONTEXT, tr
+from kctool.ui.tasks.task_sender import TaskSender
 from kctool.ui.tasks.upload_bridge import BridgeUpload
 
 QR_KINDS = (TaskKind.QR, TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS, TaskKind.SPLICE_QR)
@@ -69,7 +69,7 @@ class TaskEditor(QWidget):
         super().__init__(parent)
         self.task = task
         self.bridge = bridge
-        self.upload: BridgeUpload | None = None
+        self.task_sender = TaskSender(self)  # Send task, Start, Cancel
         self.findings: list[Finding] = []
         self.message_box: QMessageBox | None = None  # the last problem shown (tests read it)
         self.param_editors: dict[str, QWidget] = {}
@@ -275,7 +275,7 @@ class TaskEditor(QWidget):
                 errors.setdefault(self._table_for(f.table), {}).setdefault(f.index, f.message)
         for name, ed in self.lists.items():
             ed.set_row_errors(errors.get(name, {}))
-        busy = self.upload is not None and not self.upload.uploader.finished
+        busy = self.task_sender.busy
         self.send_button.setEnabled(not busy and self.bridge is not None and len(self.task.segments) > 0)
         self.start_button.setEnabled(not busy and self.bridge is not None and self.start_request is not None)
 
@@ -323,81 +323,19 @@ class TaskEditor(QWidget):
     def send(self, faults: dict[int, dict[str, Any]] | None = None, timeout_ms: int | None = None) -> bool:
         """Split the task and upload it through the bridge; False (and a problem shown) if the task
         cannot go out. `faults` is the uploader's fault option ({packet index: {field: value}})."""
-        if self.bridge is None or (self.upload is not None and not self.upload.uploader.finished):
-            return False
-        bad = [f for f in self.findings if f.severity >= Severity.ERROR]
-        if bad:
-            self.show_problem(tr("Send task"), "\n".join(str(f) for f in bad[:10]))
-            return False
-        try:
-            packets = split_task(None, self.task)
-            refused = self.bridge.refusal(int(self.kind), packets[0]) if packets else ""
-            if refused:  # the bridge's gate (arming) would refuse the first packet: say so up front
-                self.show_problem(tr("Send task"), refused)
-                return False
-            self.upload = BridgeUpload(self.bridge, packets, kind=self.kind, faults=faults,
-                                       timeout_ms=timeout_ms, parent=self)
-        except KctoolError as e:
-            self.show_problem(tr("Send task"), str(e))
-            return False
-        up = self.upload
-        up.packet_sent.connect(self.on_upload_packet_sent)
-        up.packet_acked.connect(self.on_upload_packet_acked)
-        up.finished.connect(self.on_upload_finished)
-        self.progress.setRange(0, len(packets))
-        self.progress.setValue(0)
-        self._set_status(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "{cmd}: {n} packet(s)…"),
-                             cmd=self.kind.hex, n=len(packets)))
-        kind = self.kind
-        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "{kind}: {segments} segment(s) in {packets} packet(s)"),
-                          kind=lambda: kind.label(i18n.lang()), segments=len(self.task.segments), packets=len(packets)))
-        self.cancel_button.setEnabled(True)
-        self.send_button.setEnabled(False)
-        up.start()
-        return True
+        return self.task_sender.send(faults, timeout_ms)
+
+    @property
+    def upload(self) -> BridgeUpload | None:
+        """The last upload (running or finished)."""
+        return self.task_sender.upload
+
+    @property
+    def _start_exchange(self) -> Any:
+        return self.task_sender.start_exchange
 
     def cancel_upload(self) -> None:
-        if self.upload is not None:
-            self.upload.cancel()
-
-    def _packet_args(self, index: int) -> dict[str, Any]:
-        st = self.upload.status[index]
-        return dict(n=index + 1, total=len(self.upload.status), at=f" ({st.position})" if st.position else "",
-                    segments=st.segments)
-
-    def on_upload_packet_sent(self, index: int) -> None:
-        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "packet {n}/{total}{at}, {segments} segment(s): sent"),
-                          **self._packet_args(index)))
-
-    def on_upload_packet_acked(self, index: int, progress) -> None:
-        rtt = self.upload.status[index].rtt
-        self.progress.setValue(progress.packets_done)
-        self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP(
-            "TaskEditor", "packet {n}/{total}{at}, {segments} segment(s): acknowledged ({ms} ms)"),
-            ms=f"{(rtt or 0) * 1000:.0f}", **self._packet_args(index)))
-
-    def on_upload_finished(self, result: UploadFinished) -> None:
-        self.progress.setValue(result.progress.packets_done)
-        self.cancel_button.setEnabled(False)
-        self._last_result = result
-        text = Msg(None, "{t}", t=lambda: self._result_text(result))
-        self._set_status(text, error=result.state is not UploadState.DONE)
-        self.log_line(text)
-        self.recheck()
-        self.upload_finished.emit(result)
-
-    def _result_text(self, result: UploadFinished) -> str:
-        """The upload's outcome in the user's language (again after a language change)."""
-        pr = result.progress
-        if result.state is UploadState.DONE:
-            text = QCoreApplication.translate("TaskEditor", "{packets} packet(s), {segments} segment(s) acknowledged") \
-                .format(packets=pr.packets_total, segments=pr.segments_done)
-        else:
-            text = result.message
-        if result.exec_code is not None:
-            meaning = labels.text(result.meaning_zh, result.meaning_en, i18n.lang())
-            text = f"0x{result.exec_code:02X} {meaning} — {text}"
-        return text
+        self.task_sender.cancel()
 
     def _retranslate_status(self) -> None:
         if getattr(self, "_status_record", None) is not None:
@@ -416,26 +354,7 @@ class TaskEditor(QWidget):
 
     def start(self):
         """Send the start command; the reply is shown in the status line. Returns the exchange."""
-        if self.bridge is None or self.start_request is None:
-            return None
-        code, body = self.start_request
-        try:
-            ex = self.bridge.request(code, body, tag=("task", "start"))
-        except KctoolError as e:
-            self.show_problem(tr("Start"), str(e))
-            return None
-        self._start_exchange = ex
-        self.bridge.reply_received.connect(self._on_start_reply)
-        return ex
-
-    def _on_start_reply(self, ex, packet, _rtt) -> None:
-        if ex is not getattr(self, "_start_exchange", None):
-            return
-        self.bridge.reply_received.disconnect(self._on_start_reply)
-        text = Msg(None, "0x{cmd:02X}: exec 0x{code:02X} {meaning}", cmd=ex.command.code, code=packet.exec_code,
-                   meaning=lambda: packet.exec_meaning(i18n.lang()))
-        self._set_status(text)
-        self.log_line(text)
+        return self.task_sender.start()
 
     def on_cancel_clicked(self) -> None:
         self.cancel_upload()
