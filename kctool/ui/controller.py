@@ -20,9 +20,9 @@ What it does:
 - **Arming**: Effect.MOTION and Effect.WRITE commands need the bar's Armed toggle unless the
   profile is the built-in simulator; another profile, or a changed target (endpoints or local
   adapter) of the current one, disarms.
-- **Status light**: green = last exchange answered exec 0 at the first attempt; amber = answered
-  with an exec-code failure or after retries (or retrying now); red = timed out or socket error;
-  grey = nothing since the profile was applied.
+- **Status light** (kctool.ui.status_light): green = last exchange answered exec 0 at the first
+  attempt; amber = answered with an exec-code failure or after retries (or retrying now); red =
+  timed out or socket error; grey = nothing since the profile was applied.
 
 Public API (for the traffic log and map docks)::
 
@@ -42,7 +42,6 @@ Signals:
 
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -59,13 +58,14 @@ from kctool.session.events import Exchange, ExchangeState
 from kctool.session.profile import ConnectionProfile
 from kctool.ui import i18n
 from kctool.ui.live_text import Msg, render
-from kctool.ui.connection import AMBER, GOOD, IDLE, RED, SIMULATOR_KEY, ConnectionBar, ProfileStore
+from kctool.ui.connection import IDLE, RED, SIMULATOR_KEY, ConnectionBar, ProfileStore
 from kctool.ui.connection.doctor import FAIL, Check, ConnectionDoctor, DoctorDialog
 from kctool.ui.connection.network import local_ipv4
 from kctool.ui.session_bridge import SessionBridge
 from kctool.ui.settings import Settings
 from kctool.ui.simcontrol import SimulatorControl, SimulatorMenu
-from kctool.ui.stop_outcome import NOTHING_TO_CANCEL, StopOutcome
+from kctool.ui.status_light import StatusLight
+from kctool.ui.stop_outcome import StopOutcome
 
 #: what arming gates
 GATED_EFFECTS = frozenset({Effect.MOTION, Effect.WRITE})
@@ -83,11 +83,6 @@ CTX = "AppController"  # the catalogue context of this class's texts
 def _msg(source: str) -> Msg:
     """A short text of this class kept as a record (sources marked where they are written)."""
     return Msg(CTX, source)
-
-
-def _command_name(command: Command):
-    """'0x16 Navigate' in the language current when it is shown."""
-    return lambda: f"{command.hex} {command.name(i18n.lang())}"
 
 
 # short texts passed through `_msg`, marked for lupdate
@@ -153,6 +148,7 @@ class AppController(QObject):
         self._repeat_timer.timeout.connect(self.on_repeat_timer_timeout)
 
         self.bar = ConnectionBar(self.profiles)
+        self.light = StatusLight(self.bar, self._stop_tag)  # the bar's light, from every exchange
         window.set_connection_widget(self.bar)
         self.sim_menu = SimulatorMenu(self.simulator, window)
         window.menuBar().insertMenu(window.help_menu.menuAction(), self.sim_menu)
@@ -361,28 +357,6 @@ class AppController(QObject):
         if changed:
             self.profile_changed.emit(p)
 
-    # status light -------------------------------------------------------------------------------
-    def _light_for_reply(self, ex: Exchange, packet: Packet, rtt: float) -> None:
-        when = time.strftime("%H:%M:%S")
-        name = _command_name(ex.command)  # kept as a record: rendered again in a new language
-        code = packet.exec_code
-        if ex.tag is self._stop_tag and code == NOTHING_TO_CANCEL:  # a cancel with nothing to cancel: calm
-            self.bar.set_status(GOOD, Msg(CTX, QT_TRANSLATE_NOOP("AppController", "{cmd}: nothing to stop at {when}"),
-                                          cmd=name, when=when), _msg("nothing to stop"))
-        elif code not in (0, None):
-            self.bar.set_status(AMBER, Msg(CTX, QT_TRANSLATE_NOOP(
-                "AppController", "{cmd}: answered exec 0x{code:02X} ({meaning}) at {when}"),
-                cmd=name, code=code, meaning=lambda: packet.exec_meaning(i18n.lang()), when=when),
-                f"exec 0x{code:02X}")
-        elif ex.attempts > 1:
-            self.bar.set_status(AMBER, Msg(CTX, QT_TRANSLATE_NOOP(
-                "AppController", "{cmd}: answered after {n} attempts ({ms} ms) at {when}"),
-                cmd=name, n=ex.attempts, ms=f"{rtt * 1000:.1f}", when=when),
-                Msg(CTX, QT_TRANSLATE_NOOP("AppController", "{n} tries"), n=ex.attempts))
-        else:
-            self.bar.set_status(GOOD, Msg(CTX, QT_TRANSLATE_NOOP("AppController", "{cmd}: answered in {ms} ms at {when}"),
-                                          cmd=name, ms=f"{rtt * 1000:.1f}", when=when), f"{rtt * 1000:.1f} ms")
-
     # slots ------------------------------------------------------------------------------------
     def on_window_send_requested(self, command: Command, body: dict) -> None:
         self.send(command, body)
@@ -411,7 +385,7 @@ class AppController(QObject):
 
     def on_bridge_reply_received(self, ex: Exchange, packet: Packet, rtt: float) -> None:
         self.motion.observe(ex.command, ex.body, "ok" if packet.exec_code in (0, None) else "failed")
-        self._light_for_reply(ex, packet, rtt)
+        self.light.reply(ex, packet, rtt)
         if ex.tag is self._query_tag:
             self._cancel_reported_order(packet)
         if ex is self._shown and ex.tag is not self._stop_tag:  # STOP's replies: one summary at the end
@@ -420,17 +394,13 @@ class AppController(QObject):
 
     def on_bridge_timed_out(self, ex: Exchange) -> None:
         self.motion.observe(ex.command, ex.body, "timeout")
-        self.bar.set_status(RED, Msg(CTX, QT_TRANSLATE_NOOP(
-            "AppController", "{cmd}: no reply from {ep} within {ms} ms ({n} attempt(s)) at {when}"),
-            cmd=_command_name(ex.command), ep=ex.endpoint, ms=int(ex.timeout * 1000),
-            n=ex.attempts, when=time.strftime("%H:%M:%S")), _msg("no reply"))
+        self.light.timed_out(ex)
         if ex is self._shown and ex.tag is not self._stop_tag:
             self.window.show_timeout(ex.command, ex.timeout * 1000.0, ex.attempts)
         self._check_stop_done()
 
     def on_bridge_retrying(self, ex: Exchange, attempt: int) -> None:
-        self.bar.set_status(AMBER, Msg(CTX, QT_TRANSLATE_NOOP("AppController", "{cmd}: no reply yet, attempt {n}"),
-                                       cmd=ex.command.hex, n=attempt), _msg("retrying"))
+        self.light.retrying(ex, attempt)
 
     def on_bridge_cancelled(self, ex: Exchange) -> None:
         if ex is self._shown:
@@ -441,7 +411,7 @@ class AppController(QObject):
 
     def on_bridge_socket_error(self, message: str) -> None:
         text = Msg(CTX, QT_TRANSLATE_NOOP("AppController", "Socket error: {why}"), why=message)
-        self.bar.set_status(RED, text, _msg("socket error"))
+        self.light.socket_error(text)
         self.window.show_status(text, 10000)
 
     def on_bridge_datagram_sent(self, _event) -> None:
