@@ -9,45 +9,27 @@ emergency-stop event is raised so the events dock and the strip show one. Throw-
 
 from __future__ import annotations
 
-import os
-import sys
 import tempfile
-import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO))
+from screenshot_kit import OUT, close, open_demo, pump, start
 
-from PySide6.QtCore import QEventLoop, QTimer  # noqa: E402
-
-from kctool.presets import PresetStore  # noqa: E402
-from kctool.ui import i18n  # noqa: E402
-from kctool.ui.app import create_main, make_app  # noqa: E402
-from kctool.ui.settings import Settings  # noqa: E402
+from kctool.ui import i18n
+from kctool.ui.settings import Settings
 
 SIZES = ((1280, 720), (1920, 1080))
-
-
-def pump(ms: int) -> None:
-    end = time.monotonic() + ms / 1000
-    while time.monotonic() < end:
-        loop = QEventLoop()
-        QTimer.singleShot(20, loop.quit)
-        loop.exec()
 
 
 def shoot(app, out: Path, lang: str, size: tuple[int, int], tmp: Path) -> None:
     i18n.set_language(lang)
     settings = Settings(path=tmp / f"kctool-{lang}-{size[0]}.ini")
     settings.set("simulator/time_scale", 2.0)
-    window, controller = create_main(settings, demo=True, store=PresetStore(tmp / "presets"))
-    window.resize(*size)
-    window.show()
+    parts = open_demo(tmp, size, settings)
+    window, controller, live = parts.window, parts.controller, parts.require_docks().live
     window.workspaces.switch("drive")  # the map, the plots and the events
-    parts = controller.live
     pump(800)  # the window laid out, as a user sees it before plotting
     for code, path in ((0x17, "battery"), (0x17, "x"), (0x17, "task_status")):
-        parts.plots.plot_field(code, path)
+        live.plots.plot_field(code, path)
     window.select_command(0x16, {"operation": 0, "point_id": "2"})
     window.workbench.send()
     pump(1500)
@@ -59,7 +41,7 @@ def shoot(app, out: Path, lang: str, size: tuple[int, int], tmp: Path) -> None:
     controller.simulator.raise_event(0x011F, 1)
     pump(800)
     w, h = size
-    parts.plots.set_window(30)
+    live.plots.set_window(30)
     window.docks["plots"].raise_()
     pump(300)
     window.grab().save(str(out / f"live-plots-{lang}-{w}x{h}.png"))
@@ -67,17 +49,12 @@ def shoot(app, out: Path, lang: str, size: tuple[int, int], tmp: Path) -> None:
     pump(300)
     window.grab().save(str(out / f"live-events-{lang}-{w}x{h}.png"))
     window.workbench.repeat_check.setChecked(False)
-    controller.shutdown()
-    window.close()
-    window.deleteLater()
-    app.processEvents()
+    close(app, window, controller)
 
 
 def main() -> int:
-    os.environ.setdefault("QT_SCALE_FACTOR", "1")
-    app = make_app(sys.argv[:1])
-    out = REPO / "docs" / "screenshots"
-    out.mkdir(parents=True, exist_ok=True)
+    app = start()
+    out = OUT
     with tempfile.TemporaryDirectory() as tmp:
         for lang in ("en", "zh"):
             for size in SIZES:

@@ -8,24 +8,20 @@ Uses a throw-away settings file and preset folder, so the user's own stay untouc
 
 from __future__ import annotations
 
-import os
 import sys
 import tempfile
-import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO))
+from screenshot_kit import OUT, close, open_demo, pump_until, start
 
-from PySide6.QtCore import QTimer  # noqa: E402
-from PySide6.QtWidgets import QApplication  # noqa: E402
+from PySide6.QtCore import QTimer
+from PySide6.QtWidgets import QApplication
 
-from kctool import protocol as p  # noqa: E402
-from kctool.presets import PresetStore  # noqa: E402
-from kctool.ui import i18n  # noqa: E402
-from kctool.ui.app import make_app  # noqa: E402
-from kctool.ui.main_window import MainWindow  # noqa: E402
-from kctool.ui.settings import Settings  # noqa: E402
+from kctool import protocol as p
+from kctool.presets import PresetStore
+from kctool.ui import i18n
+from kctool.ui.main_window import MainWindow
+from kctool.ui.settings import Settings
 
 SEGMENTS = [
     {"end_tag_id": 101, "segment_id": 1, "dx": 1500, "dy": 0, "heading": 0, "stop": 0, "laser_mask": 0,
@@ -55,29 +51,19 @@ def _shows_reply(panel, code: int) -> bool:  # noqa: ANN001
 
 def demo(app: QApplication, out: Path) -> None:
     """The window as `kctool --demo` opens it, after Send on 0x17 got its reply from the simulator."""
-    from PySide6.QtCore import QEventLoop
-
-    from kctool.ui.app import create_main
     from kctool.ui.map.dock import MapPanel
 
     with tempfile.TemporaryDirectory() as tmp:
         for lang, name in (("en", "demo-en.png"), ("zh", "demo-zh.png")):
             i18n.set_language(lang)
-            window, controller = create_main(Settings(path=Path(tmp) / "kctool.ini"), demo=True,
-                                             store=PresetStore(Path(tmp) / "presets"))
-            window.resize(1600, 980)
-            window.show()
+            parts = open_demo(Path(tmp), (1600, 980))
+            window, controller = parts.window, parts.controller
             window.select_command(0x17)
             window.workbench.send()
             # Other replies (the map dock's own 0xB1 subscription, pushes) arrive too: wait until
             # the reply panel shows the 0x17 answer, not merely the first reply of the session.
             panel = window.workbench.reply_panel
-            deadline = time.monotonic() + 5.0
-            while not _shows_reply(panel, 0x17) and time.monotonic() < deadline:
-                loop = QEventLoop()
-                QTimer.singleShot(20, loop.quit)
-                loop.exec()
-            if not _shows_reply(panel, 0x17):
+            if not pump_until(lambda: _shows_reply(panel, 0x17), 5.0):
                 controller.shutdown()
                 sys.exit(f"{name}: the reply panel never showed the 0x17 reply (state {panel.state()!r})")
             # The legend follows the dock's width (hidden below 760 px); show it, as a user would.
@@ -89,22 +75,15 @@ def demo(app: QApplication, out: Path) -> None:
             path = out / name
             window.grab().save(str(path))
             print(path)
-            controller.shutdown()
-            window.close()
-            window.deleteLater()
-            app.processEvents()
+            close(app, window, controller)
 
 
 def main() -> int:
-    os.environ.setdefault("QT_SCALE_FACTOR", "1")
-    app = make_app(sys.argv[:1])
+    app = start()
+    out = OUT
     if "--demo" in sys.argv[1:]:
-        out = REPO / "docs" / "screenshots"
-        out.mkdir(parents=True, exist_ok=True)
         demo(app, out)
         return 0
-    out = REPO / "docs" / "screenshots"
-    out.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory() as tmp:
         store = PresetStore(Path(tmp) / "presets")
         site = store.create_folder("Warehouse A")
@@ -125,9 +104,7 @@ def main() -> int:
             path = out / name
             window.grab().save(str(path))
             print(path)
-            window.close()
-            window.deleteLater()
-            app.processEvents()
+            close(app, window)
     return 0
 
 

@@ -9,43 +9,25 @@ The assembled application on the built-in simulator (throw-away settings and pre
 from __future__ import annotations
 
 import argparse
-import os
-import sys
 import tempfile
-import time
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(REPO))
+from screenshot_kit import OUT, close, open_demo, pump, pump_until, start
 
-from PySide6.QtCore import QEventLoop, QTimer  # noqa: E402
-
-from kctool.presets import PresetStore  # noqa: E402
-from kctool.ui import i18n  # noqa: E402
-from kctool.ui.app import create_main, make_app  # noqa: E402
-from kctool.ui.settings import Settings  # noqa: E402
-from kctool.ui.workspaces import WORKSPACES  # noqa: E402
+from kctool.ui import i18n
+from kctool.ui.workspaces import WORKSPACES
 
 
-def pump(ms: int) -> None:
-    end = time.monotonic() + ms / 1000
-    while time.monotonic() < end:
-        loop = QEventLoop()
-        QTimer.singleShot(20, loop.quit)
-        loop.exec()
-
-
-def stage(window, controller) -> None:
+def stage(parts) -> None:  # noqa: ANN001
+    window, controller, docks = parts.window, parts.controller, parts.require_docks()
     window.select_command(0x17)
     ex = controller.send(0x17)
-    deadline = time.monotonic() + 5
-    while ex is not None and not ex.done and time.monotonic() < deadline:
-        pump(30)
-    qr = controller.tasks.qr
+    pump_until(lambda: ex is None or ex.done, 5.0)
+    qr = docks.tasks.qr
     qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, heading=900 * (i % 2), speed=80)
                                           for i in range(3)])
     qr.segment_list.select_row(1)
-    log = controller.traffic_log
+    log = docks.traffic_log
     log.model.flush()
 
 
@@ -55,21 +37,17 @@ def main() -> int:
     ap.add_argument("--sizes", nargs="*", default=["1280x720", "1920x1080"])
     ap.add_argument("--langs", nargs="*", default=["en", "zh"])
     args = ap.parse_args()
-    os.environ.setdefault("QT_SCALE_FACTOR", "1")
-    app = make_app(sys.argv[:1])
-    out = REPO / "docs" / "screenshots"
-    out.mkdir(parents=True, exist_ok=True)
+    app = start()
+    out = OUT
     for lang in args.langs:
         i18n.set_language(lang)
         for size in args.sizes:
             w, h = (int(x) for x in size.split("x"))
             with tempfile.TemporaryDirectory() as tmp:
-                window, controller = create_main(Settings(path=Path(tmp) / "kctool.ini"), demo=True,
-                                                 store=PresetStore(Path(tmp) / "presets"))
-                window.resize(w, h)
-                window.show()
+                parts = open_demo(Path(tmp), (w, h))
+                window = parts.window
                 pump(300)
-                stage(window, controller)
+                stage(parts)
                 for ws in args.only:
                     window.workspaces.switch(ws)
                     window.reset_layout()
@@ -77,10 +55,7 @@ def main() -> int:
                     path = out / f"workspace-{ws}-{lang}-{w}x{h}.png"
                     window.grab().save(str(path))
                     print(path)
-                controller.shutdown()
-                window.close()
-                window.deleteLater()
-                app.processEvents()
+                close(app, window, parts.controller)
     return 0
 
 
