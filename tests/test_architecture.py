@@ -96,3 +96,49 @@ def test_the_cycle_finder_finds_a_cycle():
             return self.edges.get(m, set())
 
     assert _cycles(G(), {"a", "b", "c", "d"}) == [["a", "b", "c"]]
+
+
+#: the most lines a class in kctool/ may span ("no class above ~400 lines": a folder per concern,
+#: views apart from workflows)
+CLASS_LINES = 400
+#: classes still above it, each with why it was not split yet; an entry that has come under the
+#: limit fails too, so the list only ever shrinks
+CLASS_LINES_ALLOWED = {
+    ("kctool/ui/map/view.py", "MapView"):
+        "being reworked by the map overlays and map loading work; its picks/targets and vehicle "
+        "layers are the parts to move out next",
+    ("kctool/ui/main_window.py", "MainWindow"):
+        "a shared file many editors change at once; its command picker and menus are the parts to move out",
+}
+
+
+def _long_classes(root: Path, limit: int) -> dict[tuple[str, str], int]:
+    import ast
+
+    out = {}
+    for path in sorted(root.rglob("*.py")):
+        rel = path.relative_to(root.parent).as_posix()
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), filename=rel)):
+            if isinstance(node, ast.ClassDef):
+                lines = node.end_lineno - node.lineno + 1
+                if lines > limit:
+                    out[(rel, node.name)] = lines
+    return out
+
+
+def test_no_class_above_the_line_limit():
+    found = _long_classes(REPO / "kctool", CLASS_LINES)
+    too_long = {f"{path}:{name} ({n} lines)" for (path, name), n in found.items()
+                if (path, name) not in CLASS_LINES_ALLOWED}
+    assert not too_long, (f"classes above {CLASS_LINES} lines: {sorted(too_long)}; move a coherent part "
+                          "(a workflow, a sub-view) into its own class")
+    stale = sorted(f"{p}:{c}" for p, c in CLASS_LINES_ALLOWED if (p, c) not in found)
+    assert not stale, f"no longer above {CLASS_LINES} lines, take them off CLASS_LINES_ALLOWED: {stale}"
+
+
+def test_the_class_line_check_sees_a_long_class(tmp_path):
+    pkg = tmp_path / "kctool"
+    (pkg / "sub").mkdir(parents=True)
+    body = "".join(f"    def m{i}(self):\n        return {i}\n" for i in range(201))
+    (pkg / "sub" / "big.py").write_text("class Big:\n" + body + "\n\nclass Small:\n    pass\n", encoding="utf-8")
+    assert _long_classes(pkg, CLASS_LINES) == {("kctool/sub/big.py", "Big"): 403}
