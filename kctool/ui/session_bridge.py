@@ -41,6 +41,7 @@ from kctool.session.events import (
 )
 from kctool.session.profile import ConnectionProfile
 from kctool.transport.resolve import resolved
+from kctool.ui.traffic_signals import TrafficSignals
 
 
 def _needs_dns(profile: ConnectionProfile) -> bool:
@@ -64,15 +65,11 @@ class SendRefused(KctoolError):
 Gate = Callable[[Any, dict], str]
 
 
-class SessionBridge(QObject):
-    reply_received = Signal(object, object, float)
+class SessionBridge(TrafficSignals):
+    # reply_received, datagram_sent, datagram_received, pushed and anomaly: TrafficSignals
     timed_out = Signal(object)
     cancelled = Signal(object)
     retrying = Signal(object, int)
-    datagram_sent = Signal(object)
-    datagram_received = Signal(object)
-    pushed = Signal(object, object)
-    anomaly = Signal(object)
     subscription_changed = Signal(object)
     socket_error = Signal(str)
     refused = Signal(object, str)

@@ -14,15 +14,12 @@ from PySide6.QtCore import QObject, Signal
 from kctool.capture.events import SessionEvents
 from kctool.capture.exchanges import Record
 from kctool.session.events import DatagramReceived, DatagramSent, Pushed, ReplyReceived, UnmatchedReply
+from kctool.ui.traffic_signals import TrafficSignals
 
 
-class CaptureSource(QObject):
-    # the SessionBridge signals views use (same signatures)
-    reply_received = Signal(object, object, float)
-    datagram_sent = Signal(object)
-    datagram_received = Signal(object)
-    pushed = Signal(object, object)
-    anomaly = Signal(object)
+class CaptureSource(TrafficSignals):
+    """The session bridge's view signals (`TrafficSignals`), emitted for captured records."""
+
     #: one record delivered (after its events): the records' consumers that are not views
     delivered = Signal(object)
 
