@@ -66,16 +66,20 @@ def loads_task(text: str, *, path: str | None = None) -> Task:
     return task_from_dict(doc, path=path)
 
 
-def load_task(path: str | Path) -> Task:
+def _read_text(path: str | Path) -> str:
+    """A task or order file's text; a file that cannot be read or decoded is a `TaskFileError`."""
     p = Path(path)
     try:
-        text = decode_text(p.read_bytes(), path=None)
+        return decode_text(p.read_bytes(), path=None)
     except OSError as e:
         raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e.strerror or e}")],
                             path=str(p)) from None
     except InputFileError as e:
         raise TaskFileError([FileProblem(None, None, str(e))], path=str(p)) from None
-    return loads_task(text, path=str(p))
+
+
+def load_task(path: str | Path) -> Task:
+    return loads_task(_read_text(path), path=str(Path(path)))
 
 
 def task_from_dict(doc: Any, *, path: str | None = None) -> Task:
@@ -171,15 +175,7 @@ def loads_order(text: str, *, path: str | None = None):
 
 
 def load_order(path: str | Path):
-    p = Path(path)
-    try:
-        text = decode_text(p.read_bytes(), path=None)
-    except OSError as e:
-        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e.strerror or e}")],
-                            path=str(p)) from None
-    except InputFileError as e:
-        raise TaskFileError([FileProblem(None, None, str(e))], path=str(p)) from None
-    return loads_order(text, path=str(p))
+    return loads_order(_read_text(path), path=str(Path(path)))
 
 
 def order_from_dict(doc: Any, *, path: str | None = None, lines: dict[str, int] | None = None):
