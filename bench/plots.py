@@ -96,11 +96,12 @@ def main() -> int:
     tmp = tempfile.TemporaryDirectory()
     settings = Settings(path=Path(tmp.name) / "kctool.ini")
     settings.set("plots/buffer_samples", BUFFER_SAMPLES)
-    window, controller = create_main(settings, demo=True)
+    built = create_main(settings, demo=True)
+    window, controller = built.window, built.controller
     window.resize(1280, 800)
     window.show()
     window.workspaces.switch("drive")  # map, plots and events shown; the traffic log records behind
-    parts = controller.live
+    parts = built.require_docks().live
     clock = Clock()
     parts.live.now = clock  # the replay's clock: 50 ms a frame
     dock = parts.plots
