@@ -13,13 +13,14 @@ from typing import Any
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QBrush, QColor, QFont
 from PySide6.QtWidgets import (
-    QAbstractItemView, QFileDialog, QHBoxLayout, QHeaderView, QLabel, QMessageBox, QPushButton, QStyle,
+    QAbstractItemView, QHBoxLayout, QHeaderView, QLabel, QPushButton, QStyle,
     QTableWidget, QTableWidgetItem, QVBoxLayout, QWidget,
 )
 
 from kctool.live.events import level_text
 from kctool.live.export import wall_text, write_atomic
 from kctool.ui import i18n
+from kctool.ui.save_dialog import save_with_dialog
 
 COLUMNS = 6
 
@@ -107,12 +108,8 @@ class EventsDock(QWidget):
         self.refresh()
 
     def on_export_button_clicked(self) -> None:
-        path, _ = QFileDialog.getSaveFileName(self, self.tr("Export events"), "events.csv", self.tr("CSV (*.csv)"))
-        if path:
-            try:
-                self.export_csv(path)
-            except OSError as exc:
-                QMessageBox.warning(self, self.tr("Export failed"), f"{path}: {exc}")
+        save_with_dialog(self, self.tr("Export events"), "events.csv", self.tr("CSV (*.csv)"), self.export_csv,
+                         failed_title=self.tr("Export failed"))
 
     def on_clear_button_clicked(self) -> None:
         self.live.events.clear()

@@ -7,7 +7,7 @@ import json
 from typing import Any
 
 from PySide6.QtCore import QObject
-from PySide6.QtWidgets import QFileDialog, QInputDialog, QMenu, QMessageBox
+from PySide6.QtWidgets import QInputDialog, QMenu
 
 from kctool.live.fields import plottable_paths
 from kctool.live.publish import DEFAULT_PORT
@@ -15,6 +15,7 @@ from kctool.live.series import DEFAULT_RATE_HZ
 from kctool.live.setup import XY_SOURCES, PlotSetup
 from kctool.protocol import REGISTRY
 from kctool.ui import i18n
+from kctool.ui.save_dialog import save_with_dialog
 
 
 class PlotPresets:
@@ -100,26 +101,18 @@ class PlotActions(QObject):
 
     def export_csv_dialog(self) -> None:
         d = self.dock
-        path, _ = QFileDialog.getSaveFileName(d, self.tr("Export the visible window"), "plot.csv",
-                                              self.tr("CSV (*.csv)"))
-        if path:
-            try:
-                n = d.export_csv(path)
-            except OSError as exc:
-                QMessageBox.warning(d, self.tr("Export failed"), f"{path}: {exc}")
-                return
+        done = save_with_dialog(d, self.tr("Export the visible window"), "plot.csv", self.tr("CSV (*.csv)"),
+                                d.export_csv, failed_title=self.tr("Export failed"))
+        if done:
+            path, n = done
             d.message.emit(self.tr("{n} row(s) written to {path}").format(n=n, path=path))
 
     def export_png_dialog(self) -> None:
         d = self.dock
-        path, _ = QFileDialog.getSaveFileName(d, self.tr("Export the plot"), "plot.png", self.tr("PNG (*.png)"))
-        if path:
-            try:
-                d.export_png(path)
-            except OSError as exc:
-                QMessageBox.warning(d, self.tr("Export failed"), f"{path}: {exc}")
-                return
-            d.message.emit(self.tr("Plot written to {path}").format(path=path))
+        done = save_with_dialog(d, self.tr("Export the plot"), "plot.png", self.tr("PNG (*.png)"), d.export_png,
+                                failed_title=self.tr("Export failed"))
+        if done:
+            d.message.emit(self.tr("Plot written to {path}").format(path=done[0]))
 
     def save_preset_dialog(self) -> None:
         name, ok = QInputDialog.getText(self.dock, self.tr("Save plot preset"), self.tr("Name"))
