@@ -17,12 +17,30 @@ import shutil
 import subprocess
 import sys
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 F2_REPLY = ("89 dc 0d b1 05 73 6d 42 9c 32 61 dd f5 4f 06 6f 01 01 00 00 10 f2 00 00 00 14 00 00 0a 00 08 07 "
             "0a 00 00 00 00 00 00 00 00 00 00 00 0a 00 00 00")
 EXE = ".exe" if os.name == "nt" else ""
+
+
+@contextmanager
+def running_sim(exe: Path, *, cwd: Path, env: dict[str, str]) -> Iterator[tuple[subprocess.Popen, str]]:
+    """``<exe> sim --port 0 --no-prompt`` started: (the process, its banner line naming the port);
+    terminated on leaving (killed if it has not exited 10 s later). tests/packaging uses it too."""
+    sim = subprocess.Popen([str(exe), "sim", "--port", "0", "--no-prompt"], cwd=cwd, env=env,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        yield sim, sim.stdout.readline()
+    finally:
+        sim.terminate()
+        try:
+            sim.communicate(timeout=10)
+        except subprocess.TimeoutExpired:
+            sim.kill()
 
 
 class Smoke:
@@ -65,21 +83,12 @@ class Smoke:
                    p.stdout + p.stderr)
 
     def sim_send(self) -> None:
-        sim = subprocess.Popen([str(self.cli), "sim", "--port", "0", "--no-prompt"], cwd=self.home, env=self.env,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        try:
-            banner = sim.stdout.readline()
+        with running_sim(self.cli, cwd=self.home, env=self.env) as (_sim, banner):
             port = re.search(r"127\.0\.0\.1:(\d+)", banner)
             p = self.run(self.cli, "send", "0x17", "--port", port.group(1)) if port else None
             ok = p is not None and p.returncode == 0 and p.stdout.startswith("0x17 get run status reply")
             self.check("kctool-cli sim answers kctool-cli send 0x17", ok,
                        banner + (p.stdout + p.stderr if p is not None else ""))
-        finally:
-            sim.terminate()
-            try:
-                sim.communicate(timeout=10)
-            except subprocess.TimeoutExpired:
-                sim.kill()
 
     def gui(self, name: str = "kctool --demo offscreen: first paint, demo map, Chinese") -> dict | None:
         report = self.home / "self-test.txt"

@@ -22,6 +22,9 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "packaging"))
+from smoke import running_sim  # noqa: E402  (the smoke test of a built folder starts its simulator so too)
+
 pytestmark = [pytest.mark.slow]
 SKIP_DIRS = {".git", ".venv", "build", "dist", "__pycache__", ".pytest_cache", ".hypothesis", "bench"}
 F2_REPLY = ("89 dc 0d b1 05 73 6d 42 9c 32 61 dd f5 4f 06 6f 01 01 00 00 10 f2 00 00 00 14 00 00 0a 00 08 07 "
@@ -107,20 +110,11 @@ def test_decode_of_a_spec_example(installed):
 
 def test_sim_answers_send_0x17(installed):
     exe = installed["bin"] / ("kctool.exe" if os.name == "nt" else "kctool")
-    sim = subprocess.Popen([str(exe), "sim", "--port", "0", "--no-prompt"], cwd=installed["cwd"],
-                           env=installed["env"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    try:
-        banner = sim.stdout.readline()
+    with running_sim(exe, cwd=installed["cwd"], env=installed["env"]) as (sim, banner):
         assert "demo-warehouse" in banner, (banner, sim.stderr.read() if sim.poll() is not None else "")
         port = re.search(r"127\.0\.0\.1:(\d+)", banner).group(1)
         out = kctool(installed, "send", "0x17", "--port", port).stdout
         assert out.startswith("0x17 get run status reply") and "x = 5 m" in out
-    finally:
-        sim.terminate()
-        try:
-            sim.communicate(timeout=10)
-        except subprocess.TimeoutExpired:
-            sim.kill()
     assert sim.returncode == 0
 
 
