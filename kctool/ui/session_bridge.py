@@ -35,10 +35,7 @@ from PySide6.QtNetwork import QAbstractSocket, QHostAddress, QUdpSocket
 from kctool.errors import KctoolError
 from kctool import protocol as p
 from kctool.session.core import Session
-from kctool.session.events import (
-    BadDatagram, Cancelled, DatagramReceived, DatagramSent, DuplicateReply, Exchange, LateReply, Pushed,
-    ReplyReceived, Retrying, Subscription, SubscriptionChanged, TimedOut, UnmatchedReply,
-)
+from kctool.session.events import Cancelled, Exchange, Retrying, Subscription, SubscriptionChanged, TimedOut
 from kctool.session.profile import ConnectionProfile
 from kctool.transport.resolve import resolved
 from kctool.ui.traffic_signals import TrafficSignals
@@ -200,21 +197,13 @@ class SessionBridge(TrafficSignals):
             self._timer.start(max(0, int((t - self.now()) * 1000 + 0.999)))
 
     def _emit(self, ev) -> None:
-        if isinstance(ev, DatagramSent):
-            self.datagram_sent.emit(ev)
-        elif isinstance(ev, DatagramReceived):
-            self.datagram_received.emit(ev)
-        elif isinstance(ev, ReplyReceived):
-            self.reply_received.emit(ev.exchange, ev.packet, ev.rtt)
-        elif isinstance(ev, TimedOut):
+        if self.emit_traffic(ev):  # datagrams, replies, pushes, anomalies
+            return
+        if isinstance(ev, TimedOut):
             self.timed_out.emit(ev.exchange)
         elif isinstance(ev, Cancelled):
             self.cancelled.emit(ev.exchange)
         elif isinstance(ev, Retrying):
             self.retrying.emit(ev.exchange, ev.attempt)
-        elif isinstance(ev, Pushed):
-            self.pushed.emit(ev.subscription, ev.packet)
         elif isinstance(ev, SubscriptionChanged):
             self.subscription_changed.emit(ev)
-        elif isinstance(ev, (LateReply, DuplicateReply, UnmatchedReply, BadDatagram)):
-            self.anomaly.emit(ev)

@@ -13,7 +13,6 @@ from PySide6.QtCore import QObject, Signal
 
 from kctool.capture.events import SessionEvents
 from kctool.capture.exchanges import Record
-from kctool.session.events import DatagramReceived, DatagramSent, Pushed, ReplyReceived, UnmatchedReply
 from kctool.ui.traffic_signals import TrafficSignals
 
 
@@ -30,16 +29,7 @@ class CaptureSource(TrafficSignals):
 
     def deliver(self, record: Record, stamp: float) -> None:
         for ev in self._events.of(record, stamp):
-            if isinstance(ev, DatagramSent):
-                self.datagram_sent.emit(ev)
-            elif isinstance(ev, DatagramReceived):
-                self.datagram_received.emit(ev)
-            elif isinstance(ev, ReplyReceived):
-                self.reply_received.emit(ev.exchange, ev.packet, ev.rtt)
-            elif isinstance(ev, Pushed):
-                self.pushed.emit(ev.subscription, ev.packet)
-            elif isinstance(ev, UnmatchedReply):
-                self.anomaly.emit(ev)
+            self.emit_traffic(ev)
         self.delivered.emit(record)
 
     def reset(self) -> None:
