@@ -569,6 +569,21 @@ def _label_font(point_size: float = 8.0, bold: bool = False) -> QFont:
     return font
 
 
+def _device_boxes(p: QPainter, boxes: list) -> list[tuple[float, float, float, float]]:
+    """(x, y, left, top, right, bottom) boxes (a map anchor, device px around it) in device px."""
+    if not boxes:
+        return []
+    bx, by = to_device(p, np.array([b[0] for b in boxes]), np.array([b[1] for b in boxes]))
+    return [(x + b[2], y + b[3], x + b[4], y + b[5]) for x, y, b in zip(bx.tolist(), by.tolist(), boxes)]
+
+
+def _take_boxes(taken: set, boxes: list, gx: float, gy: float, cell: float) -> None:
+    for x0, y0, x1, y1 in boxes:
+        for cx in range(int((x0 - gx) // cell), int((x1 - gx) // cell) + 1):
+            for cy in range(int((y0 - gy) // cell), int((y1 - gy) // cell) + 1):
+                taken.add((cx, cy))
+
+
 class LabelLayer(MapLayer):
     """Point ids (and names when closer in) beside the points in view, only when few are."""
 
@@ -581,11 +596,21 @@ class LabelLayer(MapLayer):
         #: map positions that outrank point labels (the vehicles): no point label is drawn over one
         #: of them or its text box (priority thinning: vehicle first, then points)
         self.reserved: list[tuple[float, float]] = []
+        #: exact boxes that outrank point labels: (x, y, left, top, right, bottom), a map anchor and
+        #: a box around it in device px (y down) — the vehicles' bodies and text boxes on the side
+        #: they are drawn, the picked targets' flags; where given, they replace the bands around
+        #: `reserved`
+        self.reserved_boxes: list[tuple[float, float, float, float, float, float]] = []
+        #: ids of points labelled first (the picked targets: vehicle, picks, then points), and the
+        #: boxes their marks (flags) keep free of the other points' labels, as `reserved_boxes`
+        self.first_ids: set[str] = set()
+        self.pick_boxes: list[tuple[float, float, float, float, float, float]] = []
         self._font = _label_font(8.0)
         self._metrics = QFontMetricsF(self._font)
         self._pen = QPen(colour(text_spec))
         self._static: dict[tuple[int, bool], tuple[QStaticText, float]] = {}
         self.last_count = 0
+        self.last_rects: dict[str, QRectF] = {}
 
     def set_colours(self, text_spec: str, back_spec: str) -> None:
         self._text, self._back = text_spec, back_spec
@@ -626,6 +651,8 @@ class LabelLayer(MapLayer):
 
     def paint(self, p: QPainter, *args: object) -> None:
         self.last_count = 0
+        #: the labels the last paint drew: point id → box in device px from the view's corner
+        self.last_rects: dict[str, QRectF] = {}
         self._reserved_drawn, self._drawn_scale = list(self._reserved), device_scale(p)
         idx = self.visible_indices(self.viewRect())
         if idx is None or not idx.size:
@@ -638,9 +665,15 @@ class LabelLayer(MapLayer):
         gx, gy = (0.0, 0.0) if view is None else (float(v) for v in to_device(p, np.array(view.left()),
                                                                                np.array(view.top())))
         reserved: list[tuple[float, float]] = []
-        if self.reserved:  # in device pixels, before the transform is reset
-            rx, ry = to_device(p, np.array([r[0] for r in self.reserved]), np.array([r[1] for r in self.reserved]))
+        # a reserved vehicle with its exact boxes keeps those free, one without the band either side
+        anchors = {(float(x), float(y)) for x, y in self.reserved}
+        own = [b for b in self.reserved_boxes if (b[0], b[1]) in anchors]
+        boxed = {(b[0], b[1]) for b in own}
+        banded = [r for r in self.reserved if (float(r[0]), float(r[1])) not in boxed]
+        if banded:  # in device pixels, before the transform is reset
+            rx, ry = to_device(p, np.array([r[0] for r in banded]), np.array([r[1] for r in banded]))
             reserved = list(zip(rx.tolist(), ry.tolist()))
+        boxes, picks = _device_boxes(p, own), _device_boxes(p, self.pick_boxes)
         p.save()
         p.resetTransform()
         p.setFont(self._font)
@@ -652,12 +685,19 @@ class LabelLayer(MapLayer):
             for cx in range(int((x - gx - RESERVED_W) // cell), int((x - gx + RESERVED_W) // cell) + 1):
                 for cy in range(int((y - gy - RESERVED_H) // cell), int((y - gy + RESERVED_H) // cell) + 1):
                     taken.add((cx, cy))
+        _take_boxes(taken, boxes, gx, gy, cell)
         back = QBrush(colour(self._back))
         p.setPen(QPen(colour(self._text)))
         p.setBrush(back)
         h = self._metrics.height()
         cache = self._static
-        for i, x, y in zip(idx.tolist(), dx.tolist(), dy.tolist()):
+        order = list(zip(idx.tolist(), dx.tolist(), dy.tolist()))
+        if self.first_ids:  # the picked targets' labels before the other points'
+            order.sort(key=lambda e: self.ids[e[0]] not in self.first_ids)
+        for i, x, y in order:
+            if picks and self.ids[i] not in self.first_ids:  # the picks' labels are placed: their flags next
+                _take_boxes(taken, picks, gx, gy, cell)
+                picks = []
             key = (i, with_names)
             entry = cache.get(key)
             if entry is None:
@@ -680,6 +720,7 @@ class LabelLayer(MapLayer):
             p.setPen(self._pen)
             p.drawStaticText(QPointF(left + 3, top + 1), st)
             self.last_count += 1
+            self.last_rects[self.ids[i]] = QRectF(left - gx, top - gy, w, h + 2)
         p.restore()
 
 

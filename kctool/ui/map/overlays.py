@@ -101,6 +101,21 @@ class PixelItem(pg.GraphicsObject):
 
 
 # -- vehicles -----------------------------------------------------------------------------------
+#: where a vehicle's text box can sit on screen, beside its body
+LABEL_SIDES = ("right", "left", "above", "below")
+
+
+def side_rect(side: str, gap: float, w: float, h: float) -> tuple[float, float, float, float]:
+    """A w×h box `gap` px from a body's centre on `side` (screen px, y down): left, top, w, h."""
+    if side == "left":
+        return (-gap - w, -h / 2, w, h)
+    if side == "above":
+        return (-w / 2, -gap - h, w, h)
+    if side == "below":
+        return (-w / 2, gap, w, h)
+    return (gap, -h / 2, w, h)
+
+
 class VehicleItem(PixelItem):
     """A vehicle footprint (rectangle, metres) with a heading arrow and a text box beside it.
     Zoomed far out the footprint is drawn at `MIN_PX` so the vehicle never disappears."""
@@ -122,6 +137,42 @@ class VehicleItem(PixelItem):
         self._font = _label_font(8.0)
         self._metrics = QFontMetricsF(self._font)
         self._text_box = (0.0, 0.0)  # the text box's width and height (px), set with the text
+        #: the side of the body the text box sits on (the map view picks one off the road)
+        self.label_side = "right"
+        self._y_up: bool | None = None
+
+    def set_label_side(self, side: str) -> None:
+        if side != self.label_side:
+            self.prepareGeometryChange()
+            self.label_side = side
+            self.update()
+
+    def y_grows_up(self) -> bool:
+        """Does map y grow upwards on screen? (kept until the view transform changes)"""
+        if self._y_up is None:
+            try:
+                self._y_up = self.deviceTransform().m22() <= 0
+            except Exception:  # noqa: BLE001 - no view yet
+                return True
+        return self._y_up
+
+    def viewTransformChanged(self) -> None:  # noqa: N802 - pyqtgraph hook
+        self._y_up = None
+        super().viewTransformChanged()
+
+    def text_box_px(self, side: str | None = None) -> tuple[float, float, float, float]:
+        """The text box relative to the body's centre on screen (px, y down): left, top, w, h."""
+        tw, th = self._text_box
+        return side_rect(side or self.label_side, self._reach_px(self.pixel()) + 6, tw, th)
+
+    def screen_to_map(self, l: float, t: float, r: float, b: float) -> QRectF:  # noqa: E741
+        """A box in screen px relative to the body's centre as a rect in map metres."""
+        px = self.pixel()
+        sx = px if self.x_grows_right() else -px
+        sy = -px if self.y_grows_up() else px
+        xa, xb = sorted((self.x + l * sx, self.x + r * sx))
+        ya, yb = sorted((self.y + t * sy, self.y + b * sy))
+        return QRectF(xa, ya, xb - xa, yb - ya)
 
     def set_text_colours(self, text_spec: str, back_spec: str) -> None:
         self._text_spec, self._back_spec = text_spec, back_spec
@@ -161,16 +212,14 @@ class VehicleItem(PixelItem):
         repaints only the vehicle's old and new place."""
         if not len(self._anchors):
             return QRectF()
-        px = self.pixel()
-        reach = self._reach_px(px)
-        back = ahead = half_h = reach + self.PAD_PX
+        b = self._reach_px(self.pixel()) + self.PAD_PX
+        x0, y0, x1, y1 = -b, -b, b, b
         if self.text:  # the box is kept while labels are hidden: showing them needs no new rect
-            tw, th = self._text_box
-            ahead = reach + 6 + tw + self.PAD_PX  # the box sits right of the body on screen
-            half_h = max(half_h, th / 2 + self.PAD_PX)
-        if not self.x_grows_right():
-            back, ahead = ahead, back
-        return QRectF(self.x - back * px, self.y - half_h * px, (back + ahead) * px, 2 * half_h * px)
+            left, top, w, h = self.text_box_px()  # on the side the view chose, off the road
+            pad = self.PAD_PX
+            x0, y0 = min(x0, left - pad), min(y0, top - pad)
+            x1, y1 = max(x1, left + w + pad), max(y1, top + h + pad)
+        return self.screen_to_map(x0, y0, x1, y1)
 
     def paint(self, p: QPainter, *args: object) -> None:
         length, width = self.footprint
@@ -211,7 +260,8 @@ class VehicleItem(PixelItem):
         th = self._metrics.height() * len(lines) + 4
         p.save()
         p.resetTransform()
-        r = QRectF(c.x() + reach + 6, c.y() - th / 2, tw, th)
+        left, top, _, _ = side_rect(self.label_side, reach + 6, tw, th)
+        r = QRectF(c.x() + left, c.y() + top, tw, th)
         p.setPen(QPen(colour(self.colour), 1.2))
         p.setBrush(QBrush(colour(self._back_spec)))
         p.drawRoundedRect(r, 4, 4)
@@ -401,6 +451,8 @@ class PickOverlay(PixelItem):
         self.spot: tuple[float, float, float] | None = None
         self.highlight: tuple[float, float] | None = None
         self._font = _label_font(7.5, bold=True)
+        #: called after every change (the map view reserves the flags' room from point labels)
+        self.on_changed: Callable[[], None] | None = None
 
     def changed(self) -> None:
         xy = [(x, y) for _, x, y in self.targets] + [(x, y) for _, x, y in self.path_waypoints]
@@ -412,6 +464,8 @@ class PickOverlay(PixelItem):
         if self.highlight:
             xy.append(self.highlight)
         self._set_anchors(np.array(xy, dtype=float).reshape(-1, 2))
+        if self.on_changed is not None:
+            self.on_changed()
 
     def clear(self) -> None:
         self.targets.clear()

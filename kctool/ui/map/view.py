@@ -27,7 +27,7 @@ from PySide6.QtWidgets import QGraphicsItem, QMenu, QWidget
 from kctool.maps import MapFileError, Point, RouteError, SiteMap, geometry_of, load_map
 from kctool.maps.model import AREA_CLASSES
 from kctool.tasks import targets
-from kctool.ui.map import style
+from kctool.ui.map import label_place, style
 from kctool.ui.map.layers import AreaLayer, ArrowLayer, CurveLayer, LabelLayer, PointLayer, colour
 from kctool.ui.map.overlays import PickOverlay, RouteItem, TrailItem, VehicleItem, route_polyline
 from kctool.ui.map.status import read_status, task_status_text
@@ -78,6 +78,7 @@ class _Vehicle:
     confidence: float | None = None
     task_status: int | str | None = None
     extra: dict[str, Any] = field(default_factory=dict)
+    label_key: tuple | None = None  # where its text box side was last chosen (label_place)
 
 
 class MapViewBox(pg.ViewBox):
@@ -179,6 +180,7 @@ class MapView(pg.PlotWidget):
             self.points[cls] = self._add(PointLayer(*style.POINT_STYLES[cls]), "point")
         self.labels = self._add(LabelLayer(t.label, t.label_back), "label")
         self.picks = self._add(PickOverlay(), "picks")
+        self.picks.on_changed = self._reserve_for_picks  # point labels give way to the flags
 
         self._vb.sigRangeChanged.connect(self.on_range_changed)
         self.scene().sigMouseMoved.connect(self.on_mouse_moved)
@@ -543,7 +545,46 @@ class MapView(pg.PlotWidget):
         v.item.set_pose(x, y, theta)
         v.trail.add(x, y)
         v.item.set_text(self._vehicle_text(v))
+        self._place_vehicle_label(v)
         self.labels.reserved = [(w.item.x, w.item.y) for w in self._vehicles.values()]  # labels give way
+
+    def _place_vehicle_label(self, v: _Vehicle) -> None:
+        """The text box off the road (`label_place.choose_side`, again once the vehicle moved a
+        label cell, turned or the zoom changed), and the exact boxes point labels keep clear of."""
+        it = v.item
+        px = it.pixel()
+        shown = self._vb.viewRect()
+        key = (round(it.x / (16 * px)), round(it.y / (16 * px)), round(it.theta / (math.pi / 8)) % 16,
+               it.text_box_px("right")[2:], round(math.log(px), 2),
+               round(shown.left() / (16 * px)), round(shown.top() / (16 * px)))
+        if key != v.label_key:
+            v.label_key = key
+            others = [(w.item.x, w.item.y) for w in self._vehicles.values() if w is not v]
+            others += [(x, y) for _, x, y in self.picks.targets]
+            it.set_label_side(label_place.choose_side(it, self.labels.xy, v.route.remaining, others, shown,
+                                                      self._road_samples()))
+        boxes = label_place.vehicle_boxes(w.item for w in self._vehicles.values())
+        shape = [b[2:] for b in boxes]
+        if shape != [b[2:] for b in self.labels.reserved_boxes]:  # a side or a box changed: thin again
+            self.labels.update()
+        self.labels.reserved_boxes = boxes
+
+    def _road_samples(self) -> np.ndarray | None:
+        """Every curve of the map sampled (`label_place.ROAD_STEP`), as rows of x, y."""
+        site = self.site
+        if site is None:
+            return None
+        cached = getattr(self, "_roads", None)
+        if cached is None or cached[0] is not site:
+            paths = geometry_of(site).paths(label_place.ROAD_STEP)
+            cached = self._roads = (site, np.column_stack([paths.x, paths.y]) if len(paths.x) else None)
+        return cached[1]
+
+    def _reserve_for_picks(self) -> None:
+        ids, boxes = label_place.pick_boxes(self.picks)
+        if ids != self.labels.first_ids or boxes != self.labels.pick_boxes:
+            self.labels.first_ids, self.labels.pick_boxes = ids, boxes
+            self.labels.update()
 
     def _vehicle_text(self, v: _Vehicle) -> str:
         from kctool.ui.i18n import lang
@@ -576,6 +617,7 @@ class MapView(pg.PlotWidget):
             v = self._vehicles[vehicle_id]
             v.task_status = upd.task_status
             v.item.set_text(self._vehicle_text(v))
+            self._place_vehicle_label(v)
         if upd.route is not None:
             self.set_route(vehicle_id, *upd.route)
 
