@@ -43,14 +43,23 @@ def states(dock):
     return [r.state for r in dock.run.results]
 
 
+def open_checklist(dock, path, text=TEXT):
+    """The checklist written to `path` and opened in the dock; whether it opened."""
+    path.write_text(text, encoding="utf-8")
+    return dock.open_file(path)
+
+
+def run_to_prompt(qtbot, dock):
+    """Run clicked; back once the run waits at its prompt."""
+    qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
+    qtbot.waitUntil(dock.prompt.isVisible, timeout=5000)
+
+
 def test_run_answers_a_prompt_and_saves_the_report(qtbot, app, tmp_path):
     window, _controller, dock = app
-    path = tmp_path / "dock.yaml"
-    path.write_text(TEXT, encoding="utf-8")
-    assert dock.open_file(path)
+    assert open_checklist(dock, tmp_path / "dock.yaml")
     assert dock.tree.topLevelItemCount() == 3 and dock.tree.topLevelItem(0).text(2) == "pending"
-    qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
-    qtbot.waitUntil(lambda: dock.prompt.isVisible(), timeout=5000)
+    run_to_prompt(qtbot, dock)
     assert "Did the fork move up?" in dock.prompt_label.text()
     assert states(dock)[:2] == [StepState.PASSED, StepState.RUNNING]
     assert dock.stop_button.isEnabled() and not dock.run_button.isEnabled()
@@ -69,9 +78,7 @@ def test_run_answers_a_prompt_and_saves_the_report(qtbot, app, tmp_path):
 
 def test_step_runs_one_step_and_moves_on(qtbot, app, tmp_path):
     _window, _controller, dock = app
-    path = tmp_path / "dock.yaml"
-    path.write_text(TEXT, encoding="utf-8")
-    dock.open_file(path)
+    open_checklist(dock, tmp_path / "dock.yaml")
     qtbot.mouseClick(dock.step_button, Qt.MouseButton.LeftButton)
     qtbot.waitUntil(lambda: not dock.driver.busy and states(dock)[0] is StepState.PASSED, timeout=5000)
     assert states(dock)[1:] == [StepState.PENDING, StepState.PENDING]
@@ -84,9 +91,8 @@ def test_step_runs_one_step_and_moves_on(qtbot, app, tmp_path):
 
 def test_a_failed_step_shows_expected_and_got(qtbot, app, tmp_path):
     _window, _controller, dock = app
-    path = tmp_path / "bad.yaml"
-    path.write_text("checklist: bad\nsteps:\n  - send: run_status\n    expect: {battery: {gt: 1.5}}\n", "utf-8")
-    dock.open_file(path)
+    open_checklist(dock, tmp_path / "bad.yaml",
+                   "checklist: bad\nsteps:\n  - send: run_status\n    expect: {battery: {gt: 1.5}}\n")
     qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
     qtbot.waitUntil(lambda: not dock.driver.busy, timeout=5000)
     row = dock.tree.topLevelItem(0)
@@ -98,8 +104,7 @@ def test_a_failed_step_shows_expected_and_got(qtbot, app, tmp_path):
 def test_an_invalid_file_lists_its_problems_with_lines(app, tmp_path):
     _window, _controller, dock = app
     path = tmp_path / "typo.yaml"
-    path.write_text("checklist: t\nsteps:\n  - send: run_status\n    expct: {exec: 0}\n", "utf-8")
-    assert not dock.open_file(path)
+    assert not open_checklist(dock, path, "checklist: t\nsteps:\n  - send: run_status\n    expct: {exec: 0}\n")
     assert f"{path}:4: step 1: unknown key 'expct'; did you mean 'expect'?" in dock.details.toPlainText()
     assert dock.tree.topLevelItemCount() == 0 and not dock.run_button.isEnabled()
 
@@ -125,8 +130,7 @@ def test_the_presets_dock_appends_a_preset_step(qtbot, app, tmp_path, store):
     preset = store.create("Site A", "go to 2", p.REGISTRY.get(0x16), {"operation": 0, "point_id": "2"})
     window.presets.refresh(select=preset)
     path = tmp_path / "site.yaml"
-    path.write_text(TEXT, encoding="utf-8")
-    dock.open_file(path)
+    open_checklist(dock, path)
     window.presets.append_action.trigger()
     assert dock.tree.topLevelItemCount() == 4
     last = dock.run.results[-1].step
@@ -161,9 +165,8 @@ def test_an_unarmed_motion_step_on_an_external_vehicle_is_refused_without_a_data
         prof = ConnectionProfile.single("127.0.0.1", listener.getsockname()[1], timeout_ms=200, read_retries=0)
         controller.profiles.select(controller.profiles.add("site", "vehicle 7", prof))
         assert not controller.armed and not controller.profiles.is_simulator()
-        path = tmp_path / "m.yaml"
-        path.write_text("checklist: m\nsteps:\n  - send: navigate\n    set: {operation: 0, point_id: '2'}\n", "utf-8")
-        dock.open_file(path)
+        open_checklist(dock, tmp_path / "m.yaml",
+                       "checklist: m\nsteps:\n  - send: navigate\n    set: {operation: 0, point_id: '2'}\n")
         qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
         qtbot.waitUntil(lambda: not dock.driver.busy, timeout=3000)
         qtbot.wait(200)
@@ -221,11 +224,8 @@ def test_first_drive_step_by_step_with_its_prompt_and_the_report(qtbot, fast_app
 
 def test_esc_in_the_prompt_is_stop(qtbot, app, tmp_path):
     _window, _controller, dock = app
-    path = tmp_path / "dock.yaml"
-    path.write_text(TEXT, encoding="utf-8")
-    dock.open_file(path)
-    qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
-    qtbot.waitUntil(dock.prompt.isVisible, timeout=5000)
+    open_checklist(dock, tmp_path / "dock.yaml")
+    run_to_prompt(qtbot, dock)
     dock.comment_edit.setFocus()
     qtbot.keyClick(dock.comment_edit, Qt.Key.Key_Escape)
     qtbot.waitUntil(lambda: not dock.driver.busy, timeout=2000)
@@ -235,11 +235,8 @@ def test_esc_in_the_prompt_is_stop(qtbot, app, tmp_path):
 
 def test_a_run_never_goes_on_against_another_vehicle(qtbot, app, tmp_path):
     _window, controller, dock = app
-    path = tmp_path / "dock.yaml"
-    path.write_text(TEXT, encoding="utf-8")
-    dock.open_file(path)
-    qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
-    qtbot.waitUntil(dock.prompt.isVisible, timeout=5000)
+    open_checklist(dock, tmp_path / "dock.yaml")
+    run_to_prompt(qtbot, dock)
     prof = ConnectionProfile.single("127.0.0.1", 9, timeout_ms=200)
     controller.profiles.select(controller.profiles.add("site", "vehicle 8", prof))
     assert not dock.driver.busy and not dock.prompt.isVisible()
