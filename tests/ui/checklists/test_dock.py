@@ -29,14 +29,19 @@ steps:
 """
 
 
-@pytest.fixture
-def app(qtbot, settings, store):
+def checklist_window(qtbot, settings, store):
+    """A main window on the built-in simulator with the checklist dock shown: (window, controller, dock)."""
     make, cleanup = app_window_factory(qtbot, settings, store, docks=False)
     window, controller = make()
     dock = attach_checklists(window, controller)
     window.docks["checklists"].show()
     yield window, controller, dock
     cleanup()
+
+
+@pytest.fixture
+def app(qtbot, settings, store):
+    yield from checklist_window(qtbot, settings, store)
 
 
 def states(dock):
@@ -192,12 +197,7 @@ def test_the_dock_speaks_chinese(app):
 @pytest.fixture
 def fast_app(qtbot, settings, store):
     settings.set("simulator/time_scale", 10.0)  # the drive of first-drive takes ~1 s
-    make, cleanup = app_window_factory(qtbot, settings, store, docks=False)
-    window, controller = make()
-    dock = attach_checklists(window, controller)
-    window.docks["checklists"].show()
-    yield window, controller, dock
-    cleanup()
+    yield from checklist_window(qtbot, settings, store)
 
 
 def test_first_drive_step_by_step_with_its_prompt_and_the_report(qtbot, fast_app, tmp_path):
