@@ -435,8 +435,8 @@ class AppController(QObject):
         self._update_connected()
         self.simulator_changed.emit(server)
 
-    def on_simulator_message(self, text: str) -> None:
-        self.window.statusBar().showMessage(text, 8000)
+    def on_simulator_message(self, text) -> None:
+        self.window.show_status(text, 8000)  # a Msg follows a language switch
 
     def on_bar_arm_toggled(self, on: bool) -> None:
         self.set_armed(on)

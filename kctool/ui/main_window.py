@@ -440,8 +440,8 @@ class MainWindow(QMainWindow):
     def on_presets_preset_activated(self, preset: Preset) -> None:
         self.load_preset(preset)
 
-    def on_presets_message(self, text: str) -> None:
-        self.statusBar().showMessage(text, 5000)
+    def on_presets_message(self, text) -> None:
+        self.show_status(text, 5000)  # a Msg follows a language switch
 
     def on_stop_button_clicked(self) -> None:
         self.workbench.stop_repeat()

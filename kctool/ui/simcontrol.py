@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import QCoreApplication, QObject, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject, Signal
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import (
     QCheckBox, QComboBox, QDialog, QDialogButtonBox, QDoubleSpinBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout,
@@ -27,7 +27,10 @@ from kctool.errors import KctoolError
 from kctool.protocol import SPEC_AUTH_CODE
 from kctool.resources import resource_path
 from kctool.sim import FaultConfig, SimConfig, SimServer, start_fleet
+from kctool.ui.live_text import Msg, concat
 from kctool.ui.settings import Settings
+
+CTX = "SimulatorControl"  # the catalogue context of SimulatorControl's texts
 
 STANDARD_PORTS = (17800, 17804)
 #: how many vehicles the simulator can run at once
@@ -40,7 +43,7 @@ def demo_map_path() -> Path:
 
 class SimulatorControl(QObject):
     changed = Signal(object)
-    message = Signal(str)
+    message = Signal(object)  # a live_text.Msg (shown again in a new language) or plain text
 
     def __init__(self, settings: Settings, parent: QObject | None = None) -> None:
         super().__init__(parent)
@@ -91,15 +94,16 @@ class SimulatorControl(QObject):
             else:
                 fleet = [SimServer(self.config(), ports=list(self.ports())).start()]
         except (KctoolError, OSError) as exc:
-            self.message.emit(self.tr("Simulator not started: {why}").format(why=exc))
+            self.message.emit(Msg(CTX, QT_TRANSLATE_NOOP("SimulatorControl", "Simulator not started: {why}"),
+                                  why=str(exc)))
             self.changed.emit(None)
             return None
         self._fleet = fleet
         self._server = server = fleet[0]
-        text = self.tr("Simulator running on {addrs} with map {map}").format(
-            addrs=", ".join(f"{h}:{p}" for h, p in server.addresses), map=self.map_path().name)
+        text = Msg(CTX, QT_TRANSLATE_NOOP("SimulatorControl", "Simulator running on {addrs} with map {map}"),
+                   addrs=", ".join(f"{h}:{p}" for h, p in server.addresses), map=self.map_path().name)
         if len(fleet) > 1:
-            text += self.tr(" ({n} vehicles)").format(n=len(fleet))
+            text = concat(text, Msg(CTX, QT_TRANSLATE_NOOP("SimulatorControl", " ({n} vehicles)"), n=len(fleet)))
         self.message.emit(text)
         self.changed.emit(server)
         return server
@@ -111,7 +115,7 @@ class SimulatorControl(QObject):
         for server in fleet:
             server.stop()
         if not quiet:
-            self.message.emit(self.tr("Simulator stopped"))
+            self.message.emit(Msg(CTX, QT_TRANSLATE_NOOP("SimulatorControl", "Simulator stopped")))
             self.changed.emit(None)
 
     def set_faults(self, **changes: float) -> None:

@@ -139,3 +139,15 @@ def test_text_written_before_the_switch_follows_it(qtbot, app, store, tmp_path):
     assert light_en.split(": ")[-1].split()[-1] in light_zh  # the same time stamp
     window.set_language("en")  # and back
     assert qr.log.toPlainText() == log_en and controller.bar.status_light.toolTip() == light_en
+
+
+def test_the_simulators_status_line_follows_the_language(qtbot, app):
+    window, controller = app
+    controller.simulator.start()  # Simulator ▸ Start simulator: its line in the status bar
+    line = window.statusBar().currentMessage()
+    assert line.startswith("Simulator running on 127.0.0.1:")
+    window.set_language("zh")
+    zh = window.statusBar().currentMessage()
+    assert zh.startswith("仿真器运行于") and line.split(" ")[3] in zh  # the same addresses
+    window.set_language("en")
+    assert window.statusBar().currentMessage() == line

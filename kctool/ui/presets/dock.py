@@ -15,7 +15,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from PySide6.QtCore import QModelIndex, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QModelIndex, Qt, Signal
 from PySide6.QtGui import QAction, QStandardItem, QStandardItemModel
 from PySide6.QtWidgets import (
     QAbstractItemView, QComboBox, QDialog, QDialogButtonBox, QFileDialog, QFormLayout, QHBoxLayout,
@@ -28,6 +28,7 @@ from kctool.presets import Preset, PresetStore
 from kctool.protocol import REGISTRY
 from kctool.protocol.registry import Command  # noqa: F401 - named in CurrentFn
 from kctool.ui import i18n
+from kctool.ui.live_text import Msg
 
 PRESET_ROLE = Qt.ItemDataRole.UserRole + 1
 FOLDER_ROLE = Qt.ItemDataRole.UserRole + 2
@@ -74,7 +75,7 @@ class PresetsPanel(QWidget):
 
     preset_activated = Signal(object)
     task_preset_activated = Signal(object)
-    message = Signal(str)
+    message = Signal(object)  # a live_text.Msg: the status bar shows it again in a new language
     append_requested = Signal(object)
 
     def __init__(self, store: PresetStore, parent: QWidget | None = None) -> None:
@@ -242,7 +243,7 @@ class PresetsPanel(QWidget):
             self.store.create_folder(folder)
         preset = self.store.create(folder, name, command, body, note, overwrite=overwrite)
         self.refresh(select=preset)
-        self.message.emit(self.tr("Saved preset “{name}”").format(name=preset.name))
+        self.message.emit(Msg("PresetsPanel", QT_TRANSLATE_NOOP("PresetsPanel", "Saved preset “{name}”"), name=preset.name))
         return preset
 
     def save_task(self, name: str, task: dict, folder: str = "", note: str = "", *,
@@ -252,7 +253,8 @@ class PresetsPanel(QWidget):
             self.store.create_folder(folder)
         preset = self.store.create_task(folder, name, task, note, overwrite=overwrite)
         self.refresh(select=preset)
-        self.message.emit(self.tr("Saved task preset “{name}”").format(name=preset.name))
+        self.message.emit(Msg("PresetsPanel", QT_TRANSLATE_NOOP("PresetsPanel", "Saved task preset “{name}”"),
+                              name=preset.name))
         return preset
 
     def ask_save_task(self, task: dict, default_name: str, parent: QWidget | None = None) -> Preset | None:
@@ -421,6 +423,6 @@ class PresetsPanel(QWidget):
         if dest:
             try:
                 self.export_to(p, dest)
-                self.message.emit(self.tr("Exported to {path}").format(path=dest))
+                self.message.emit(Msg("PresetsPanel", QT_TRANSLATE_NOOP("PresetsPanel", "Exported to {path}"), path=dest))
             except (InputFileError, OSError) as exc:
                 self._fail(exc)
