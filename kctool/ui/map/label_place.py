@@ -12,7 +12,7 @@ canvas's edge worst of all — the preference order breaking ties.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import numpy as np
 from PySide6.QtCore import QRectF
@@ -25,8 +25,8 @@ from kctool.ui.map.overlays import PickOverlay, VehicleItem
 POINT_COST, ROUTE_COST, TARGET_COST = 1.0, 6.0, 20.0
 #: a road (a sample of any curve of the map) under the box
 ROAD_COST = 4.0
-#: how finely the roads are sampled for that (m)
-ROAD_STEP = 0.5
+#: how finely the roads near the vehicle are sampled for that (m)
+ROAD_STEP = 0.25
 #: a box (partly) outside the canvas is cut off: worse than covering a few points
 OFF_CANVAS_COST = 50.0
 
@@ -61,7 +61,7 @@ def _near(xy: np.ndarray | None, rect: QRectF) -> np.ndarray | None:
 
 def choose_side(item: VehicleItem, points_xy: np.ndarray, route_xy: np.ndarray | None = None,
                 avoid_xy: Sequence[tuple[float, float]] = (), visible: QRectF | None = None,
-                road_xy: np.ndarray | None = None) -> str:
+                road_xy: np.ndarray | Callable[[QRectF], np.ndarray | None] | None = None) -> str:
     """The side of `item`'s body its text box covers least of the map on (see the module doc);
     a side whose box leaves `visible` (the canvas's map rect) is taken only if all do."""
     order = side_order(item)
@@ -75,6 +75,8 @@ def choose_side(item: VehicleItem, points_xy: np.ndarray, route_xy: np.ndarray |
     around = QRectF(rects[order[0]])
     for r in rects.values():
         around = around.united(r)
+    if callable(road_xy):  # the roads near the candidate boxes, sampled on demand
+        road_xy = road_xy(around)
     points_xy, route_xy, road_xy = _near(points_xy, around), _near(route_xy, around), _near(road_xy, around)
     best, best_cost = order[0], math.inf
     for side in order:

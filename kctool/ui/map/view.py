@@ -28,7 +28,7 @@ from kctool.maps import MapFileError, Point, RouteError, SiteMap, geometry_of, l
 from kctool.maps.model import AREA_CLASSES
 from kctool.tasks import targets
 from kctool.ui.map import label_place, style
-from kctool.ui.map.layers import AreaLayer, ArrowLayer, CurveLayer, LabelLayer, PointLayer, colour
+from kctool.ui.map.layers import AreaLayer, ArrowLayer, CurveLayer, LabelLayer, PointLayer, colour, rect_mask
 from kctool.ui.map.overlays import PickOverlay, RouteItem, TrailItem, VehicleItem, route_polyline
 from kctool.ui.map.status import read_status, task_status_text
 
@@ -562,23 +562,27 @@ class MapView(pg.PlotWidget):
             others = [(w.item.x, w.item.y) for w in self._vehicles.values() if w is not v]
             others += [(x, y) for _, x, y in self.picks.targets]
             it.set_label_side(label_place.choose_side(it, self.labels.xy, v.route.remaining, others, shown,
-                                                      self._road_samples()))
+                                                      self._road_samples))
         boxes = label_place.vehicle_boxes(w.item for w in self._vehicles.values())
         shape = [b[2:] for b in boxes]
         if shape != [b[2:] for b in self.labels.reserved_boxes]:  # a side or a box changed: thin again
             self.labels.update()
         self.labels.reserved_boxes = boxes
 
-    def _road_samples(self) -> np.ndarray | None:
-        """Every curve of the map sampled (`label_place.ROAD_STEP`), as rows of x, y."""
-        site = self.site
-        if site is None:
+    def _road_samples(self, near: QRectF) -> np.ndarray | None:
+        """The curves passing `near` (found on the drawing's coarse samples) sampled finely
+        (`label_place.ROAD_STEP`), as rows of x, y: only a few curves, even on a large map."""
+        if self.site is None or not self.site.curves:
             return None
-        cached = getattr(self, "_roads", None)
-        if cached is None or cached[0] is not site:
-            paths = geometry_of(site).paths(label_place.ROAD_STEP)
-            cached = self._roads = (site, np.column_stack([paths.x, paths.y]) if len(paths.x) else None)
-        return cached[1]
+        geo = geometry_of(self.site)
+        step = CurveLayer.LEVELS[0]
+        coarse = geo.paths(step)
+        hit = rect_mask(coarse.x, coarse.y, near, margin=step)
+        curves = np.unique(coarse.curve_index[hit])
+        if not curves.size:
+            return None
+        fine = geo.sample(curves, label_place.ROAD_STEP)
+        return np.column_stack([fine.x, fine.y])
 
     def _reserve_for_picks(self) -> None:
         ids, boxes = label_place.pick_boxes(self.picks)
