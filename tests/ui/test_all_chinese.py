@@ -151,3 +151,15 @@ def test_the_simulators_status_line_follows_the_language(qtbot, app):
     assert zh.startswith("仿真器运行于") and line.split(" ")[3] in zh  # the same addresses
     window.set_language("en")
     assert window.statusBar().currentMessage() == line
+
+
+def test_a_task_problem_in_the_log_follows_the_language(qtbot, app):
+    window, controller = app
+    window.workspaces.switch("tasks")
+    qr = docks_of(controller).tasks.qr
+    assert not qr.build_from_map([1])  # one point is not a path: refused, with the reason
+    assert "pick a path" in qr.log.toPlainText() and qr.message_box.text().startswith("pick a path")
+    qr.message_box.close()
+    window.set_language("zh")
+    log = qr.log.toPlainText()
+    assert "请先在地图上选取" in log and "pick a path" not in log, log

@@ -2916,6 +2916,18 @@ Help ▸ Create support bundle… collects it for support.</source>
         <source>built {n} segment(s) from map points {ids}</source>
         <translation>已由地图点 {ids} 生成 {n} 个任务段</translation>
     </message>
+    <message>
+        <source>no map is loaded</source>
+        <translation>未加载地图</translation>
+    </message>
+    <message>
+        <source>pick a path (or at least two targets) on the map first</source>
+        <translation>请先在地图上选取一条路径（或至少两个目标点）</translation>
+    </message>
+    <message>
+        <source>{path}: a {kind} task does not belong here</source>
+        <translation>{path}：{kind}任务不属于此编辑器</translation>
+    </message>
 </context>
 <context>
     <name>TextEditor</name>

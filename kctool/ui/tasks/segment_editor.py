@@ -288,12 +288,13 @@ class TaskEditor(QWidget):
             self.lists[self._table_for(table)].select_row(index)
 
     # problems ---------------------------------------------------------------------------------
-    def show_problem(self, title: str, text: str) -> None:
-        """A message box that does not block (the event loop, and tests, go on)."""
+    def show_problem(self, title: Msg | str, text: Msg | str) -> None:
+        """A message box that does not block (the event loop, and tests, go on); its line in the
+        log follows a language switch where `title` and `text` are `Msg` records."""
         self.log_line(concat(title, ": ", text))
         if self.message_box is not None:
             self.message_box.close()
-        box = QMessageBox(QMessageBox.Icon.Warning, title, text, QMessageBox.StandardButton.Ok, self)
+        box = QMessageBox(QMessageBox.Icon.Warning, render(title), render(text), QMessageBox.StandardButton.Ok, self)
         box.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose, False)
         box.open()
         self.message_box = box
@@ -364,7 +365,7 @@ class TaskEditor(QWidget):
         try:
             save_task(self.task, path)
         except (KctoolError, OSError) as e:
-            self.show_problem(tr("Save…"), f"{path}: {e}")
+            self.show_problem(Msg(CONTEXT, "Save…"), f"{path}: {e}")
             return False
         self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "saved {path}"), path=str(path)))
         return True
@@ -374,13 +375,16 @@ class TaskEditor(QWidget):
         try:
             task = load_task(path)
         except TaskFileError as e:
-            self.show_problem(tr("Load…"), e.report())
+            self.show_problem(Msg(CONTEXT, "Load…"), e.report())
             return False
         except (KctoolError, OSError) as e:
-            self.show_problem(tr("Load…"), f"{path}: {e}")
+            self.show_problem(Msg(CONTEXT, "Load…"), f"{path}: {e}")
             return False
         if task.kind not in self.kinds:
-            self.show_problem(tr("Load…"), f"{path}: a {task.kind.label(i18n.lang())} task does not belong here")
+            kind = task.kind
+            self.show_problem(Msg(CONTEXT, "Load…"), Msg(CONTEXT, QT_TRANSLATE_NOOP(
+                "TaskEditor", "{path}: a {kind} task does not belong here"), path=str(path),
+                kind=lambda: kind.label(i18n.lang())))
             return False
         self.set_task(task)
         self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "loaded {path}"), path=str(path)))
@@ -408,13 +412,16 @@ class TaskEditor(QWidget):
         try:
             task = task_from_dict(doc, path=source)
         except TaskFileError as e:
-            self.show_problem(tr("Load…"), e.report())
+            self.show_problem(Msg(CONTEXT, "Load…"), e.report())
             return False
         except KctoolError as e:
-            self.show_problem(tr("Load…"), f"{source}: {e}")
+            self.show_problem(Msg(CONTEXT, "Load…"), f"{source}: {e}")
             return False
         if task.kind not in self.kinds:
-            self.show_problem(tr("Load…"), f"{source}: a {task.kind.label(i18n.lang())} task does not belong here")
+            kind = task.kind
+            self.show_problem(Msg(CONTEXT, "Load…"), Msg(CONTEXT, QT_TRANSLATE_NOOP(
+                "TaskEditor", "{path}: a {kind} task does not belong here"), path=str(source),
+                kind=lambda: kind.label(i18n.lang())))
             return False
         self.set_task(task)
         self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "loaded {path}"), path=str(source)))
@@ -523,17 +530,18 @@ class QrTaskEditor(TaskEditor):
         ids = list(point_ids) if point_ids is not None else list(self._picked)
         site = getattr(self.map_view, "site", None)
         if site is None:
-            self.show_problem(tr("Build from map"), "no map is loaded")
+            self.show_problem(Msg(CONTEXT, "Build from map"),
+                              Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "no map is loaded")))
             return False
         if len(ids) < 2:
-            self.show_problem(tr("Build from map"),
-                              "pick a path (or at least two targets) on the map first")
+            self.show_problem(Msg(CONTEXT, "Build from map"), Msg(CONTEXT, QT_TRANSLATE_NOOP(
+                "TaskEditor", "pick a path (or at least two targets) on the map first")))
             return False
         try:
             segs = segments_from_map(site, ids, self.kind)
             self.task.segments.replace_all(segs)
         except KctoolError as e:
-            self.show_problem(tr("Build from map"), str(e))
+            self.show_problem(Msg(CONTEXT, "Build from map"), str(e))
             return False
         self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "built {n} segment(s) from map points {ids}"),
                           n=len(segs), ids=ids))

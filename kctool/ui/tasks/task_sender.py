@@ -47,18 +47,18 @@ class TaskSender(QObject):
             return False
         bad = [f for f in ed.findings if f.severity >= Severity.ERROR]
         if bad:
-            ed.show_problem(tr("Send task"), "\n".join(str(f) for f in bad[:10]))
+            ed.show_problem(Msg(CONTEXT, "Send task"), "\n".join(str(f) for f in bad[:10]))
             return False
         try:
             packets = split_task(None, ed.task)
             refused = ed.bridge.refusal(int(ed.kind), packets[0]) if packets else ""
             if refused:  # the bridge's gate (arming) would refuse the first packet: say so up front
-                ed.show_problem(tr("Send task"), refused)
+                ed.show_problem(Msg(CONTEXT, "Send task"), refused)
                 return False
             self.upload = BridgeUpload(ed.bridge, packets, kind=ed.kind, faults=faults,
                                        timeout_ms=timeout_ms, parent=self)
         except KctoolError as e:
-            ed.show_problem(tr("Send task"), str(e))
+            ed.show_problem(Msg(CONTEXT, "Send task"), str(e))
             return False
         up = self.upload
         up.packet_sent.connect(self.on_upload_packet_sent)
@@ -131,7 +131,7 @@ class TaskSender(QObject):
         try:
             ex = ed.bridge.request(code, body, tag=("task", "start"))
         except KctoolError as e:
-            ed.show_problem(tr("Start"), str(e))
+            ed.show_problem(Msg(CONTEXT, "Start"), str(e))
             return None
         self.start_exchange = ex
         ed.bridge.reply_received.connect(self._on_start_reply)
