@@ -26,7 +26,6 @@
     </message>
     <message>
         <source>Start</source>
-        <extracomment>(command, body) that starts an uploaded task; None where the packets carry it (0xF7)</extracomment>
         <translation>启动任务</translation>
     </message>
     <message>
@@ -1351,6 +1350,17 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
 </context>
 <context>
+    <name>MapLoader</name>
+    <message>
+        <source>{0}: not enough memory to load this map</source>
+        <translation>{0}：内存不足，无法加载此地图</translation>
+    </message>
+    <message>
+        <source>{0}: cannot load the map: {1}</source>
+        <translation>{0}：无法加载地图：{1}</translation>
+    </message>
+</context>
+<context>
     <name>MapPanel</name>
     <message>
         <source>Cancel</source>
@@ -1573,7 +1583,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>Order id</source>
-        <extracomment>the action types offered, in menu order parameters the tool fills for the active order (instant-action types used inside an order) picked points of the draft (click order); the route between them is derived map picks already sent (the map keeps its flags; only picks after these are new) draft actions: (&quot;point&quot; | &quot;path&quot;, sequence) → action dicts rows of the keys sent for the active order: (kind, row dict, task key) a loaded draft: (point ids, points, paths) from the file, kept while the targets match (order dict, default name) → saves a task preset; set by the app (`set_preset_saver`)</extracomment>
+        <extracomment>parameters the tool fills for the active order (instant-action types used inside an order) (order dict, default name) → saves a task preset; set by the app (`set_preset_saver`)</extracomment>
         <translation>订单ID</translation>
     </message>
     <message>
@@ -1614,6 +1624,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>Seq</source>
+        <extracomment>a row&apos;s data: (kind &quot;point&quot; | &quot;path&quot;, sequence number, sent)</extracomment>
         <translation>序列号</translation>
     </message>
     <message>
@@ -1629,7 +1640,12 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>动作</translation>
     </message>
     <message>
+        <source>key</source>
+        <translation>任务键</translation>
+    </message>
+    <message>
         <source>Actions of the selected point or path</source>
+        <extracomment>the action types offered, in menu order</extracomment>
         <translation>所选路径点或路径的动作</translation>
     </message>
     <message>
@@ -2564,6 +2580,14 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
 </context>
 <context>
+    <name>StartFiles</name>
+    <message>
+        <source>{n} setting(s) could not be read: {first}</source>
+        <extracomment>the settings key of the folders saved into, a JSON list (declared in kctool.ui.settings) the folders remembered, most recent first</extracomment>
+        <translation>{n} 项设置无法读取：{first}</translation>
+    </message>
+</context>
+<context>
     <name>StatusStrip</name>
     <message>
         <source>Mode: {v}</source>
@@ -2902,6 +2926,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>saved {path}</source>
+        <extracomment>(command, body) that starts an uploaded task; None where the packets carry it (0xF7)</extracomment>
         <translation>已保存 {path}</translation>
     </message>
     <message>
@@ -3234,6 +3259,10 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>通信</translation>
     </message>
     <message>
+        <source>Checklists</source>
+        <translation>检查单</translation>
+    </message>
+    <message>
         <source>Workspace “{name}” (Ctrl+{n}): its own dock layout; the connection and STOP are shared</source>
         <extracomment>docks added by other parts, and the workspace they belong to</extracomment>
         <translation>工作区“{name}”（Ctrl+{n}）：有自己的停靠布局；连接和急停共用</translation>
@@ -3248,24 +3277,6 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>Loaded task preset “{name}”</source>
         <translation>已加载任务预设“{name}”</translation>
-    </message>
-</context>
-<context>
-    <name>MapLoader</name>
-    <message>
-        <source>{0}: not enough memory to load this map</source>
-        <translation>{0}：内存不足，无法加载此地图</translation>
-    </message>
-    <message>
-        <source>{0}: cannot load the map: {1}</source>
-        <translation>{0}：无法加载地图：{1}</translation>
-    </message>
-</context>
-<context>
-    <name>StartFiles</name>
-    <message>
-        <source>{n} setting(s) could not be read: {first}</source>
-        <translation>{n} 项设置无法读取：{first}</translation>
     </message>
 </context>
 </TS>

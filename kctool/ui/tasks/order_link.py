@@ -26,9 +26,6 @@ FOLLOW_INTERVAL_MS = 200
 FOLLOW_DURATION_MS = 10_000
 
 
-def _tr(text: str) -> str:  # the editor's catalogue context: these lines are its own
-    return QCoreApplication.translate("OrderEditor", text)
-
 
 class OrderLink(QObject):
     message = Signal(str)
@@ -48,18 +45,18 @@ class OrderLink(QObject):
 
     @staticmethod
     def what_text(what: str) -> str:
-        return {"order": _tr("Send order"), "extend": _tr("Extend order"), "pause": _tr("Pause"),
-                "resume": _tr("Resume"), "cancel": _tr("Cancel")}.get(what, what)
+        return {"order": QCoreApplication.translate("OrderEditor", "Send order"), "extend": QCoreApplication.translate("OrderEditor", "Extend order"), "pause": QCoreApplication.translate("OrderEditor", "Pause"),
+                "resume": QCoreApplication.translate("OrderEditor", "Resume"), "cancel": QCoreApplication.translate("OrderEditor", "Cancel")}.get(what, what)
 
     def request(self, command: int, body: dict, what: str) -> bool:
         """Send `body`; False (the reason in `message`) when the bridge refused it."""
         try:
             ex = self.bridge.request(command, body, tag=("order", next(self._tags)))
         except KctoolError as e:
-            self.message.emit(_tr("Not sent: {0}").format(e))
+            self.message.emit(QCoreApplication.translate("OrderEditor", "Not sent: {0}").format(e))
             return False
         self._pending[ex.id] = what
-        self.message.emit(_tr("{0}: sent, waiting for the reply…").format(self.what_text(what)))
+        self.message.emit(QCoreApplication.translate("OrderEditor", "{0}: sent, waiting for the reply…").format(self.what_text(what)))
         return True
 
     # -- replies -------------------------------------------------------------------------------
@@ -80,7 +77,7 @@ class OrderLink(QObject):
         what = self._pending.pop(ex.id, None)
         if what is not None:
             self.last_exec_code = None
-            self.message.emit(_tr("{0}: no reply (timed out)").format(self.what_text(what)))
+            self.message.emit(QCoreApplication.translate("OrderEditor", "{0}: no reply (timed out)").format(self.what_text(what)))
 
     def on_bridge_pushed(self, sub: Any, packet: Any) -> None:
         if sub is self._sub or (self._sub is not None and getattr(sub, "id", None) == self._sub.id):
@@ -100,7 +97,7 @@ class OrderLink(QObject):
                 self._sub = self.bridge.subscribe([(AGV_STATUS, FOLLOW_INTERVAL_MS, FOLLOW_DURATION_MS)],
                                                   tag=("order", "follow"))
             except KctoolError as e:
-                self.message.emit(_tr("Cannot follow: {0}").format(e))
+                self.message.emit(QCoreApplication.translate("OrderEditor", "Cannot follow: {0}").format(e))
                 return False
             self.bridge.request(AGV_STATUS, tag=("order", "status"))  # at once, before the first push
         elif not on and self._sub is not None:

@@ -13,9 +13,6 @@ from kctool.tasks.order_progress import ACTION_STATES, AGV_STATES, Progress, lab
 from kctool.ui import i18n
 
 
-def _tr(text: str) -> str:  # the order editor's catalogue context
-    return QCoreApplication.translate("OrderEditor", text)
-
 
 class OrderProgressBox(QGroupBox):
     def __init__(self, parent: QWidget | None = None) -> None:
@@ -54,13 +51,13 @@ class OrderProgressBox(QGroupBox):
         return label(ACTION_STATES, prog.actions[action_id], i18n.lang())
 
     def retranslate(self) -> None:
-        self.setTitle(_tr("Progress (0xAF)"))
-        self.follow_check.setText(_tr("Follow (subscribe to 0xAF)"))
-        self.state_label.setText(_tr("AGV state"))
-        self.last_label.setText(_tr("Last passed"))
-        self.togo_label.setText(_tr("To go"))
-        self.action_states_label.setText(_tr("Action states"))
-        self.events_label.setText(_tr("Abnormal events"))
+        self.setTitle(QCoreApplication.translate("OrderEditor", "Progress (0xAF)"))
+        self.follow_check.setText(QCoreApplication.translate("OrderEditor", "Follow (subscribe to 0xAF)"))
+        self.state_label.setText(QCoreApplication.translate("OrderEditor", "AGV state"))
+        self.last_label.setText(QCoreApplication.translate("OrderEditor", "Last passed"))
+        self.togo_label.setText(QCoreApplication.translate("OrderEditor", "To go"))
+        self.action_states_label.setText(QCoreApplication.translate("OrderEditor", "Action states"))
+        self.events_label.setText(QCoreApplication.translate("OrderEditor", "Abnormal events"))
 
     def show_progress(self, prog: Progress | None, *, active: bool) -> None:
         """`active`: an order of ours is running (a finished one is marked done)."""
@@ -72,16 +69,16 @@ class OrderProgressBox(QGroupBox):
             return
         lang = i18n.lang()
         state = label(AGV_STATES, prog.agv_state, lang)
-        order = _tr("order {0} key {1}").format(prog.order_id, prog.task_key) if prog.order_id else \
-            _tr("no order")
+        order = QCoreApplication.translate("OrderEditor", "order {0} key {1}").format(prog.order_id, prog.task_key) if prog.order_id else \
+            QCoreApplication.translate("OrderEditor", "no order")
         if prog.done and active:
-            order += " · " + _tr("done")
+            order += " · " + QCoreApplication.translate("OrderEditor", "done")
         self.state_value.setText(f"{state} · {order}")
-        self.last_value.setText(_tr("point {0} (seq {1}) · path {2}").format(
+        self.last_value.setText(QCoreApplication.translate("OrderEditor", "point {0} (seq {1}) · path {2}").format(
             prog.last_point_id, prog.point_sequence, prog.last_path_id))
         pts = " ".join(str(i) for _, i in prog.points_to_go) or "—"
         pas = " ".join(str(i) for _, i in prog.paths_to_go) or "—"
-        self.togo_value.setText(_tr("points {0} · paths {1}").format(pts, pas))
+        self.togo_value.setText(QCoreApplication.translate("OrderEditor", "points {0} · paths {1}").format(pts, pas))
         self.action_states.clear()
         for aid, st in sorted(prog.actions.items()):
             QListWidgetItem(f"#{aid}: {label(ACTION_STATES, st, lang)}", self.action_states)

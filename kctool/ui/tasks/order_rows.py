@@ -15,9 +15,6 @@ ROLE_ROW = Qt.ItemDataRole.UserRole + 1
 RowData = tuple[str, int, bool]
 
 
-def _tr(text: str) -> str:  # the order editor's catalogue context
-    return QCoreApplication.translate("OrderEditor", text)
-
 
 class OrderRows(QTreeWidget):
     def __init__(self, describe: Callable[[dict], str], parent: QWidget | None = None) -> None:
@@ -28,7 +25,7 @@ class OrderRows(QTreeWidget):
         self.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
 
     def retranslate(self) -> None:
-        self.setHeaderLabels([_tr("Seq"), _tr("Kind"), _tr("Id"), _tr("Actions")])
+        self.setHeaderLabels([QCoreApplication.translate("OrderEditor", "Seq"), QCoreApplication.translate("OrderEditor", "Kind"), QCoreApplication.translate("OrderEditor", "Id"), QCoreApplication.translate("OrderEditor", "Actions")])
 
     def show_rows(self, sent: list[tuple[str, dict, int]], draft: list[tuple[str, dict]],
                   draft_actions: dict[tuple[str, int], list[dict]]) -> None:
@@ -47,9 +44,9 @@ class OrderRows(QTreeWidget):
     def _add(self, kind: str, row: dict, acts: list[dict], *, sent: bool, task_key: int = 0) -> None:
         seq = row["sequence"]
         rid = row["point_id"] if kind == "point" else row["path_id"]
-        kind_text = _tr("point") if kind == "point" else _tr("path")
+        kind_text = QCoreApplication.translate("OrderEditor", "point") if kind == "point" else QCoreApplication.translate("OrderEditor", "path")
         if sent:
-            kind_text += f" · {_tr('key')} {task_key}"
+            kind_text += " · " + QCoreApplication.translate("OrderEditor", "key") + f" {task_key}"
         it = QTreeWidgetItem([str(seq), kind_text, str(rid), "; ".join(self.describe(a) for a in acts)])
         it.setData(0, ROLE_ROW, (kind, seq, sent))
         if acts:

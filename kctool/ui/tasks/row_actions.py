@@ -21,9 +21,6 @@ from kctool.ui.forms.form import FormContext, StructForm
 ACTION_CHOICES = (A.FORK_LIFT, A.TRAY_LIFT, A.PAUSE, A.RESUME, A.CANCEL)
 
 
-def _tr(text: str) -> str:  # the order editor's catalogue context
-    return QCoreApplication.translate("OrderEditor", text)
-
 
 def choice_label(choices, code: int) -> str:
     lang = i18n.lang()
@@ -61,11 +58,11 @@ class RowActionsBox(QGroupBox):
         self.editable = False
 
     def retranslate(self) -> None:
-        self.setTitle(_tr("Actions of the selected point or path"))
-        self.type_label.setText(_tr("Action"))
-        self.mode_label.setText(_tr("Execution"))
-        self.add_action_button.setText(_tr("Add action"))
-        self.remove_action_button.setText(_tr("Remove action"))
+        self.setTitle(QCoreApplication.translate("OrderEditor", "Actions of the selected point or path"))
+        self.type_label.setText(QCoreApplication.translate("OrderEditor", "Action"))
+        self.mode_label.setText(QCoreApplication.translate("OrderEditor", "Execution"))
+        self.add_action_button.setText(QCoreApplication.translate("OrderEditor", "Add action"))
+        self.remove_action_button.setText(QCoreApplication.translate("OrderEditor", "Remove action"))
         cur_type = self.type_combo.currentData()
         self.type_combo.blockSignals(True)
         self.type_combo.clear()
