@@ -27,6 +27,13 @@ def stage(parts) -> None:  # noqa: ANN001
     qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, heading=900 * (i % 2), speed=80)
                                           for i in range(3)])
     qr.segment_list.select_row(1)
+    if docks.checklists is not None:  # the packaged first-drive routine, its first two steps run
+        from kctool.resources import resource_path
+
+        docks.checklists.open_file(resource_path("checklists", "first-drive.yaml"))
+        for _ in range(2):
+            docks.checklists.step_selected()
+            pump(1500)
     log = docks.traffic_log
     log.model.flush()
 
