@@ -106,10 +106,15 @@ class _Tag:
 class StopRound:
     exchanges: list[Exchange] = field(default_factory=list)
     query: Exchange | None = None  # the 0xAF asked when nothing was known
+    ask: bool = False  # nothing was known: ask 0xAF once every cancel has ended (never between them)
+
+    @property
+    def cancels_done(self) -> bool:
+        return all(ex.done for ex in self.exchanges)
 
     @property
     def done(self) -> bool:
-        return all(ex.done for ex in self.exchanges) and (self.query is None or self.query.done)
+        return self.cancels_done and not self.ask and (self.query is None or self.query.done)
 
 
 class AppController(QObject):
@@ -260,11 +265,8 @@ class AppController(QObject):
             ex = self._stop_request(code, body)
             if ex is not None:
                 rnd.exchanges.append(ex)
-        if unknown:
-            try:
-                rnd.query = self.bridge.request(0xAF, tag=self._query_tag, urgent=True)
-            except LocalProtocolError:
-                rnd.query = None
+        rnd.ask = unknown
+        self._ask_after_cancels(rnd)
         if rnd.exchanges:
             first = rnd.exchanges[0]
             self._shown = first
@@ -484,8 +486,21 @@ class AppController(QObject):
         if ex is not None:
             rnd.exchanges.append(ex)
 
+    def _ask_after_cancels(self, rnd: StopRound) -> None:
+        """Navigation unknown: the status query goes out after the last cancel, so nothing comes
+        between STOP's cancels (its reply may add the cancel of a running order)."""
+        if not rnd.ask or not rnd.cancels_done:
+            return
+        rnd.ask = False
+        try:
+            rnd.query = self.bridge.request(0xAF, tag=self._query_tag, urgent=True)
+        except LocalProtocolError:
+            rnd.query = None
+
     def _check_stop_done(self) -> None:
         rnd = self._stop
+        if rnd is not None:
+            self._ask_after_cancels(rnd)
         if rnd is None or not rnd.done:
             return
         self._stop = None

@@ -323,6 +323,8 @@ def test_stop_cancels_an_order_another_dispatcher_started(qtbot, demo):
         assert dispatcher.request(0xAE, dict(ORDER_BODY, order_id=42)).reply.exec_code == 0
     assert not controller.motion.known
     sent, exchanges = stop_and_collect(qtbot, window, controller)
+    codes = [c for c, _b in sent]
+    assert codes[:3] == [0x16, 0xF0, 0xE1] and codes[3] == 0xAF  # the status query never between the cancels
     b2 = [b for c, b in sent if c == 0xB2]
     assert b2 and b2[0]["params"] == {"order_id": 42, "stop_now": 1}
     assert next(ex for ex in exchanges if ex.command.code == 0xB2).reply.exec_code == 0
