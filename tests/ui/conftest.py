@@ -71,3 +71,15 @@ def make_window(qtbot, settings, store):
 @pytest.fixture
 def window(make_window):
     return make_window()
+
+
+@pytest.fixture
+def laptop_app(qtbot, settings, store):
+    """The assembled application (all docks) in a 1280×720 window: (window, controller)."""
+    from apphelpers import app_window_factory
+
+    make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
+    window, controller = make()
+    window.resize(1280, 720)
+    yield window, controller
+    cleanup()

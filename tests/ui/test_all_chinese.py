@@ -7,7 +7,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from apphelpers import app_window_factory, docks_of
+from apphelpers import docks_of
 from PySide6.QtWidgets import (
     QAbstractButton, QComboBox, QDockWidget, QGroupBox, QHeaderView, QLabel, QLineEdit, QTabBar, QTabWidget,
 )
@@ -63,12 +63,8 @@ def english_left(window) -> list[str]:
 
 
 @pytest.fixture
-def app(qtbot, settings, store):
-    make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
-    window, controller = make()
-    window.resize(1280, 720)
-    yield window, controller
-    cleanup()
+def app(laptop_app):
+    return laptop_app
 
 
 def test_no_english_left_after_switching_to_chinese(qtbot, app):

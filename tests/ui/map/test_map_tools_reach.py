@@ -5,20 +5,15 @@ Legend included; each shows a tooltip (icons-only rows name their tool there).""
 from __future__ import annotations
 
 import pytest
-from apphelpers import app_window_factory, docks_of
+from apphelpers import docks_of
 from PySide6.QtWidgets import QToolBar, QToolButton
 
 from kctool.ui import i18n
 
 
 @pytest.fixture
-def app(qtbot, settings, store):
-    make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
-    window, controller = make()
-    window.resize(1280, 720)
-    yield window, controller
-    cleanup()
-    i18n.set_language("en")
+def app(laptop_app):
+    return laptop_app
 
 
 def unreachable(panel) -> list[str]:
