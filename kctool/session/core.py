@@ -34,9 +34,11 @@ from kctool.session.events import (
     BadDatagram, Cancelled, DatagramReceived, DatagramSent, DuplicateReply, Event, Exchange, ExchangeState,
     LateReply, Pushed, ReplyReceived, Retrying, Subscription, SubscriptionChanged, TimedOut, UnmatchedReply,
 )
+from kctool.session.deferred_log import DeferredLog
 from kctool.session.profile import MIN_PACING_MS, ConnectionProfile, Endpoint
 
 log = logging.getLogger("kctool.session")  # every exchange at DEBUG: the support log's record
+DEBUG = logging.DEBUG
 
 SUBSCRIBE = 0xB1
 #: how long answered/timed-out exchanges are remembered to recognise late and duplicate replies
@@ -58,6 +60,32 @@ def auth_mismatch(got: bytes, sent: bytes) -> p.Diagnostic:
     return p.Diagnostic(p.Severity.WARNING, "auth-mismatch",
                         f"the reply carries authorisation code {got.hex()}, its request carried {sent.hex()}",
                         0x00, "header.auth_code")
+
+
+class _Findings:
+    """A reply's findings for its log line, named when the line is written (Packet names its
+    diagnostics on first read: after the reply has been handed on, with a deferred log)."""
+
+    __slots__ = ("packet",)
+
+    def __init__(self, packet: p.Packet) -> None:
+        self.packet = packet
+
+    def __str__(self) -> str:
+        diags = self.packet.diagnostics
+        return f"{len(diags)} diagnostic(s)" + (f" ({', '.join(d.code for d in diags)})" if diags else "")
+
+
+class _Hex:
+    """Datagram bytes as spaced hex, made when the log line is written."""
+
+    __slots__ = ("data",)
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+
+    def __str__(self) -> str:
+        return self.data.hex(" ")
 
 
 class _SubscriptionTag:
@@ -84,6 +112,9 @@ class Session:
         self._events: deque[Event] = deque()
         self._subs: dict[int, Subscription] = {}
         self._sub_ids = itertools.count(1)
+        #: the exchange log lines (sent, reply, no reply); an adapter may turn `lines.defer` on and
+        #: flush them once the datagram is out and the reply handed on (see deferred_log)
+        self.lines = DeferredLog(log)
 
     # ---------------------------------------------------------------------------------------
     # requests
@@ -141,6 +172,11 @@ class Session:
                 self.cancel(ex, now)
         for ex in list(self._in_flight.values()):
             self.cancel(ex, now)
+
+    @property
+    def awaiting_reply(self) -> bool:
+        """Some request is out and its reply (or timeout) still to come."""
+        return bool(self._in_flight)
 
     @property
     def pending(self) -> int:
@@ -306,9 +342,8 @@ class Session:
         self._deadlines[ex.id] = now + ex.timeout
         self._outbox.append((ex.datagram, key[0]))
         self._events.append(DatagramSent(ex.datagram, key[0], now, ex, ex.attempts))
-        if log.isEnabledFor(logging.DEBUG):
-            log.debug("sent %s seq=%d to %s attempt %d: %s", ex.command.hex, ex.sequence, ex.endpoint,
-                      ex.attempts, ex.datagram.hex(" "))
+        self.lines.log(DEBUG, "sent %s seq=%d to %s attempt %d: %s", ex.command.hex, ex.sequence, ex.endpoint,
+                       ex.attempts, _Hex(ex.datagram))
 
     def _expire(self, ex_id: int, now: float) -> None:
         del self._deadlines[ex_id]
@@ -326,8 +361,8 @@ class Session:
         ex.state = ExchangeState.TIMED_OUT
         self._remember(ex, now)
         self._events.append(TimedOut(ex))
-        log.debug("no reply to %s seq=%d from %s after %d attempt(s)", ex.command.hex, ex.sequence, ex.endpoint,
-                  ex.attempts)
+        self.lines.log(DEBUG, "no reply to %s seq=%d from %s after %d attempt(s)", ex.command.hex, ex.sequence,
+                       ex.endpoint, ex.attempts)
         if isinstance(ex.tag, _SubscriptionTag):
             self._events.append(SubscriptionChanged(ex.tag.sub, "unanswered", "0xB1 got no reply"))
 
@@ -339,11 +374,9 @@ class Session:
         ex.rtt = now - (ex.last_sent if ex.last_sent is not None else now)
         self._remember(ex, now)
         self._events.append(ReplyReceived(ex, packet, ex.rtt))
-        if log.isEnabledFor(logging.DEBUG):
-            log.debug("reply to %s seq=%d from %s: exec 0x%02X, %d diagnostic(s)%s, rtt %.2f ms: %s", ex.command.hex,
-                      ex.sequence, ex.endpoint, packet.exec_code or 0, len(packet.diagnostics),
-                      f" ({', '.join(d.code for d in packet.diagnostics)})" if packet.diagnostics else "",
-                      ex.rtt * 1000, packet.raw.hex(" "))
+        self.lines.log(DEBUG, "reply to %s seq=%d from %s: exec 0x%02X, %s, rtt %.2f ms: %s", ex.command.hex,
+                       ex.sequence, ex.endpoint, packet.exec_code or 0, _Findings(packet), ex.rtt * 1000,
+                       _Hex(packet.raw))
         if isinstance(ex.tag, _SubscriptionTag) and ex.tag.sub.active:
             sub = ex.tag.sub
             ok = packet.exec_code == p.ExecCode.OK and packet.body.get("errcode", 0) == SubscribeResult.OK

@@ -20,6 +20,7 @@ from kctool import protocol as p
 from kctool.errors import KctoolError
 from kctool.maps import Pose
 from kctool.protocol.header import ExecCode
+from kctool.session.deferred_log import DeferredLog
 from kctool.sim.config import SimConfig
 from kctool.sim.faults import FaultConfig, FaultInjector
 from kctool.sim.handlers import HANDLERS, Controller, Request
@@ -67,6 +68,9 @@ class Simulator:
         self.auth_others = 0
         self.last_auth: bytes | None = None
         self._logged: set[str] = set()
+        #: the per-datagram log lines; the server turns `lines.defer` on and writes them after
+        #: sending the reply (kctool.session.deferred_log: a line costs more than the answer)
+        self.lines = DeferredLog(log)
 
     def _start_pose(self, point_id: int | None) -> Pose:
         if point_id is not None:
@@ -185,12 +189,12 @@ class Simulator:
         verdict = check_header(data, None if any_auth else self.config.auth_code)
         h = verdict.header
         if h is None:
-            log.debug("ignored a %d-byte datagram from %s", len(data), addr)
+            self.lines.log(logging.DEBUG, "ignored a %d-byte datagram from %s", len(data), addr)
             return None
         self._see_auth(h, addr)
         if verdict.exec_code is not None:
-            log.info("0x%02X seq=%d from %s: header refused, exec 0x%02X", h["command"], h["sequence"], addr,
-                     verdict.exec_code)
+            self.lines.log(logging.INFO, "0x%02X seq=%d from %s: header refused, exec 0x%02X", h["command"],
+                           h["sequence"], addr, verdict.exec_code)
             return self._error(h, verdict.exec_code)
         cmd = p.REGISTRY.get(h["command"])
         if cmd.request is None and h["data_length"] == 0:
@@ -198,20 +202,20 @@ class Simulator:
         else:
             packet = p.decode(data)
             if not packet.ok:
-                log.info("0x%02X seq=%d from %s: body not decodable: %s", h["command"], h["sequence"], addr,
-                         packet.errors()[0])
+                self.lines.log(logging.INFO, "0x%02X seq=%d from %s: body not decodable: %s", h["command"],
+                               h["sequence"], addr, packet.errors()[0])
                 return self._error(h, BAD_LENGTH)
             problem = request_problem(packet)
             if problem is not None:
-                log.info("0x%02X seq=%d from %s: refused, exec 0x%02X: %s", cmd.code, h["sequence"], addr, FAILED,
-                         problem)
+                self.lines.log(logging.INFO, "0x%02X seq=%d from %s: refused, exec 0x%02X: %s", cmd.code,
+                               h["sequence"], addr, FAILED, problem)
                 return self._error(h, FAILED)
             body = packet.body
             if "trailing" in body:
                 body = {k: v for k, v in body.items() if k != "trailing"}
         code, reply = self._run(cmd, h, body, addr, via, now)
-        if log.isEnabledFor(logging.INFO):
-            log.info("0x%02X seq=%d from %s: accepted, reply exec 0x%02X", cmd.code, h["sequence"], addr, code)
+        self.lines.log(logging.INFO, "0x%02X seq=%d from %s: accepted, reply exec 0x%02X", cmd.code, h["sequence"],
+                       addr, code)
         return reply
 
     def _run(self, cmd: p.Command, h: dict, body: dict, addr: Any, via: Any, now: float) -> tuple[int, bytes]:
@@ -246,8 +250,8 @@ class Simulator:
         if code == FAILED and why is not None:
             if snap is not None:
                 restore(self.controller, snap)
-            log.info("0x%02X seq=%d from %s: refused with exec 0x%02X, nothing changed: %s", cmd.code,
-                     h["sequence"], addr, FAILED, why)
+            self.lines.log(logging.INFO, "0x%02X seq=%d from %s: refused with exec 0x%02X, nothing changed: %s",
+                           cmd.code, h["sequence"], addr, FAILED, why)
             return FAILED, self._error(h, FAILED)
         return code, out
 

@@ -1,15 +1,15 @@
 """The UDP adapter: sockets and a thread around a `Simulator`. Nothing protocol-specific.
 
-One thread per server waits on all its sockets with a selector, feeds datagrams and timer
-ticks into the core under a lock, and sends what comes back from the socket the request
-arrived on. `locked()` gives other threads (GUI, tests, the `kctool sim` prompt) the core.
+One thread per server waits on all its sockets (`readable_waiter`: poll, or select on
+Windows), feeds datagrams and timer ticks into the core under a lock, sends what comes back
+from the socket the request arrived on, and only then lets the core write its log lines.
+`locked()` gives other threads (GUI, tests, the `kctool sim` prompt) the core.
 """
 
 from __future__ import annotations
 
 import contextlib
 import logging
-import selectors
 import socket
 import threading
 import time
@@ -19,6 +19,7 @@ from kctool.errors import KctoolError
 from kctool.sim.config import SimConfig
 from kctool.sim.core import Simulator
 from kctool.sim.outgoing import Outgoing
+from kctool.sim.readable import readable_waiter
 from kctool.sim.sitemap import SiteView
 
 log = logging.getLogger("kctool.sim")
@@ -127,41 +128,47 @@ class SimServer:
 
     # -- the loop -----------------------------------------------------------------------------
     def _loop(self) -> None:
-        sel = selectors.DefaultSelector()
-        for i, s in enumerate(self._socks):
-            sel.register(s, selectors.EVENT_READ, i)
         assert self._wake_r is not None
-        sel.register(self._wake_r, selectors.EVENT_READ, -1)
+        wake_fd = self._wake_r.fileno()
+        by_fd = {s.fileno(): (s, i) for i, s in enumerate(self._socks)}
+        wait_for = readable_waiter([*self._socks, self._wake_r])
+        sim, lock, running = self.sim, self._lock, self._running
+        sim.lines.defer = True  # log lines are written after the reply has gone (see _drain)
         try:
-            while self._running.is_set():
-                with self._lock:
-                    due = self.sim.next_timer()
+            while running.is_set():
+                with lock:
+                    due = sim.next_timer()
                 wait = MAX_WAIT if due is None else min(MAX_WAIT, max(0.0, due - time.monotonic()))
                 try:
-                    ready = sel.select(wait)
+                    ready = wait_for(wait)
                 except OSError:
                     ready = []
                 woken = False
-                for key, _ in ready:
-                    if key.data == -1:
+                for fd in ready:
+                    if fd == wake_fd:
                         woken = True
                         with contextlib.suppress(OSError):
                             self._wake_r.recv(4096)
-                        continue
-                    self._drain(key.fileobj, key.data)  # type: ignore[arg-type]
+                    else:
+                        self._drain(*by_fd[fd])
                 now = time.monotonic()
                 if woken or not ready or (due is not None and due <= now):  # a datagram alone needs no timer run
-                    with self._lock:
-                        out = self.sim.handle_timer(now)
+                    with lock:
+                        out = sim.handle_timer(now)
                     self._send(out)
+                    with lock:
+                        sim.lines.flush()
         except Exception:  # noqa: BLE001 - log, never die silently
             log.exception("simulator loop stopped by an unexpected error")
         finally:
-            sel.close()
+            with lock:
+                sim.lines.defer = False
+                sim.lines.flush()
 
     def _drain(self, sock: socket.socket, index: int) -> None:
-        """One datagram per wake-up: the selector reports the next one at once, so there is no
-        extra recvfrom failing with BlockingIOError after every datagram."""
+        """One datagram per wake-up: the poll reports the next one at once, so there is no
+        extra recvfrom failing with BlockingIOError after every datagram. The reply leaves
+        before the core's log lines about it are written."""
         try:
             data, addr = sock.recvfrom(RECV_SIZE)
         except (BlockingIOError, InterruptedError):
@@ -171,12 +178,16 @@ class SimServer:
         with self._lock:
             out = self.sim.receive_datagram(data, addr, time.monotonic(), via=index)
         self._send(out)
+        with self._lock:
+            self.sim.lines.flush()
 
     def _send(self, out: list[Outgoing]) -> None:
+        socks = self._socks
         for o in out:
-            idx = o.via if isinstance(o.via, int) and 0 <= o.via < len(self._socks) else 0
+            via = o.via
+            sock = socks[via] if type(via) is int and 0 <= via < len(socks) else socks[0]
             try:
-                self._socks[idx].sendto(o.data, o.addr)
+                sock.sendto(o.data, o.addr)
             except OSError as exc:
                 log.debug("send to %s failed: %s", o.addr, exc)
 

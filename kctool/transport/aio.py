@@ -26,6 +26,10 @@ class AsyncClient(asyncio.DatagramProtocol):
         self._transport: asyncio.DatagramTransport | None = None
         self._waiters: dict[int, asyncio.Future] = {}
         self._timer: asyncio.TimerHandle | None = None
+        # the session's log lines are written once this turn's replies are handed on
+        # (kctool.session.deferred_log): a callback scheduled after the waiters' wake-ups
+        self.session.lines.defer = True
+        self._flush_due = False
 
     @classmethod
     async def connect(cls, profile: ConnectionProfile, on_event: Callable[[Event], None] | None = None) -> "AsyncClient":
@@ -46,6 +50,7 @@ class AsyncClient(asyncio.DatagramProtocol):
         return await fut
 
     def close(self) -> None:
+        self.session.lines.flush()
         if self._timer is not None:
             self._timer.cancel()
         if self._transport is not None:
@@ -82,9 +87,16 @@ class AsyncClient(asyncio.DatagramProtocol):
                 fut = self._waiters.pop(ev.exchange.id, None)
                 if fut is not None and not fut.done():
                     fut.set_result(ev.exchange)
+        if s.lines.pending and not self._flush_due:
+            self._flush_due = True
+            self._loop.call_soon(self._flush_log)
         if self._timer is not None:
             self._timer.cancel()
             self._timer = None
         t = s.get_timer()
         if t is not None:
             self._timer = self._loop.call_at(t, self._on_timer)
+
+    def _flush_log(self) -> None:
+        self._flush_due = False
+        self.session.lines.flush()

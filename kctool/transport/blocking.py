@@ -37,13 +37,20 @@ class BlockingClient:
                 pass
         self.clock = clock
         self.on_event = on_event
-        self.events: list[Event] = []  # everything since the last call, for callers that look
+        #: everything since the last request (cleared by each `request`, so a long poll does not
+        #: keep every packet it ever saw), for callers that look
+        self.events: list[Event] = []
+        # the session's log lines are written while the client has nothing to do: before it
+        # blocks with no reply awaited (a pacing slot, a poll interval), and on close
+        # (kctool.session.deferred_log) — never between a request and its reply
+        self.session.lines.defer = True
 
     @property
     def local_address(self) -> tuple[str, int]:
         return self.sock.getsockname()
 
     def close(self) -> None:
+        self.session.lines.flush()
         self.sock.close()
 
     def __enter__(self) -> "BlockingClient":
@@ -54,6 +61,7 @@ class BlockingClient:
 
     def request(self, command, body=None, **kw: Any) -> Exchange:
         """Send one request and wait until it is answered or has timed out (after its retries)."""
+        self.events = []
         ex = self.session.request(command, body, now=self.clock(), **kw)
         self.run_until(lambda: ex.done)
         return ex
@@ -71,10 +79,10 @@ class BlockingClient:
 
     def run_until(self, done: Callable[[], bool], limit: float | None = None) -> None:
         """Drive sockets and timers until `done()` (or `limit` seconds pass)."""
-        end = None if limit is None else self.clock() + limit
-        s = self.session
+        clock, s, sock, lines = self.clock, self.session, self.sock, self.session.lines
+        end = None if limit is None else clock() + limit
         while True:
-            now = self.clock()
+            now = clock()
             self._send(now)
             if self._dispatch():  # a callback may have queued a request whose slot is open now
                 self._send(now)
@@ -84,11 +92,14 @@ class BlockingClient:
             wait = 0.5 if timer is None else max(0.0, timer - now)
             if end is not None:
                 wait = min(wait, max(0.0, end - now))
-            readable, _, _ = select.select([self.sock], [], [], wait)
-            now = self.clock()
+            if lines.pending and not s.awaiting_reply:
+                lines.flush()  # idle until the next slot or timer: the log lines cost nothing here
+                wait = max(0.0, wait - (clock() - now))
+            readable, _, _ = select.select([sock], [], [], wait)
+            now = clock()
             if readable:  # one datagram per wake-up: select says when the next is there, so no
                 try:          # extra recvfrom that fails with BlockingIOError every time
-                    data, addr = self.sock.recvfrom(65535)
+                    data, addr = sock.recvfrom(65535)
                 except BlockingIOError:
                     pass  # a spurious wake-up
                 except (ConnectionResetError, ConnectionRefusedError):
