@@ -103,13 +103,7 @@ def test_the_cycle_finder_finds_a_cycle():
 CLASS_LINES = 400
 #: classes still above it, each with why it was not split yet; an entry that has come under the
 #: limit fails too, so the list only ever shrinks
-CLASS_LINES_ALLOWED = {
-    ("kctool/ui/map/view.py", "MapView"):
-        "being reworked by the map overlays and map loading work; its picks/targets and vehicle "
-        "layers are the parts to move out next",
-    ("kctool/ui/main_window.py", "MainWindow"):
-        "a shared file many editors change at once; its command picker and menus are the parts to move out",
-}
+CLASS_LINES_ALLOWED: dict[tuple[str, str], str] = {}
 
 
 def _long_classes(root: Path, limit: int) -> dict[tuple[str, str], int]:

@@ -1,5 +1,9 @@
 """The main window: command list | workbench | presets, the STOP button, menus and layout memory.
 
+It composes its parts: the menu bar is `kctool.ui.window_menus.WindowMenus`, the status-bar line
+kept as its record `kctool.ui.window_status.StatusLine`, the dock layouts per workspace
+`kctool.ui.workspaces.Workspaces`.
+
 Public API for the session wiring (the lead's `session_bridge`)::
 
     Signals
@@ -25,10 +29,8 @@ Public API for the session wiring (the lead's `session_bridge`)::
 
 from __future__ import annotations
 
-import time
-
 from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
-from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence, QShortcut
+from PySide6.QtGui import QCloseEvent, QKeySequence, QShortcut
 from PySide6.QtWidgets import (
     QDockWidget, QLabel, QMainWindow, QPushButton, QSizePolicy, QToolBar, QWidget,
 )
@@ -39,10 +41,12 @@ from kctool.protocol.codec import Packet
 from kctool.protocol.registry import Command
 from kctool.ui import i18n
 from kctool.ui.commands.view import CommandTree
-from kctool.ui.live_text import Msg, render
+from kctool.ui.live_text import Msg
 from kctool.ui.presets.dock import PresetsPanel
 from kctool.ui.settings import LAYOUT_VERSION, Settings
 from kctool.ui.stopkeys import StopKeyFilter
+from kctool.ui.window_menus import WindowMenus
+from kctool.ui.window_status import StatusLine
 from kctool.ui.workbench import Workbench
 from kctool.ui.workspaces import Workspaces
 
@@ -89,17 +93,14 @@ class MainWindow(QMainWindow):
         self._build_toolbar()
         self.add_dock("commands", lambda: self.tr("Commands"), self.command_tree, Qt.DockWidgetArea.LeftDockWidgetArea)
         self.add_dock("presets", lambda: self.tr("Presets"), self.presets, Qt.DockWidgetArea.RightDockWidgetArea)
-        for key, title in (("traffic_log", lambda: self.tr("Traffic log")), ("map", lambda: self.tr("Map"))):
-            ph = QLabel()
-            ph.setObjectName("dimLabel")
-            ph.setAlignment(Qt.AlignmentFlag.AlignCenter)
-            area = Qt.DockWidgetArea.BottomDockWidgetArea if key == "traffic_log" else Qt.DockWidgetArea.RightDockWidgetArea
-            dock = self.add_dock(key, title, ph, area)
-            dock.hide()
-        self._placeholders = {k: self.docks[k].widget() for k in PLACEHOLDER_DOCKS}
+        self._add_placeholder_docks()
         self.workspaces = Workspaces(self, self.settings)
-        self._build_menus()
+        menus = self.menus = WindowMenus(self)
+        # the entries other parts reach: the support bundle and the simulator add to Help
+        self.file_menu, self.help_menu, self.about_action = menus.file_menu, menus.help_menu, menus.about_action
+        self.reset_layout_action, self.language_actions = menus.reset_layout_action, menus.language_actions
         self._build_shortcuts()
+        self.status_line = StatusLine(self.statusBar())
         self.status_label = QLabel()
         self.statusBar().addPermanentWidget(self.status_label)
         self.resize(1280, 720)  # designed for a 13-inch laptop first; it grows
@@ -139,50 +140,16 @@ class MainWindow(QMainWindow):
         self.top_toolbar = tb
         self.addToolBar(Qt.ToolBarArea.TopToolBarArea, tb)
 
-    def _build_menus(self) -> None:
-        mb = self.menuBar()
-        self.file_menu = mb.addMenu("")
-        self.save_preset_action = QAction(self)
-        self.save_preset_action.setShortcut(QKeySequence.StandardKey.Save)
-        self.save_preset_action.triggered.connect(self.presets.on_save_button_clicked)
-        self.import_action = QAction(self)
-        self.import_action.triggered.connect(self.presets.on_import_button_clicked)
-        self.quit_action = QAction(self)
-        self.quit_action.setShortcut(QKeySequence.StandardKey.Quit)
-        self.quit_action.setMenuRole(QAction.MenuRole.QuitRole)
-        self.quit_action.triggered.connect(self.close)
-        self.file_menu.addActions([self.save_preset_action, self.import_action])
-        self.file_menu.addSeparator()
-        self.file_menu.addAction(self.quit_action)
-
-        self.view_menu = mb.addMenu("")
-        for dock in self.docks.values():
-            self.view_menu.addAction(dock.toggleViewAction())
-        self._dock_separator = self.view_menu.addSeparator()
-        self.workspace_menu = self.view_menu.addMenu("")
-        self.workspace_menu.addActions(list(self.workspaces.actions.values()))
-        mb.setCornerWidget(self.workspaces.tabs, Qt.Corner.TopRightCorner)
-        self.reset_layout_action = QAction(self)
-        self.reset_layout_action.triggered.connect(self.reset_layout)
-        self.view_menu.addAction(self.reset_layout_action)
-        self.view_menu.addSeparator()
-        self.language_menu = self.view_menu.addMenu("")
-        self.language_group = QActionGroup(self)
-        self.language_actions: dict[str, QAction] = {}
-        for code, label in i18n.available_languages().items():  # one per catalogue file
-            a = QAction(label, self, checkable=True)
-            a.setData(code)
-            a.triggered.connect(lambda _checked=False, c=code: self.set_language(c))
-            self.language_group.addAction(a)
-            self.language_menu.addAction(a)
-            self.language_actions[code] = a
-        if i18n.lang() in self.language_actions:
-            self.language_actions[i18n.lang()].setChecked(True)
-
-        self.help_menu = mb.addMenu("")
-        self.about_action = QAction(self)
-        self.about_action.triggered.connect(self.on_about_action_triggered)
-        self.help_menu.addAction(self.about_action)
+    def _add_placeholder_docks(self) -> None:
+        """The traffic log and map docks, holding a placeholder until their widgets are set."""
+        for key, title in (("traffic_log", lambda: self.tr("Traffic log")), ("map", lambda: self.tr("Map"))):
+            ph = QLabel()
+            ph.setObjectName("dimLabel")
+            ph.setAlignment(Qt.AlignmentFlag.AlignCenter)
+            area = Qt.DockWidgetArea.BottomDockWidgetArea if key == "traffic_log" else Qt.DockWidgetArea.RightDockWidgetArea
+            dock = self.add_dock(key, title, ph, area)
+            dock.hide()
+        self._placeholders = {k: self.docks[k].widget() for k in PLACEHOLDER_DOCKS}
 
     def _build_shortcuts(self) -> None:
         # STOP keys: an application-wide filter, so they work in every window and modal dialog
@@ -212,8 +179,8 @@ class MainWindow(QMainWindow):
         dock.setWindowTitle(self._dock_titles[key]())
         self.addDockWidget(area, dock)
         self.docks[key] = dock
-        if hasattr(self, "view_menu"):
-            self.view_menu.insertAction(self._dock_separator, dock.toggleViewAction())
+        if hasattr(self, "menus"):
+            self.menus.add_dock_toggle(dock)
         if getattr(self, "_layout_restored", None) is not None:  # added after the window was built
             self.workspaces.on_dock_added(key)
         return dock
@@ -379,29 +346,13 @@ class MainWindow(QMainWindow):
 
     def show_status(self, text: Msg | str, timeout_ms: int = 0) -> None:
         """A status-bar line kept as its record (a `Msg`): a language switch shows it again in the
-        new language, for the time it has left."""
-        until = time.monotonic() + timeout_ms / 1000.0 if timeout_ms else None
-        shown = render(text)
-        self._status_record = (text, shown, until)
-        self.statusBar().showMessage(shown, timeout_ms)
-
-    def _retranslate_status(self) -> None:
-        bar = self.statusBar()
-        rec = getattr(self, "_status_record", None)
-        current = bar.currentMessage()
-        if rec is not None and current and current == rec[1]:
-            text, _shown, until = rec
-            left = 0 if until is None else int((until - time.monotonic()) * 1000)
-            if until is None or left > 0:
-                self.show_status(text, left)
-                return
-        if current:  # a line handed over as plain text (no record): it cannot follow the language
-            bar.clearMessage()
+        new language, for the time it has left (`StatusLine`)."""
+        self.status_line.show(text, timeout_ms)
 
     def retranslate(self, *_args) -> None:
         # a status line kept as a record is shown in the new language; a plain one goes
         # (owners that can re-write theirs: STOP's outcome)
-        self._retranslate_status()
+        self.status_line.retranslate()
         self.setWindowTitle(self.tr("kctool — MRC workbench (UDP 2.0)"))
         for key, dock in self.docks.items():
             dock.setWindowTitle(self._dock_titles[key]())
@@ -412,22 +363,9 @@ class MainWindow(QMainWindow):
         self.stop_button.setText(self.tr("STOP"))
         self.stop_button.setToolTip(self.tr("Stop the vehicle now (Esc or F12). Always enabled; "
                                             "also ends Repeat."))
-        self.file_menu.setTitle(self.tr("&File"))
-        self.save_preset_action.setText(self.tr("&Save form as preset…"))
-        self.import_action.setText(self.tr("&Import presets…"))
-        self.quit_action.setText(self.tr("&Quit"))
-        self.view_menu.setTitle(self.tr("&View"))
-        self.reset_layout_action.setText(self.tr("&Reset layout"))
-        self.reset_layout_action.setToolTip(self.tr("Put this workspace back as on first start, every dock of it shown"))
-        self.workspace_menu.setTitle(self.tr("&Workspace"))
+        self.menus.retranslate()
         self.workspaces.retranslate()
-        self.language_menu.setTitle(self.tr("&Language"))
-        self.help_menu.setTitle(self.tr("&Help"))
-        self.about_action.setText(self.tr("&About kctool"))
-        code = i18n.lang()
-        if code in self.language_actions:
-            self.language_actions[code].setChecked(True)
-        self.status_label.setText(i18n.language_name(code))
+        self.status_label.setText(i18n.language_name(i18n.lang()))
 
     # slots ------------------------------------------------------------------------------------
 

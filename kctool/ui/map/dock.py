@@ -15,7 +15,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from PySide6.QtCore import QModelIndex, QSettings, QSize, Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QModelIndex, QSettings, QSize, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QActionGroup, QKeySequence
 from PySide6.QtWidgets import (
     QCompleter, QDockWidget, QFileDialog, QHBoxLayout, QLabel, QLineEdit, QMenu, QSizePolicy,
@@ -23,13 +23,16 @@ from PySide6.QtWidgets import (
 )
 
 from kctool.maps import SiteMap
+from kctool.ui.live_text import Msg, render
 from kctool.ui.map import style
 from kctool.ui.map.models import (
     LayerModel, PointSearchModel, arrow_icon, flag_icon, path_icon, pose_icon, select_icon, spot_icon,
 )
 from kctool.ui.map.loader import MapLoader
+from kctool.ui.map.notes import note
+from kctool.ui.map.prepared import PreparedMap
 from kctool.ui.map.recent import RecentMaps
-from kctool.ui.map.view import CLEAR_KEY_TEXT, MapView, Tool, point_class_key
+from kctool.ui.map.view import CLEAR_KEY_TEXT, MapView, Tool
 
 _TOOL_ICONS = {
     Tool.SELECT: lambda: select_icon("#e8eaed"),
@@ -154,6 +157,7 @@ class MapPanel(QWidget):
         self.coords.setMinimumWidth(self.coords.fontMetrics().horizontalAdvance("x -0000.000  y -0000.000 m  "))
         self.info = QLabel(self)
         self.info.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
+        self._info_record: tuple[Msg | str, bool] | None = None  # the status line: (text, is an error)
         status = QHBoxLayout()
         status.setContentsMargins(6, 2, 6, 2)
         status.addWidget(self.coords)
@@ -264,6 +268,8 @@ class MapPanel(QWidget):
         self.on_recent_changed(self.recent.paths())
         if not self.coords.text():
             self.coords.setText(self.tr("no map"))
+        if self._info_record is not None:  # the status line, again in the new language
+            self._show_info(*self._info_record)
 
     # -- opening --------------------------------------------------------------------------------
     def open_dialog(self) -> None:
@@ -287,19 +293,20 @@ class MapPanel(QWidget):
         self.load_progress.setValue(0)
         self.load_progress.show()
         self.cancel_button.show()
-        self.on_message(self.tr("Loading {0}…").format(Path(path).name))
+        self.on_message(note("MapPanel", QT_TRANSLATE_NOOP("MapPanel", "Loading {0}…"), Path(path).name))
 
-    def on_loader_loaded(self, site: SiteMap) -> None:
-        self.view.load_map(site)
+    def on_loader_loaded(self, prepared: PreparedMap) -> None:
+        self.view.load_map(prepared)  # made ready to draw in the worker: only handed to the layers here
         self.load_finished.emit(True)
 
     def on_loader_failed(self, reason: str) -> None:
         self.view.load_failed.emit(reason)
-        self.view.message.emit(reason)
+        self.view.message.emit(Msg.plain(reason))
         self.load_finished.emit(False)
 
     def on_loader_cancelled(self, path: str) -> None:
-        self.on_message(self.tr("Loading {0} cancelled; the map shown is unchanged").format(Path(path).name))
+        self.on_message(note("MapPanel", QT_TRANSLATE_NOOP(
+            "MapPanel", "Loading {0} cancelled; the map shown is unchanged"), Path(path).name))
         self.load_finished.emit(False)
 
     def on_loader_finished(self) -> None:
@@ -315,35 +322,29 @@ class MapPanel(QWidget):
     def on_map_loaded(self, site: SiteMap) -> None:
         if site.path:
             self.recent.add(site.path)
-        self.search_model.set_site(site)
-        counts: dict[str, int] = {}
-        for p in site.points:
-            key = f"point:{point_class_key(p.class_name)}"
-            counts[key] = counts.get(key, 0) + 1
-        counts["points"] = len(site.points)
-        drawn = self.view.counts()
-        counts["curves"] = len(site.curves)
-        counts["curves:normal"] = drawn["curves"]
-        counts["curves:forbidden"] = drawn["forbidden"]
-        for kind, n in drawn["areas"].items():
-            counts[f"area:{kind}"] = n
-        counts["areas"] = sum(drawn["areas"].values())
-        self.layers.set_counts(counts)
+        prepared = self.view.prepared  # the search list and the counts were made with the layers
+        assert prepared is not None and prepared.site is site
+        self.search_model.set_rows(prepared.search_rows)
+        self.layers.set_counts(prepared.layer_counts())
         self.coords.setText("x —  y —")
         name = site.header.name or (Path(site.path).name if site.path else "")
-        self.on_message(self.tr("{0}: {1} points, {2} paths, {3} areas").format(
-            name, len(site.points), len(site.curves), len(site.areas)))
+        self.on_message(note("MapPanel", QT_TRANSLATE_NOOP("MapPanel", "{0}: {1} points, {2} paths, {3} areas"),
+                             name, len(site.points), len(site.curves), len(site.areas)))
         self.setWindowTitle(name)
 
     def on_load_failed(self, reason: str) -> None:
-        self.info.setStyleSheet("color: #e5484d;")
-        self.info.setText(reason)
-        self.info.setToolTip(reason)
+        self._show_info(Msg.plain(reason), True)
 
-    def on_message(self, text: str) -> None:
-        self.info.setStyleSheet("")
-        self.info.setText(text)
-        self.info.setToolTip(text)
+    def on_message(self, text: Msg | str) -> None:
+        """The status line: a `Msg` is shown again in a new language, a plain str as it is."""
+        self._show_info(text, False)
+
+    def _show_info(self, text: Msg | str, error: bool) -> None:
+        self._info_record = (text, error)
+        shown = render(text)
+        self.info.setStyleSheet("color: #e5484d;" if error else "")
+        self.info.setText(shown)
+        self.info.setToolTip(shown)
 
     def on_cursor_moved(self, x: float, y: float) -> None:
         self.coords.setText(f"x {x:9.3f}  y {y:9.3f} m")
@@ -389,7 +390,8 @@ class MapPanel(QWidget):
     def on_search_return_pressed(self) -> None:
         point = self.view.find_point(self.search.text())
         if point is None:
-            self.on_message(self.tr("No point matches “{0}”").format(self.search.text()))
+            self.on_message(note("MapPanel", QT_TRANSLATE_NOOP("MapPanel", "No point matches “{0}”"),
+                                 self.search.text()))
             return
         self.view.centre_on_point(point.id)
         self.on_message(self.view.describe(point.x, point.y))

@@ -38,13 +38,15 @@ import os
 from collections.abc import Callable, Hashable
 from typing import Any
 
-from PySide6.QtCore import QObject, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QTimer, Signal
 from PySide6.QtWidgets import QDockWidget, QWidget
 
 from kctool.maps import RouteError, SiteMap
 from kctool.tasks import targets
+from kctool.ui.live_text import Msg, render
 from kctool.ui.map import formfill
 from kctool.ui.map.dock import MapDock
+from kctool.ui.map.notes import note
 from kctool.ui.map.status import AGV_STATUS, NAVIGATE_STATUS, RUN_STATUS, STATUS_COMMANDS, read_status
 from kctool.ui.map.view import MapView
 
@@ -406,16 +408,22 @@ class MapIntegration(QObject):
             feed.close()
 
     # -- picking → forms --------------------------------------------------------------------------
-    def _fill(self, code: int, body: dict, note: str) -> None:
+    def _fill(self, code: int, body: dict, what: Msg) -> None:
         self.window.select_command(code, body)
-        self._say(note)
+        self._say(what)
         self.form_filled.emit(code, body)
 
-    def _say(self, text: str) -> None:
+    def _say(self, text: Msg) -> None:
+        """The map's status line and the window's, both kept as the record: a language switch
+        shows the note again in the new language (issue 13 §7)."""
         self.dock.panel.on_message(text)
+        show_status = getattr(self.window, "show_status", None)
+        if callable(show_status):
+            show_status(text, 6000)
+            return
         bar = getattr(self.window, "statusBar", None)
         if callable(bar):
-            bar().showMessage(text, 6000)
+            bar().showMessage(render(text), 6000)
 
     def _current_nav(self) -> dict | None:
         return self.window.current_body() if _code(self.window.current_command()) == NAVIGATE else None
@@ -430,38 +438,42 @@ class MapIntegration(QObject):
                 body = formfill.append_to_order(site, current, point_id)
             except RouteError as exc:
                 self.view.set_targets(self.view.picked_targets[:-1])
-                self._say(str(exc))
+                self._say(Msg.plain(str(exc)))
                 return
             n = len(body["points"])
             if n == len(current.get("points") or ()):
                 self.view.set_targets(self.view.picked_targets[:-1])
-                self._say(self.tr("Point {0} already ends the order").format(point_id))
+                self._say(note("MapIntegration", QT_TRANSLATE_NOOP("MapIntegration", "Point {0} already ends the order"),
+                               point_id))
                 return
-            self._fill(ORDER, body, self.tr("Order: point {0} added ({1} points) — press Send to "
-                                            "send it").format(point_id, n))
+            self._fill(ORDER, body, note("MapIntegration", QT_TRANSLATE_NOOP(
+                "MapIntegration", "Order: point {0} added ({1} points) — press Send to send it"), point_id, n))
             return
         body = formfill.navigate_body(targets.navigate_to_point_body(point_id), self._current_nav())
-        self._fill(NAVIGATE, body, self.tr("Navigate to point {0} filled in — press Send to send "
-                                           "it").format(point_id))
+        self._fill(NAVIGATE, body, note("MapIntegration", QT_TRANSLATE_NOOP(
+            "MapIntegration", "Navigate to point {0} filled in — press Send to send it"), point_id))
         self.view.set_targets([point_id])  # one goal: the flags of earlier clicks go
 
     def on_view_path_picked(self, point_ids: list) -> None:
         body = formfill.navigate_body(targets.specified_path_body(point_ids), self._current_nav())
-        self._fill(NAVIGATE, body, self.tr("Specified path {0} → {1} ({2} points) filled in — "
-                                           "press Send to send it").format(
+        self._fill(NAVIGATE, body, note("MapIntegration", QT_TRANSLATE_NOOP(
+            "MapIntegration", "Specified path {0} → {1} ({2} points) filled in — press Send to send it"),
             point_ids[0], point_ids[-1], len(point_ids)))
 
     def on_view_pose_picked(self, x: float, y: float, theta: float) -> None:
         self._fill(RELOCATE, targets.relocate_body(x, y, theta),
-                   self.tr("Relocation to x {0:.3f} y {1:.3f} m, {2:.1f}° filled in — press Send "
-                           "to send it").format(x, y, math.degrees(theta)))
+                   note("MapIntegration", QT_TRANSLATE_NOOP(
+                       "MapIntegration", "Relocation to x {0:.3f} y {1:.3f} m, {2:.1f}° filled in — press Send "
+                                         "to send it"),
+                       x, y, math.degrees(theta)))
 
     def on_view_point_on_path_picked(self, start_id: int, end_id: int, x: float, y: float,
                                      theta: float) -> None:
         body = formfill.navigate_body(targets.point_on_path_body((start_id, end_id), x, y, theta),
                                       self._current_nav())
-        self._fill(NAVIGATE, body, self.tr("Navigate to x {0:.3f} y {1:.3f} m on path {2} → {3} "
-                                           "filled in — press Send to send it").format(
+        self._fill(NAVIGATE, body, note("MapIntegration", QT_TRANSLATE_NOOP(
+            "MapIntegration", "Navigate to x {0:.3f} y {1:.3f} m on path {2} → {3} filled in — press Send "
+                              "to send it"),
             x, y, start_id, end_id))
 
     def on_window_command_changed(self, command: Any) -> None:

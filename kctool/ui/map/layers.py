@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pyqtgraph as pg
@@ -137,6 +137,49 @@ class _Tile:
     vertices: int
 
 
+@dataclass(eq=False)
+class CurveTiles:
+    """The curves of one `CurveLayer` grouped into spatial tiles, with the tiles tessellated so
+    far per level of detail (step → tile number → tile) and the whole-map path per level."""
+
+    geo: MapGeometry | None
+    mask: np.ndarray
+    tile_curves: list[np.ndarray]  # curve indices per tile
+    tile_rects: list[QRectF]
+    rect: QRectF
+    built: dict[float, dict[int, _Tile]] = field(default_factory=dict)
+    whole: dict[float, _Tile] = field(default_factory=dict)
+
+    def tile(self, step: float, k: int) -> _Tile:
+        """Tile `k` tessellated at `step` (built once, then kept)."""
+        built = self.built.setdefault(step, {})
+        tile = built.get(k)
+        if tile is None:
+            assert self.geo is not None
+            px = self.geo.sample(self.tile_curves[k], step)
+            conn = px.connect.copy()
+            if conn.size:
+                conn[-1] = False
+            tile = built[k] = _Tile(self.tile_rects[k], path_from_arrays(px.x, px.y, conn), len(px.x))
+        return tile
+
+    def level(self, step: float) -> list[_Tile]:
+        if self.geo is None:
+            return []
+        return [self.tile(step, k) for k in range(len(self.tile_curves))]
+
+    def whole_path(self, step: float) -> _Tile:
+        whole = self.whole.get(step)
+        if whole is None:
+            path = QPainterPath()
+            vertices = 0
+            for t in self.level(step):
+                path.addPath(t.path)
+                vertices += t.vertices
+            whole = self.whole[step] = _Tile(self.rect, path, vertices)
+        return whole
+
+
 class CurveLayer(MapLayer):
     """The curves selected by a mask, one pen (e.g. normal, or red dashed for forbidden).
 
@@ -158,17 +201,21 @@ class CurveLayer(MapLayer):
     FINE_VERTICES = 1_500
     #: New tessellation per frame (ms); the rest waits for the next frame.
     BUILD_MS = 6.0
+    #: The levels a map loaded from a file has tessellated in the worker thread (`prepare`): the
+    #: ones a whole-map view of a large map draws, so its first frame builds no tile
+    PREBUILT = (2.0, 0.5)
 
     def __init__(self, colour_spec: str, *, dashed: bool = False) -> None:
         super().__init__()
         self._colour = colour_spec
         self._dashed = dashed
+        self._tiles = CurveTiles(None, np.zeros(0, dtype=bool), [], [], QRectF())
         self._geo: MapGeometry | None = None
-        self._mask = np.zeros(0, dtype=bool)
+        self._mask = self._tiles.mask
         self._tile_curves: list[np.ndarray] = []  # curve indices per tile
         self._tile_rects: list[QRectF] = []
-        self._built: dict[float, dict[int, _Tile]] = {}  # level → tile number → tessellated tile
-        self._whole: dict[float, _Tile] = {}
+        self._built: dict[float, dict[int, _Tile]] = self._tiles.built  # level → tile number → tile
+        self._whole: dict[float, _Tile] = self._tiles.whole
         self._refine_pending = False
         self.last_level: float | None = None
         self.last_vertices = 0
@@ -183,30 +230,30 @@ class CurveLayer(MapLayer):
 
     def set_curves(self, geo: MapGeometry | None, mask: np.ndarray | None = None) -> None:
         """Draw the curves of `geo` where `mask` (bool per curve) is true."""
-        self._geo = geo
-        self._built.clear()
-        self._whole.clear()
-        self._tile_curves, self._tile_rects = [], []
+        self.set_tiles(self.prepare(geo, mask))
+
+    @classmethod
+    def prepare(cls, geo: MapGeometry | None, mask: np.ndarray | None = None,
+                levels: tuple[float, ...] = ()) -> CurveTiles:
+        """What `set_tiles` shows: the curves where `mask` is true grouped into spatial tiles,
+        and the tiles (and the whole-map path) of `levels` tessellated now. No widget is
+        touched: a worker thread builds it for a large map (QPainterPath is reentrant)."""
         if geo is None or len(geo.site.curves) == 0:
-            self._mask = np.zeros(0, dtype=bool)
-            self._set_rect(QRectF())
-            return
-        coarse = geo.paths(self.LEVELS[0])
+            return CurveTiles(geo, np.zeros(0, dtype=bool), [], [], QRectF())
+        coarse = geo.paths(cls.LEVELS[0])
         n = len(geo.site.curves)
         mask = np.ones(n, dtype=bool) if mask is None else np.asarray(mask, dtype=bool).copy()
         finite = np.isfinite(coarse.x) & np.isfinite(coarse.y)
         bad = np.unique(coarse.curve_index[~finite])
         mask[bad] = False  # a curve with a missing end point cannot be drawn
-        self._mask = mask
         first, last = coarse.offsets[:-1], coarse.offsets[1:] - 1
         mx = (coarse.x[first] + coarse.x[last]) / 2
         my = (coarse.y[first] + coarse.y[last]) / 2
         sel = mask[coarse.curve_index]
         if not sel.any():
-            self._set_rect(QRectF())
-            return
+            return CurveTiles(geo, mask, [], [], QRectF())
         box = _box(coarse.x[sel], coarse.y[sel], margin=1.0)
-        side = max(1, math.ceil(math.sqrt(max(1, int(mask.sum()) // self.CURVES_PER_TILE))))
+        side = max(1, math.ceil(math.sqrt(max(1, int(mask.sum()) // cls.CURVES_PER_TILE))))
         with np.errstate(invalid="ignore"):
             ix = np.clip(((mx - box.left()) / max(box.width(), 1e-9) * side).astype(np.int64), 0, side - 1)
             iy = np.clip(((my - box.top()) / max(box.height(), 1e-9) * side).astype(np.int64), 0, side - 1)
@@ -215,44 +262,35 @@ class CurveLayer(MapLayer):
         order = order[tile_of_curve[order] >= 0]
         keys = tile_of_curve[order]
         cuts = np.flatnonzero(np.diff(keys)) + 1
-        self._tile_curves = np.split(order, cuts)
+        tile_curves = np.split(order, cuts)
         # a tile's extent from its coarse samples (+ the finer levels' deviation, at most ~0.5 m)
         pt_tile = tile_of_curve[coarse.curve_index]
-        for curves in self._tile_curves:
-            m = (pt_tile == tile_of_curve[curves[0]]) & finite
-            self._tile_rects.append(_box(coarse.x[m], coarse.y[m], 0.5))
-        self._set_rect(box)
+        rects = [_box(coarse.x[m], coarse.y[m], 0.5)
+                 for m in ((pt_tile == tile_of_curve[curves[0]]) & finite for curves in tile_curves)]
+        tiles = CurveTiles(geo, mask, tile_curves, rects, box)
+        for step in levels:
+            tiles.whole_path(step)
+        return tiles
+
+    def set_tiles(self, tiles: CurveTiles) -> None:
+        """Show curves grouped by `prepare` (cheap: the work was done there)."""
+        self._geo, self._mask = tiles.geo, tiles.mask
+        self._tile_curves, self._tile_rects = tiles.tile_curves, tiles.tile_rects
+        self._built, self._whole = tiles.built, tiles.whole
+        self._tiles = tiles
+        self._set_rect(tiles.rect)
 
     def _tile(self, step: float, k: int) -> _Tile:
         """Tile `k` tessellated at `step` (built once, then kept)."""
-        built = self._built.setdefault(step, {})
-        tile = built.get(k)
-        if tile is None:
-            assert self._geo is not None
-            px = self._geo.sample(self._tile_curves[k], step)
-            conn = px.connect.copy()
-            if conn.size:
-                conn[-1] = False
-            tile = built[k] = _Tile(self._tile_rects[k], path_from_arrays(px.x, px.y, conn), len(px.x))
-        return tile
+        return self._tiles.tile(step, k)
 
     def _level(self, step: float) -> list[_Tile]:
         """Every tile at `step`, built now if needed (the whole-map frames and tests use it)."""
-        if self._geo is None:
-            return []
-        return [self._tile(step, k) for k in range(len(self._tile_curves))]
+        return self._tiles.level(step)
 
     def _whole_path(self, step: float) -> _Tile:
         """The whole level as one path: zoomed out, one drawPath beats a hundred."""
-        whole = self._whole.get(step)
-        if whole is None:
-            path = QPainterPath()
-            vertices = 0
-            for t in self._level(step):
-                path.addPath(t.path)
-                vertices += t.vertices
-            whole = self._whole[step] = _Tile(self._rect, path, vertices)
-        return whole
+        return self._tiles.whole_path(step)
 
     def _fallback(self, step: float, k: int) -> _Tile | None:
         """Tile `k` at the nearest coarser level already built, if any."""
@@ -319,6 +357,42 @@ class CurveLayer(MapLayer):
 
 
 # -- direction arrows ---------------------------------------------------------------------------
+@dataclass(eq=False)
+class ArrowData:
+    """What an `ArrowLayer` draws from: per curve its length, whether it is forbidden, the
+    position and travel direction halfway along it, whether that is drawable, and whether the
+    reverse curve exists (its arrow then goes on its right)."""
+
+    geo: MapGeometry | None
+    lengths: np.ndarray
+    forbidden: np.ndarray
+    mid: np.ndarray | None  # (k, 2)
+    dir: np.ndarray | None  # (k, 2) unit travel direction
+    ok: np.ndarray
+    twoway: np.ndarray
+    rect: QRectF
+
+
+def _midpoints(geo: MapGeometry) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Position and travel direction halfway along every curve, and which are drawable, in
+    closed form per kind (line, cubic Bézier at t = ½, arc at half its sweep): no tessellation,
+    so the first frame that shows arrows does not wait for one."""
+    p = geo.control
+    mid = (p[:, 0] + p[:, 3]) / 2
+    d = p[:, 3] - p[:, 0]
+    bz = geo.kind == BEZIER
+    mid[bz] = (p[bz, 0] + 3 * p[bz, 1] + 3 * p[bz, 2] + p[bz, 3]) / 8
+    d[bz] = p[bz, 3] + p[bz, 2] - p[bz, 1] - p[bz, 0]  # B'(½), up to a factor ¾
+    arc = (geo.kind == ARC) & np.isfinite(geo.center).all(axis=1) & (geo.radius > 0)
+    ang = geo.start_angle[arc] + geo.sweep[arc] / 2
+    mid[arc] = geo.center[arc] + geo.radius[arc, None] * np.stack([np.cos(ang), np.sin(ang)], 1)
+    d[arc] = np.sign(geo.sweep[arc])[:, None] * np.stack([-np.sin(ang), np.cos(ang)], 1)
+    norm = np.hypot(d[:, 0], d[:, 1])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        d = d / norm[:, None]
+    return mid, d, np.isfinite(mid).all(axis=1) & np.isfinite(d).all(axis=1) & (norm > 0)
+
+
 class ArrowLayer(MapLayer):
     """An arrowhead at the middle of each curve long enough on screen, pointing start → end."""
 
@@ -339,42 +413,28 @@ class ArrowLayer(MapLayer):
         self.update()
 
     def set_curves(self, geo: MapGeometry | None, forbidden: np.ndarray | None = None) -> None:
-        self._geo = geo
-        self._mid = self._dir = None
+        self.set_arrows(self.prepare(geo, forbidden))
+
+    @staticmethod
+    def prepare(geo: MapGeometry | None, forbidden: np.ndarray | None = None) -> ArrowData:
+        """What `set_arrows` shows (~tens of ms for 60k curves: at load, in the loader's worker
+        thread for a file, never in the first frame with arrows); touches no widget."""
         if geo is None or not len(geo.site.curves):
-            self._len = np.zeros(0)
-            self._set_rect(QRectF())
-            return
-        self._len = np.nan_to_num(np.asarray(geo.lengths, dtype=float))
-        n = len(self._len)
-        self._forbidden = np.zeros(n, dtype=bool) if forbidden is None else np.asarray(forbidden, bool)
+            return ArrowData(geo, np.zeros(0), np.zeros(0, dtype=bool), None, None,
+                             np.zeros(0, dtype=bool), np.zeros(0, dtype=bool), QRectF())
+        lengths = np.nan_to_num(np.asarray(geo.lengths, dtype=float))
+        n = len(lengths)
+        forbidden = np.zeros(n, dtype=bool) if forbidden is None else np.asarray(forbidden, bool)
         coarse = geo.paths(CurveLayer.LEVELS[0])
         ok = np.isfinite(coarse.x) & np.isfinite(coarse.y)
-        self._set_rect(_box(coarse.x[ok], coarse.y[ok], margin=1.0))
-        self._midpoints()  # ~tens of ms for 60k curves: at load, not in the first frame with arrows
+        mid, d, drawable = _midpoints(geo)
+        return ArrowData(geo, lengths, forbidden, mid, d, drawable, _reversed_exists(geo.site.curves),
+                         _box(coarse.x[ok], coarse.y[ok], margin=1.0))
 
-    def _midpoints(self) -> None:
-        """Position and travel direction halfway along every curve, in closed form per kind
-        (line, cubic Bézier at t = ½, arc at half its sweep): no tessellation, so the first
-        frame that shows arrows does not wait for one."""
-        assert self._geo is not None
-        geo = self._geo
-        p = geo.control
-        mid = (p[:, 0] + p[:, 3]) / 2
-        d = p[:, 3] - p[:, 0]
-        bz = geo.kind == BEZIER
-        mid[bz] = (p[bz, 0] + 3 * p[bz, 1] + 3 * p[bz, 2] + p[bz, 3]) / 8
-        d[bz] = p[bz, 3] + p[bz, 2] - p[bz, 1] - p[bz, 0]  # B'(½), up to a factor ¾
-        arc = (geo.kind == ARC) & np.isfinite(geo.center).all(axis=1) & (geo.radius > 0)
-        ang = geo.start_angle[arc] + geo.sweep[arc] / 2
-        mid[arc] = geo.center[arc] + geo.radius[arc, None] * np.stack([np.cos(ang), np.sin(ang)], 1)
-        d[arc] = np.sign(geo.sweep[arc])[:, None] * np.stack([-np.sin(ang), np.cos(ang)], 1)
-        norm = np.hypot(d[:, 0], d[:, 1])
-        with np.errstate(invalid="ignore", divide="ignore"):
-            d = d / norm[:, None]
-        self._mid, self._dir = mid, d
-        self._ok = np.isfinite(mid).all(axis=1) & np.isfinite(d).all(axis=1) & (norm > 0)
-        self._twoway = _reversed_exists(geo.site.curves)
+    def set_arrows(self, data: ArrowData) -> None:
+        self._geo, self._len, self._forbidden = data.geo, data.lengths, data.forbidden
+        self._mid, self._dir, self._ok, self._twoway = data.mid, data.dir, data.ok, data.twoway
+        self._set_rect(data.rect)
 
     def paint(self, p: QPainter, *args: object) -> None:
         self.last_count = 0
@@ -384,9 +444,8 @@ class ArrowLayer(MapLayer):
         long_enough = self._len * scale >= style.ARROW_MIN_PX
         if not long_enough.any():
             return
-        if self._mid is None:
-            self._midpoints()
-        assert self._mid is not None and self._dir is not None
+        if self._mid is None or self._dir is None:
+            return
         view = self.viewRect()
         sel = long_enough & self._ok & rect_mask(self._mid[:, 0], self._mid[:, 1], view, 1.0)
         idx = np.nonzero(sel)[0]
@@ -725,6 +784,17 @@ class LabelLayer(MapLayer):
 
 
 # -- areas --------------------------------------------------------------------------------------
+@dataclass(eq=False)
+class AreaShapes:
+    """The areas of one kind as an `AreaLayer` draws them: one path of the areas whose ban is
+    on, one of the open ones, and (name, left, top, width, height) per named area."""
+
+    solid: QPainterPath
+    open: QPainterPath
+    names: list[tuple[str, float, float, float, float]]
+    count: int
+
+
 class AreaLayer(MapLayer):
     """All areas of one kind: translucent fill, outline, name at the centre when it fits.
 
@@ -748,6 +818,11 @@ class AreaLayer(MapLayer):
         self.update()
 
     def set_areas(self, areas: tuple[Area, ...] | list[Area]) -> None:
+        self.set_shapes(self.prepare(areas))
+
+    @staticmethod
+    def prepare(areas: tuple[Area, ...] | list[Area]) -> AreaShapes:
+        """The outlines and names `set_shapes` draws; touches no widget (a worker may build it)."""
         solid, open_ = QPainterPath(), QPainterPath()
         names = []
         count = 0
@@ -766,8 +841,11 @@ class AreaLayer(MapLayer):
                 x0, y0 = v.min(axis=0)
                 x1, y1 = v.max(axis=0)
                 names.append((a.name, float(x0), float(y1), float(x1 - x0), float(y1 - y0)))
-        self._solid, self._open, self._names, self.count = solid, open_, names, count
-        self._set_rect(solid.boundingRect().united(open_.boundingRect()).adjusted(-1, -1, 1, 1))
+        return AreaShapes(solid, open_, names, count)
+
+    def set_shapes(self, shapes: AreaShapes) -> None:
+        self._solid, self._open, self._names, self.count = shapes.solid, shapes.open, shapes.names, shapes.count
+        self._set_rect(shapes.solid.boundingRect().united(shapes.open.boundingRect()).adjusted(-1, -1, 1, 1))
 
     def paint(self, p: QPainter, *args: object) -> None:
         if not self.count:

@@ -1,9 +1,10 @@
 """Map files are read and parsed off the GUI thread: `MapLoader` runs one load at a time in a
-`QThread`, reports progress, can be cancelled, and hands the finished `SiteMap` back to the
-GUI thread.
+`QThread`, reports progress, can be cancelled, and hands the map back to the GUI thread made
+ready to draw (a `PreparedMap`: the canvas layers' arrays, tiles and paths built in the worker
+too, so showing even a 50k-point map is a few assignments on the GUI thread).
 
     loader = MapLoader(parent)
-    loader.loaded.connect(view.load_map)       # a SiteMap, parsed and its geometry computed
+    loader.loaded.connect(view.load_map)       # a PreparedMap: .site parsed, its drawing data built
     loader.failed.connect(show_reason)         # "…/site.xmap, line 12 (advanced_point id=4): …"
     loader.progress.connect(bar.setValue)      # 0..100
     loader.load(path); loader.cancel()
@@ -12,7 +13,8 @@ The parser stays Qt-free (`kctool.maps.parser.parse_map(progress=…)`): the wor
 callback emits the percentage and raises `Cancelled` once `cancel()` was asked for, so a
 cancelled load stops within a few thousand elements and nothing reaches the view — the map
 shown before stays. A new `load` cancels the one running; results of a superseded load are
-dropped. Only one object crosses threads: the finished SiteMap (immutable).
+dropped. Only one object crosses threads: the finished PreparedMap (its SiteMap immutable, its
+arrays and Qt value types not touched by the worker once handed over).
 """
 
 from __future__ import annotations
@@ -26,10 +28,12 @@ from PySide6.QtCore import QCoreApplication, QObject, QThread, Qt, Signal
 from kctool.maps.errors import MapFileError
 from kctool.maps.parser import Cancelled, estimate_elements, parse_map
 from kctool.maps.safexml import DEFAULT_MAX_BYTES, read_limited
+from kctool.ui.map.layers import CurveLayer
+from kctool.ui.map.prepared import prepare_map
 
 
 class _LoadJob(QThread):
-    """One file: read, parse (with progress and cancel), compute the drawing geometry."""
+    """One file: read, parse (with progress and cancel), compute the geometry and the drawing data."""
 
     progress_made = Signal(int)
     done = Signal(object)
@@ -46,31 +50,30 @@ class _LoadJob(QThread):
     def _tick(self, n: int, total: int) -> None:
         if self.cancel_event.is_set():
             raise Cancelled
-        percent = min(95, 5 + n * 90 // total)  # 5 %: read; 95 %: parsed; the rest: geometry
+        percent = min(90, 5 + n * 85 // total)  # 5 %: read; 90 %: parsed; the rest: drawing data
         if percent != self._last_percent:
             self._last_percent = percent
             self.progress_made.emit(percent)
 
+    def _check(self) -> None:
+        if self.cancel_event.is_set():
+            raise Cancelled
+
     def run(self) -> None:  # noqa: D102 - QThread's entry point, runs in the worker thread
         try:
             data = read_limited(self.path, self.max_bytes)
-            if self.cancel_event.is_set():
-                raise Cancelled
+            self._check()
             self.progress_made.emit(5)
             total = estimate_elements(data)
             site = parse_map(data, source=self.path, max_bytes=self.max_bytes,
                              progress=lambda n: self._tick(n, total))
             del data
-            if self.cancel_event.is_set():
-                raise Cancelled
-            self.progress_made.emit(95)
-            from kctool.maps.geometry import geometry_of  # cached on the map: the view reuses it
-
-            geometry_of(site)
-            if self.cancel_event.is_set():
-                raise Cancelled
+            self._check()
+            self.progress_made.emit(90)
+            prepared = prepare_map(site, levels=CurveLayer.PREBUILT, check=self._check)
+            self._check()
             self.progress_made.emit(100)
-            self.done.emit(site)
+            self.done.emit(prepared)
         except Cancelled:
             self.stopped.emit()
         except MapFileError as exc:
@@ -94,7 +97,7 @@ class MapLoader(QObject):
     Signals (all in the GUI thread):
         started(str): a load of this path began.
         progress(int): percent done, 0..100.
-        loaded(object): the SiteMap, parsed (its geometry computed too).
+        loaded(object): the map, parsed and made ready to draw: a `PreparedMap` (`.site`).
         failed(str): why it could not be loaded (names the file, and the line where known).
         cancelled(str): the load of this path was cancelled; nothing changed.
         finished(): the current load ended, whichever way.
@@ -131,7 +134,7 @@ class MapLoader(QObject):
         job = _LoadJob(os.fspath(path), self.max_bytes)
         queued = Qt.ConnectionType.QueuedConnection
         job.progress_made.connect(lambda p, j=job: self._on_progress(j, p), queued)
-        job.done.connect(lambda site, j=job: self._on_done(j, site), queued)
+        job.done.connect(lambda prepared, j=job: self._on_done(j, prepared), queued)
         job.error.connect(lambda reason, j=job: self._on_error(j, reason), queued)
         job.stopped.connect(lambda j=job: self._on_stopped(j), queued)
         job.finished.connect(lambda j=job: self._on_thread_finished(j))
@@ -182,10 +185,10 @@ class MapLoader(QObject):
         if self._current(job):
             self.progress.emit(percent)
 
-    def _on_done(self, job: _LoadJob, site: object) -> None:
+    def _on_done(self, job: _LoadJob, prepared: object) -> None:
         if self._current(job):
             self._job = None
-            self.loaded.emit(site)
+            self.loaded.emit(prepared)
             self.finished.emit()
 
     def _on_error(self, job: _LoadJob, reason: str) -> None:

@@ -313,6 +313,11 @@ class LayerModel(QStandardItemModel):
 
 
 # -- search -------------------------------------------------------------------------------------
+def search_rows(site: SiteMap) -> list[tuple[int, str]]:
+    """A `PointSearchModel`'s rows for `site`: (point id, "id  name")."""
+    return [(p.id, f"{p.id}  {p.name}" if p.name else str(p.id)) for p in site.points]
+
+
 class PointSearchModel(QAbstractListModel):
     """Points as "id  name" rows for a QCompleter (match contains, case-insensitive)."""
 
@@ -321,9 +326,12 @@ class PointSearchModel(QAbstractListModel):
         self._rows: list[tuple[int, str]] = []
 
     def set_site(self, site: SiteMap | None) -> None:
+        self.set_rows([] if site is None else search_rows(site))
+
+    def set_rows(self, rows: list[tuple[int, str]]) -> None:
+        """(point id, "id  name") rows, as `kctool.ui.map.prepared.PreparedMap.search_rows`."""
         self.beginResetModel()
-        self._rows = [] if site is None else [
-            (p.id, f"{p.id}  {p.name}" if p.name else str(p.id)) for p in site.points]
+        self._rows = rows
         self.endResetModel()
 
     def rowCount(self, parent: QModelIndex = QModelIndex()) -> int:  # noqa: N802, B008

@@ -19,6 +19,12 @@ POINT_STYLES: dict[str, tuple[str, float, str, str]] = {
 }
 POINT_CLASS_ORDER = ("LandMark", "ChargePoint", "HomePoint", "ReturnPoint", "other")
 
+
+def point_class_key(class_name: str) -> str:
+    """The `POINT_STYLES` key a point of `class_name` is drawn with ("other" for the rest)."""
+    return class_name if class_name in POINT_STYLES else "other"
+
+
 #: Area element name → (fill with alpha, outline), in drawing order (first drawn lowest).
 #: Translucent so curves show through. Every kind of `kctool.maps.model.AREA_KINDS` needs an
 #: entry here (and a legend label in `models._AREA_LABELS`); tests/ui/map/test_area_kinds.py

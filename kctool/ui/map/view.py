@@ -5,48 +5,41 @@ and points on paths. It never sends anything: picks leave as signals, and the bo
 requests are built by the Qt-free `kctool.tasks.targets`.
 
 Mouse: wheel zooms, left-drag pans (except with the Pose tool, where it sets the pose; the
-middle button still pans), right-drag zooms, right-click opens a small menu. Esc clears picks.
+middle button still pans), right-drag zooms, right-click opens a small menu. Backspace clears
+picks (Esc is STOP everywhere).
+
+The widget composes its parts, one file each: the static layers (`site_layers.SiteLayers`, filled
+from `prepared.PreparedMap`, which a worker thread builds for a file), the picking tools
+(`picking.Picker`) and the vehicles (`vehicles.Vehicles`); its methods are the one API callers use.
 """
 
 from __future__ import annotations
 
-import enum
-import math
 import os
 import time
 from collections.abc import Callable, Hashable, Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QPointF, QRectF, Qt, Signal
+from PySide6.QtCore import QCoreApplication, QPointF, QRectF, Qt, Signal
 from PySide6.QtGui import QGuiApplication, QKeyEvent
 from PySide6.QtWidgets import QGraphicsItem, QMenu, QWidget
 
-from kctool.maps import MapFileError, Point, RouteError, SiteMap, geometry_of, load_map
-from kctool.maps.model import AREA_CLASSES
-from kctool.tasks import targets
-from kctool.ui.map import label_place, style
-from kctool.ui.map.layers import AreaLayer, ArrowLayer, CurveLayer, LabelLayer, PointLayer, colour, rect_mask
-from kctool.ui.map.overlays import PickOverlay, RouteItem, TrailItem, VehicleItem, route_polyline
-from kctool.ui.map.status import read_status, task_status_text
+from kctool.maps import MapFileError, Point, SiteMap, geometry_of, load_map
+from kctool.ui.live_text import Msg
+from kctool.ui.map import style
+from kctool.ui.map.layers import colour
+from kctool.ui.map.overlays import PickOverlay, RouteItem, TrailItem, VehicleItem
+from kctool.ui.map.picking import Picker, Tool
+from kctool.ui.map.prepared import PreparedMap, prepare_map
+from kctool.ui.map.site_layers import SiteLayers
+from kctool.ui.map.style import point_class_key
+from kctool.ui.map.vehicles import Vehicles
 
-
-class Tool(str, enum.Enum):
-    """What a left click (or drag, for POSE) on the canvas does."""
-
-    SELECT = "select"                #: pan; a click selects a point (no signal beyond hover)
-    TARGET = "target"                #: click a point → point_picked; shift-click extends a path
-    PATH = "path"                    #: click successive points → path_picked
-    POSE = "pose"                    #: press at the position, drag towards the heading → pose_picked
-    POINT_ON_PATH = "point_on_path"  #: click a curve → point_on_path_picked
-
-
-#: Layer keys for `MapView.set_layer_visible`; a group key ("points", "curves", "areas")
-#: hides its members too.
 #: the canvas key that clears targets, path, pose and spot (Esc is STOP everywhere)
 CLEAR_KEY, CLEAR_KEY_TEXT = Qt.Key.Key_Backspace, "Backspace"
+#: Layer keys for `MapView.set_layer_visible`; a group key ("points", "curves", "areas")
+#: hides its members too.
 POINT_LAYERS = tuple(f"point:{c}" for c in style.POINT_CLASS_ORDER)
 AREA_LAYERS = tuple(f"area:{k}" for k in style.AREA_ORDER)
 LAYER_GROUPS: dict[str, tuple[str, ...]] = {
@@ -62,23 +55,6 @@ _GROUP_OF = {leaf: group for group, leaves in LAYER_GROUPS.items() for leaf in l
 
 Z = {"area": -30, "curve": -20, "arrow": -19, "route": -10, "trail": -9, "point": 0,
      "label": 5, "vehicle": 10, "picks": 20}
-
-
-def point_class_key(class_name: str) -> str:
-    return class_name if class_name in style.POINT_STYLES else "other"
-
-
-@dataclass
-class _Vehicle:
-    colour: str
-    item: VehicleItem
-    trail: TrailItem
-    route: RouteItem
-    label: str = ""
-    confidence: float | None = None
-    task_status: int | str | None = None
-    extra: dict[str, Any] = field(default_factory=dict)
-    label_key: tuple | None = None  # where its text box side was last chosen (label_place)
 
 
 class MapViewBox(pg.ViewBox):
@@ -127,7 +103,8 @@ class MapView(pg.PlotWidget):
         map_loaded(object): the SiteMap now shown.
         load_failed(str): why a file could not be opened.
         tool_changed(str): the `Tool` value now active.
-        message(str): a short note for a status bar (e.g. "no route between 3 and 9").
+        message(object): a short note for a status bar (e.g. "no route between 3 and 9"): a
+            `Msg` (shown again in a new language) or, for what is under the mouse, a plain str.
     """
 
     point_picked = Signal(int)
@@ -139,7 +116,7 @@ class MapView(pg.PlotWidget):
     map_loaded = Signal(object)
     load_failed = Signal(str)
     tool_changed = Signal(str)
-    message = Signal(str)
+    message = Signal(object)
 
     def __init__(self, parent: QWidget | None = None, *, theme: str = "dark",
                  clock: Callable[[], float] = time.monotonic,
@@ -150,12 +127,9 @@ class MapView(pg.PlotWidget):
         self.clock = clock
         self.footprint = footprint
         self.site: SiteMap | None = None
-        self._tool = Tool.SELECT
+        #: the drawing data of the map shown (`kctool.ui.map.prepared`), None before the first
+        self.prepared: PreparedMap | None = None
         self._flags: dict[str, bool] = dict.fromkeys(LAYER_KEYS, True)
-        self._vehicles: dict[Hashable, _Vehicle] = {}
-        self._targets: list[int] = []
-        self._waypoints: list[int] = []
-        self._index_of_id: dict[int, int] = {}
 
         pi = self.getPlotItem()
         pi.setMenuEnabled(False)
@@ -167,27 +141,20 @@ class MapView(pg.PlotWidget):
         self.setAcceptDrops(True)
         self.setAntialiasing(False)
 
-        t = self._theme
-        self.areas: dict[str, AreaLayer] = {}
-        for kind in style.AREA_ORDER:
-            fill, outline = style.AREA_STYLES[kind]
-            self.areas[kind] = self._add(AreaLayer(fill, outline, t.area_label, t.label_back), "area")
-        self.curves = self._add(CurveLayer(t.curve), "curve")
-        self.forbidden = self._add(CurveLayer(t.curve_forbidden, dashed=True), "curve")
-        self.arrows = self._add(ArrowLayer(t.arrow, t.curve_forbidden), "arrow")
-        self.points: dict[str, PointLayer] = {}
-        for cls in style.POINT_CLASS_ORDER:
-            self.points[cls] = self._add(PointLayer(*style.POINT_STYLES[cls]), "point")
-        self.labels = self._add(LabelLayer(t.label, t.label_back), "label")
-        self.picks = self._add(PickOverlay(), "picks")
-        self.picks.on_changed = self._reserve_for_picks  # point labels give way to the flags
+        self.site_layers = layers = SiteLayers(self._theme, self.add_item)
+        self.areas, self.curves, self.forbidden = layers.areas, layers.curves, layers.forbidden
+        self.arrows, self.points, self.labels = layers.arrows, layers.points, layers.labels
+        self.picks = self.add_item(PickOverlay(), "picks")
+        self.picker = Picker(self)
+        self.vehicles = Vehicles(self)
 
         self._vb.sigRangeChanged.connect(self.on_range_changed)
         self.scene().sigMouseMoved.connect(self.on_mouse_moved)
         self.setRange(QRectF(-10, -10, 20, 20))
 
     # -- construction helpers ------------------------------------------------------------------
-    def _add(self, item: pg.GraphicsObject, z: str) -> Any:
+    def add_item(self, item: pg.GraphicsObject, z: str) -> Any:
+        """Put `item` on the canvas at the depth of `z` (a key of `Z`); returns it."""
         item.setZValue(Z[z])
         self._vb.addItem(item, ignoreBounds=True)
         return item
@@ -204,54 +171,39 @@ class MapView(pg.PlotWidget):
             ax.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self.setBackground(colour(self._theme.background))
 
+    @property
+    def theme(self) -> style.Theme:
+        return self._theme
+
     def set_theme(self, name: str) -> None:
         """"dark" or "light" canvas."""
         self._theme = t = style.THEMES.get(name, style.DARK)
         self._style_axes()
         self.getPlotItem().showGrid(x=True, y=True, alpha=t.grid_alpha)
-        self.curves.set_colour(t.curve)
-        self.forbidden.set_colour(t.curve_forbidden)
-        self.arrows.set_colours(t.arrow, t.curve_forbidden)
-        self.labels.set_colours(t.label, t.label_back)
-        for layer in self.areas.values():
-            layer.set_text_colours(t.area_label, t.label_back)
-        for v in self._vehicles.values():
-            v.item.set_text_colours(t.text_vehicle, t.text_vehicle_back)
+        self.site_layers.set_theme(t)
+        self.vehicles.set_text_colours(t.text_vehicle, t.text_vehicle_back)
 
     @property
     def view_box(self) -> MapViewBox:
         return self._vb
 
     # -- the map -------------------------------------------------------------------------------
-    def load_map(self, source: SiteMap | str | os.PathLike[str]) -> SiteMap:
-        """Show a map: a SiteMap (e.g. the simulator's) or an ``.xmap`` path.
+    def load_map(self, source: PreparedMap | SiteMap | str | os.PathLike[str]) -> SiteMap:
+        """Show a map: a SiteMap (e.g. the simulator's), an ``.xmap`` path, or a map a worker
+        thread made ready to draw (`prepare_map`; the map loader does for every file opened).
 
         Raises MapFileError for a file that cannot be read or parsed (the view is unchanged).
         Picks are cleared; vehicles stay, their routes are redrawn on the new map.
         """
-        site = source if isinstance(source, SiteMap) else load_map(source)
-        self.site = site
-        geo = geometry_of(site)
-        xy = geo.point_xy
-        classes = np.array([point_class_key(p.class_name) for p in site.points], dtype=object)
-        for cls, layer in self.points.items():
-            layer.set_points(xy[classes == cls] if len(classes) else np.zeros((0, 2)))
-        self.labels.set_points(xy, [str(p.id) for p in site.points], [p.name for p in site.points])
-        self._index_of_id = {}
-        for i, p in enumerate(site.points):
-            self._index_of_id.setdefault(p.id, i)
-        forbidden = np.array([c.is_forbidden for c in site.curves], dtype=bool)
-        self.curves.set_curves(geo, ~forbidden)
-        self.forbidden.set_curves(geo, forbidden)
-        self.arrows.set_curves(geo, forbidden)
-        for kind, layer in self.areas.items():
-            layer.set_areas(site.areas_of(AREA_CLASSES[kind]))
+        if not isinstance(source, PreparedMap):
+            source = prepare_map(source if isinstance(source, SiteMap) else load_map(source))
+        self.prepared, self.site = source, source.site
+        self.site_layers.show(source)
         self.clear_picks()
-        for v in self._vehicles.values():
-            v.route.set_route(site, v.route.passed_ids, v.route.remaining_ids)
+        self.vehicles.on_map_changed()
         self.fit_to_map()
-        self.map_loaded.emit(site)
-        return site
+        self.map_loaded.emit(self.site)
+        return self.site
 
     def open_file(self, path: str | os.PathLike[str]) -> bool:
         """`load_map` for a user action: errors go to `load_failed` instead of raising."""
@@ -259,26 +211,16 @@ class MapView(pg.PlotWidget):
             self.load_map(path)
         except MapFileError as exc:
             self.load_failed.emit(str(exc))
-            self.message.emit(str(exc))
+            self.message.emit(Msg.plain(str(exc)))
             return False
         return True
 
     def counts(self) -> dict[str, Any]:
         """What is drawn: points by class key, curves, forbidden curves, areas by kind."""
-        return {
-            "points": {cls: layer.count for cls, layer in self.points.items()},
-            "curves": self.curves.count,
-            "forbidden": self.forbidden.count,
-            "areas": {kind: layer.count for kind, layer in self.areas.items()},
-        }
+        return self.site_layers.counts()
 
     def map_bounds(self) -> QRectF | None:
-        if self.site is None:
-            return None
-        b = geometry_of(self.site).bounds()
-        if b is None:
-            return None
-        return QRectF(b.min_x, b.min_y, max(b.width, 1.0), max(b.height, 1.0))
+        return None if self.prepared is None or self.prepared.bounds is None else QRectF(self.prepared.bounds)
 
     def fit_to_map(self) -> None:
         rect = self.map_bounds()
@@ -293,9 +235,7 @@ class MapView(pg.PlotWidget):
 
     # -- level of detail ------------------------------------------------------------------------
     def on_range_changed(self, *args: object) -> None:
-        rect = self._vb.viewRect()
-        for layer in self.points.values():
-            layer.update_lod(rect)
+        self.site_layers.update_lod(self._vb.viewRect())
 
     # -- layers ---------------------------------------------------------------------------------
     def layer_visible(self, key: str) -> bool:
@@ -307,22 +247,9 @@ class MapView(pg.PlotWidget):
         if key not in self._flags:
             raise KeyError(key)
         self._flags[key] = bool(visible)
-        for cls, layer in self.points.items():
-            layer.setVisible(self.layer_visible(f"point:{cls}"))
-        self.curves.setVisible(self.layer_visible("curves:normal"))
-        self.forbidden.setVisible(self.layer_visible("curves:forbidden"))
-        self.arrows.setVisible(self.layer_visible("arrows"))
-        self.labels.setVisible(self.layer_visible("labels"))
-        for kind, layer in self.areas.items():
-            layer.setVisible(self.layer_visible(f"area:{kind}"))
+        self.site_layers.set_visible(self.layer_visible)
         self.picks.setVisible(self.layer_visible("picks"))
-        for v in self._vehicles.values():
-            self._apply_vehicle_visibility(v)
-
-    def _apply_vehicle_visibility(self, v: _Vehicle) -> None:
-        v.item.setVisible(self._flags["vehicles"])
-        v.trail.setVisible(self._flags["trail"])
-        v.route.setVisible(self._flags["route"])
+        self.vehicles.apply_visibility()
 
     # -- lookup ---------------------------------------------------------------------------------
     def point_near(self, x: float, y: float, tolerance_px: float = style.PICK_TOLERANCE_PX
@@ -379,151 +306,55 @@ class MapView(pg.PlotWidget):
         qr = f" QR {p.qr_id}" if p.qr_id else ""
         return f"#{p.id}{name} · {p.class_name}{qr}"
 
-    # -- tools and picking ----------------------------------------------------------------------
+    # -- tools and picking (kctool.ui.map.picking) -------------------------------------------------
     @property
     def tool(self) -> Tool:
-        return self._tool
+        return self.picker.tool
 
     def set_tool(self, tool: Tool | str) -> None:
-        tool = Tool(tool)
-        if tool is self._tool:
-            return
-        self._tool = tool
-        cursors = {Tool.SELECT: Qt.CursorShape.OpenHandCursor,
-                   Tool.TARGET: Qt.CursorShape.PointingHandCursor,
-                   Tool.PATH: Qt.CursorShape.PointingHandCursor,
-                   Tool.POSE: Qt.CursorShape.CrossCursor,
-                   Tool.POINT_ON_PATH: Qt.CursorShape.CrossCursor}
-        self.viewport().setCursor(cursors[tool])
-        self.tool_changed.emit(tool.value)
+        self.picker.set_tool(tool)
 
     @property
     def picked_targets(self) -> list[int]:
-        return list(self._targets)
+        return list(self.picker.targets)
 
     @property
     def path_waypoints(self) -> list[int]:
-        return list(self._waypoints)
+        return list(self.picker.waypoints)
 
     def clear_picks(self) -> None:
-        self._targets.clear()
-        self._waypoints.clear()
-        self.picks.clear()
+        self.picker.clear()
 
     def set_targets(self, point_ids: Sequence[int]) -> None:
         """Replace the target flags (e.g. by what a request form now holds) without emitting
         anything; ids not on the map are skipped. Path, pose and spot picks stay."""
-        site = self.site
-        ids = [int(i) for i in point_ids if site is not None and int(i) in site.points_by_id]
-        self._targets = ids
-        self.picks.targets = [(i, site.point(i).x, site.point(i).y) for i in ids] if site else []
-        self.picks.changed()
+        self.picker.set_targets(point_ids)
 
     def pick_at(self, x: float, y: float,
                 modifiers: Qt.KeyboardModifier = Qt.KeyboardModifier.NoModifier) -> None:
         """What a left click at map position (x, y) does with the current tool; real clicks
         come through here."""
-        if self.site is None:
-            return
-        tool = self._tool
-        shift = bool(modifiers & Qt.KeyboardModifier.ShiftModifier)
-        if tool is Tool.POINT_ON_PATH:
-            self._pick_spot(x, y)
-            return
-        if tool is Tool.POSE:
-            self.message.emit(self.tr("Press at the position and drag towards the heading"))
-            return
-        point = self.point_near(x, y)
-        if point is None:
-            if tool is not Tool.SELECT:
-                self.message.emit(self.tr("No point here"))
-            return
-        if tool is Tool.PATH or (tool is Tool.TARGET and shift):
-            self._extend_path(point)
-        elif tool is Tool.TARGET:
-            self._targets.append(point.id)
-            self.picks.targets.append((point.id, point.x, point.y))
-            self.picks.changed()
-            self.point_picked.emit(point.id)
-            self.targets_changed.emit(list(self._targets))
-        else:
-            self.picks.highlight = (point.x, point.y)
-            self.picks.changed()
-            self.message.emit(self.describe(point.x, point.y))
-
-    def _extend_path(self, point: Point) -> None:
-        assert self.site is not None
-        if self._waypoints and self._waypoints[-1] == point.id:
-            return
-        waypoints = [*self._waypoints, point.id]
-        try:
-            full = targets.expand_path(self.site, waypoints)
-        except RouteError as exc:
-            self.message.emit(str(exc))
-            return
-        self._waypoints = waypoints
-        self.picks.path_waypoints = [(pid, self.site.point(pid).x, self.site.point(pid).y)
-                                     for pid in waypoints]
-        self.picks.path_xy = route_polyline(self.site, full)
-        self.picks.changed()
-        if len(full) >= 2:
-            self.path_picked.emit(full)
-
-    def _pick_spot(self, x: float, y: float) -> None:
-        assert self.site is not None
-        spot = targets.spot_on_curve(self.site, x, y)
-        if spot is None or spot.distance > style.PICK_TOLERANCE_PX * self.pixel_size():
-            self.message.emit(self.tr("No path here"))
-            return
-        self.picks.spot = (spot.x, spot.y, spot.theta)
-        self.picks.changed()
-        self.point_on_path_picked.emit(spot.curve.start_id, spot.curve.end_id,
-                                       spot.x, spot.y, spot.theta)
+        self.picker.pick_at(x, y, modifiers)
 
     def drag_pose(self, x0: float, y0: float, x1: float, y1: float, *, finished: bool) -> None:
         """Pose tool: the drag from (x0, y0) to (x1, y1); emits pose_picked when `finished`
         and the drag was long enough to give a heading (6 px)."""
-        theta = math.atan2(y1 - y0, x1 - x0)
-        long_enough = math.hypot(x1 - x0, y1 - y0) >= 6 * self.pixel_size()
-        if long_enough:
-            self.picks.pose = (x0, y0, theta)
-            self.picks.changed()
-        if finished:
-            if long_enough:
-                self.pose_picked.emit(x0, y0, theta)
-            else:
-                self.message.emit(self.tr("Drag further to give the heading"))
+        self.picker.drag_pose(x0, y0, x1, y1, finished=finished)
 
-    # -- vehicles -------------------------------------------------------------------------------
-    def _vehicle(self, vehicle_id: Hashable) -> _Vehicle:
-        v = self._vehicles.get(vehicle_id)
-        if v is None:
-            used = {x.colour for x in self._vehicles.values()}  # the first colour no vehicle wears
-            spec = next((c for c in style.VEHICLE_COLOURS if c not in used),
-                        style.VEHICLE_COLOURS[len(self._vehicles) % len(style.VEHICLE_COLOURS)])
-            t = self._theme
-            item = self._add(VehicleItem(spec, self.footprint, t.text_vehicle, t.text_vehicle_back),
-                             "vehicle")
-            trail = self._add(TrailItem(spec, self.clock), "trail")
-            route = self._add(RouteItem(spec), "route")
-            v = _Vehicle(spec, item, trail, route, label=str(vehicle_id))
-            self._vehicles[vehicle_id] = v
-            self._apply_vehicle_visibility(v)
-        return v
-
+    # -- vehicles (kctool.ui.map.vehicles) --------------------------------------------------------
     def vehicle_ids(self) -> list[Hashable]:
-        return list(self._vehicles)
+        return self.vehicles.ids()
 
     def vehicle_item(self, vehicle_id: Hashable) -> VehicleItem | None:
-        v = self._vehicles.get(vehicle_id)
+        v = self.vehicles.get(vehicle_id)
         return None if v is None else v.item
 
     def vehicle_trail(self, vehicle_id: Hashable) -> TrailItem | None:
-        v = self._vehicles.get(vehicle_id)
+        v = self.vehicles.get(vehicle_id)
         return None if v is None else v.trail
 
     def vehicle_route(self, vehicle_id: Hashable) -> RouteItem | None:
-        v = self._vehicles.get(vehicle_id)
+        v = self.vehicles.get(vehicle_id)
         return None if v is None else v.route
 
     def update_vehicle(self, vehicle_id: Hashable, x: float, y: float, theta: float, *,
@@ -535,110 +366,29 @@ class MapView(pg.PlotWidget):
         `confidence` is a fraction 0..1, `task_status` a 0x17 task status code or a text;
         None keeps the last value given. `label` replaces the name shown (default: the id).
         """
-        v = self._vehicle(vehicle_id)
-        if confidence is not None:
-            v.confidence = confidence
-        if task_status is not None:
-            v.task_status = task_status
-        if label is not None:
-            v.label = label
-        v.item.set_pose(x, y, theta)
-        v.trail.add(x, y)
-        v.item.set_text(self._vehicle_text(v))
-        self._place_vehicle_label(v)
-        self.labels.reserved = [(w.item.x, w.item.y) for w in self._vehicles.values()]  # labels give way
-
-    def _place_vehicle_label(self, v: _Vehicle) -> None:
-        """The text box off the road (`label_place.choose_side`, again once the vehicle moved a
-        label cell, turned or the zoom changed), and the exact boxes point labels keep clear of."""
-        it = v.item
-        px = it.pixel()
-        shown = self._vb.viewRect()
-        key = (round(it.x / (16 * px)), round(it.y / (16 * px)), round(it.theta / (math.pi / 8)) % 16,
-               it.text_box_px("right")[2:], round(math.log(px), 2),
-               round(shown.left() / (16 * px)), round(shown.top() / (16 * px)))
-        if key != v.label_key:
-            v.label_key = key
-            others = [(w.item.x, w.item.y) for w in self._vehicles.values() if w is not v]
-            others += [(x, y) for _, x, y in self.picks.targets]
-            it.set_label_side(label_place.choose_side(it, self.labels.xy, v.route.remaining, others, shown,
-                                                      self._road_samples))
-        boxes = label_place.vehicle_boxes(w.item for w in self._vehicles.values())
-        shape = [b[2:] for b in boxes]
-        if shape != [b[2:] for b in self.labels.reserved_boxes]:  # a side or a box changed: thin again
-            self.labels.update()
-        self.labels.reserved_boxes = boxes
-
-    def _road_samples(self, near: QRectF) -> np.ndarray | None:
-        """The curves passing `near` (found on the drawing's coarse samples) sampled finely
-        (`label_place.ROAD_STEP`), as rows of x, y: only a few curves, even on a large map."""
-        if self.site is None or not self.site.curves:
-            return None
-        geo = geometry_of(self.site)
-        step = CurveLayer.LEVELS[0]
-        coarse = geo.paths(step)
-        hit = rect_mask(coarse.x, coarse.y, near, margin=step)
-        curves = np.unique(coarse.curve_index[hit])
-        if not curves.size:
-            return None
-        fine = geo.sample(curves, label_place.ROAD_STEP)
-        return np.column_stack([fine.x, fine.y])
-
-    def _reserve_for_picks(self) -> None:
-        ids, boxes = label_place.pick_boxes(self.picks)
-        if ids != self.labels.first_ids or boxes != self.labels.pick_boxes:
-            self.labels.first_ids, self.labels.pick_boxes = ids, boxes
-            self.labels.update()
-
-    def _vehicle_text(self, v: _Vehicle) -> str:
-        from kctool.ui.i18n import lang
-
-        parts = []
-        if v.confidence is not None:
-            parts.append(f"{v.confidence * 100:.0f}%")
-        if isinstance(v.task_status, int):
-            parts.append(task_status_text(v.task_status, lang()))
-        elif v.task_status:
-            parts.append(str(v.task_status))
-        return _shown_name(v.label) + ("\n" + " · ".join(parts) if parts else "")
+        self.vehicles.update(vehicle_id, x, y, theta, confidence=confidence, task_status=task_status,
+                             label=label)
 
     def set_route(self, vehicle_id: Hashable, passed_point_ids: Sequence[int],
                   remaining_point_ids: Sequence[int]) -> None:
         """Highlight a vehicle's route: passed points in grey, remaining ones in its colour,
         following the map's curves between consecutive points. Empty lists clear it."""
-        v = self._vehicle(vehicle_id)
-        v.route.set_route(self.site, [int(i) for i in passed_point_ids],
-                          [int(i) for i in remaining_point_ids])
+        self.vehicles.set_route(vehicle_id, passed_point_ids, remaining_point_ids)
 
     def apply_status(self, vehicle_id: Hashable, command_code: int, body: dict) -> None:
         """Feed a decoded reply body: 0x15, 0x17 (pose), 0x1D (route), 0xAF (pose + route).
         Raises ValueError for another command."""
-        upd = read_status(command_code, body)
-        if upd.pose is not None:
-            self.update_vehicle(vehicle_id, *upd.pose, confidence=upd.confidence,
-                                task_status=upd.task_status)
-        elif upd.task_status is not None and vehicle_id in self._vehicles:
-            v = self._vehicles[vehicle_id]
-            v.task_status = upd.task_status
-            v.item.set_text(self._vehicle_text(v))
-            self._place_vehicle_label(v)
-        if upd.route is not None:
-            self.set_route(vehicle_id, *upd.route)
+        self.vehicles.apply_status(vehicle_id, command_code, body)
 
     def remove_vehicle(self, vehicle_id: Hashable) -> None:
-        v = self._vehicles.pop(vehicle_id, None)
-        if v is not None:
-            for item in (v.item, v.trail, v.route):
-                self._vb.removeItem(item)
+        self.vehicles.remove(vehicle_id)
 
     def clear_vehicles(self) -> None:
-        for vid in list(self._vehicles):
-            self.remove_vehicle(vid)
+        self.vehicles.clear()
 
     def refresh_trails(self) -> None:
         """Repaint trails so they keep fading while no new position arrives."""
-        for v in self._vehicles.values():
-            v.trail.update()
+        self.vehicles.refresh_trails()
 
     # -- Qt events ------------------------------------------------------------------------------
     def on_mouse_moved(self, scene_pos: QPointF) -> None:
@@ -648,11 +398,11 @@ class MapView(pg.PlotWidget):
 
     def _context_menu(self, pos: QPointF, screen_pos: QPointF) -> None:
         menu = QMenu(self)
-        menu.addAction(self.tr("Fit to map"), self.fit_to_map)
+        menu.addAction(QCoreApplication.translate("MapView", "Fit to map"), self.fit_to_map)
         text = f"{pos.x():.3f}, {pos.y():.3f}"
-        menu.addAction(self.tr("Copy coordinates {0}").format(text),
+        menu.addAction(QCoreApplication.translate("MapView", "Copy coordinates {0}").format(text),
                        lambda: QGuiApplication.clipboard().setText(text))
-        menu.addAction(self.tr("Clear picks"), self.clear_picks)
+        menu.addAction(QCoreApplication.translate("MapView", "Clear picks"), self.clear_picks)
         menu.popup(screen_pos.toPoint())
 
     # The scene leaves presses on empty canvas unaccepted (no item takes them), but the canvas
@@ -704,12 +454,4 @@ class MapView(pg.PlotWidget):
             ev.ignore()
 
 
-def _shown_name(label: str) -> str:
-    """The vehicle's name in the user's language (the built-in simulator's is translated)."""
-    from kctool.ui.connection.profiles import SIMULATOR_NAME
-
-    if label == SIMULATOR_NAME:
-        from PySide6.QtCore import QCoreApplication
-
-        return QCoreApplication.translate("ConnectionBar", "Built-in simulator")
-    return label
+__all__ = ["CLEAR_KEY", "CLEAR_KEY_TEXT", "LAYER_KEYS", "MapView", "Tool", "point_class_key"]

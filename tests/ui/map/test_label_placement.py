@@ -62,7 +62,7 @@ def test_the_vehicle_label_sits_off_the_road(warehouse_view, horizontal):
     xy = view.labels.xy
     covered = {s: int(label_place._count(xy, _map_box(item, s))) for s in label_place.side_order(item)}
     assert covered[item.label_side] == min(covered.values()), covered
-    roads = view._road_samples(view.view_box.viewRect())  # nor over another road, where a side is free of them
+    roads = view.vehicles.road_samples(view.view_box.viewRect())  # nor over another road, where a side is free of them
     on_roads = {s: label_place._count(roads, _map_box(item, s)) > 0 for s in label_place.side_order(item)}
     assert not on_roads[item.label_side] or all(on_roads.values()), on_roads
     # no point label over the vehicle's text box or its body
