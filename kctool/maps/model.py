@@ -12,13 +12,13 @@ Units: coordinates in metres (map frame), angles in radians, speeds in m/s and r
 Rules for the element classes the parser builds in bulk (`Header`, `PathTemplate`,
 `Property`, `Point`, `Curve`): the parser skips their generated ``__init__`` (it stores each
 field through ``object.__setattr__``, ~8x slower) and fills a mutable twin with the same slots
-before switching ``__class__`` (`kctool.maps.parser._builder`). That is only the same object as
+before switching ``__class__`` (`kctool.maps.forms.builder`). That is only the same object as
 the constructor's while each such class
 - is ``@dataclass(frozen=True, slots=True)`` directly on `object` (no inherited slots: a base
   class changes the slot layout and the ``__class__`` switch is refused);
 - has no ``__post_init__`` and no ``field(init=False)`` (nothing the constructor would compute);
 - keeps every invariant in the values the parser passes (it passes one for every field).
-`_builder` refuses a class breaking the first two before it builds anything, and
+`builder` refuses a class breaking the first two before it builds anything, and
 ``tests/maps/test_map_builder.py`` compares its objects with the constructor's. Areas inherit
 from `Area`, so the parser calls their constructor.
 """

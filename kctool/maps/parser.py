@@ -14,9 +14,7 @@ built by `_builder`, bypassing the frozen dataclasses' slow generated ``__init__
 
 from __future__ import annotations
 
-import dataclasses
 import gc
-import linecache
 import os
 from collections.abc import Callable
 from typing import Any
@@ -25,9 +23,9 @@ from lxml import etree
 
 from kctool.maps import schema
 from kctool.maps.errors import MapFileError
+from kctool.maps.forms import Form, forms, new, new_tuple
 from kctool.maps.model import (
     AREA_CLASSES,
-    AREA_FIELDS,
     Annotation,
     Area,
     Attrs,
@@ -42,11 +40,12 @@ from kctool.maps.model import (
     SiteMap,
     Vec2,
 )
-from kctool.maps.safexml import DEFAULT_MAX_BYTES, iter_top_level, read_limited
+from kctool.maps.fastparse import Fallback, fast_parse
+from kctool.maps.safexml import DEFAULT_MAX_BYTES, iter_top_level, precheck, read_limited
 from kctool.maps.schema import AttrField
 
-__all__ = ["load_map", "parse_map", "estimate_elements", "Cancelled", "DEFAULT_MAX_BYTES",
-           "PROGRESS_EVERY"]
+__all__ = ["load_map", "parse_map", "parse_map_tree", "estimate_elements", "Cancelled",
+           "DEFAULT_MAX_BYTES", "PROGRESS_EVERY"]
 
 #: a `progress` callback is called once per this many top-level elements
 PROGRESS_EVERY = 2048
@@ -78,18 +77,70 @@ def parse_map(
 
     `progress(n)` is called with the number of top-level elements read so far, every
     `PROGRESS_EVERY` of them (from the parsing thread); it may raise `Cancelled` (or anything)
-    to stop the parse, which then raises that. Without it the parse takes its fast path."""
-    stream = iter_top_level(data, source=source, max_bytes=max_bytes)
-    if progress is not None:
-        stream = _reporting(stream, progress)
+    to stop the parse, which then raises that.
+
+    Two readers, one result: the fast one (kctool/maps/fastparse.py: lxml's parser-target
+    interface, no tree) reads files as map editors write them; anything it does not read
+    exactly as the tree reader (`parse_map_tree`) would — every error among them — makes it
+    give up, and the tree reader reads the file from the start (progress then continues from
+    the highest number reported, it never goes back)."""
+    precheck(data, source, max_bytes)
     # The model is acyclic; pausing the cyclic GC while building ~10^5 objects saves ~30 %.
     was_enabled = gc.isenabled()
     gc.disable()
+    reported = [0]
     try:
-        return _Reader(source).read(stream, data)
+        try:
+            if progress is None:
+                return fast_parse(data, source=source)
+            return fast_parse(data, source=source, progress=_counting(progress, reported), every=PROGRESS_EVERY)
+        except Fallback:
+            pass
+        if progress is not None and reported[0]:
+            progress = _onward(progress, reported[0])
+        return _read_tree(data, source, max_bytes, progress)
     finally:
         if was_enabled:
             gc.enable()
+
+
+def parse_map_tree(
+    data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES,
+    progress: Callable[[int], None] | None = None,
+) -> SiteMap:
+    """`parse_map` with the tree reader only: the reference the fast reader is tested against,
+    and what reads every file the fast reader gives up on."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _read_tree(data, source, max_bytes, progress)
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+def _read_tree(data: bytes, source: str, max_bytes: int, progress: Callable[[int], None] | None) -> SiteMap:
+    stream = iter_top_level(data, source=source, max_bytes=max_bytes)
+    if progress is not None:
+        stream = _reporting(stream, progress)
+    return _Reader(source).read(stream, data)
+
+
+def _counting(progress: Callable[[int], None], reported: list[int]) -> Callable[[int], None]:
+    def report(n: int) -> None:
+        reported[0] = n
+        progress(n)
+
+    return report
+
+
+def _onward(progress: Callable[[int], None], done: int) -> Callable[[int], None]:
+    """`progress`, silent until the count passes `done` (reported by a fast attempt)."""
+    def report(n: int) -> None:
+        if n > done:
+            progress(n)
+
+    return report
 
 
 def _reporting(stream, progress: Callable[[int], None]):  # noqa: ANN001, ANN202 - iter_top_level()
@@ -103,147 +154,9 @@ def _reporting(stream, progress: Callable[[int], None]):  # noqa: ANN001, ANN202
         yield item
 
 
-_new_tuple = tuple.__new__  # Vec2(x, y) without NamedTuple's Python-level __new__
-_new = object.__new__
+_new_tuple = new_tuple
+_new = new
 _UNSET: Any = object()  # "no child has set this slot yet" (None is a real value for control points)
-
-
-def _builder(cls: type) -> Callable[[list[Any]], Any]:
-    """A constructor for a frozen, slotted model class taking every field's value in
-    `dataclasses.fields` order — ~8x faster than calling the class.
-
-    Why: the generated ``__init__`` of a frozen dataclass stores each field through
-    ``object.__setattr__`` (~90 ns a field: ~2 µs for a 24-field Curve, 10^5 times per big
-    map). Here the fields are stored into an instance of a mutable twin class with the same
-    slots (plain slot stores, a few ns each), and the instance then becomes a `cls` by
-    ``__class__`` assignment, which Python allows between classes with identical layouts
-    (it raises TypeError otherwise, checked once below; the twin is not frozen, so a plain
-    ``obj.__class__ = cls`` does it, at a quarter of ``object.__setattr__``'s cost). Nothing
-    else differs: the model classes have no ``__post_init__`` and the caller passes a value
-    for every field."""
-    fields = dataclasses.fields(cls)
-    names = tuple(f.name for f in fields)
-    if getattr(cls, "__slots__", None) != names or cls.__bases__ != (object,) or hasattr(
-        cls, "__post_init__"
-    ) or not all(f.init for f in fields):
-        # the rules stated in kctool/maps/model.py's docstring
-        raise TypeError(f"{cls.__name__} is not a plain slotted dataclass")
-    twin = type(f"_{cls.__name__}Builder", (), {"__slots__": names})
-    # One unpacking assignment to all slots, generated the way dataclasses generates
-    # __init__: `obj.id, obj.start, … = values`.
-    targets = ", ".join(f"obj.{name}" for name in names)
-    code = (
-        "def build(values):\n"
-        "    obj = new(twin)\n"
-        f"    {targets}, = values\n"
-        "    obj.__class__ = cls\n"
-        "    return obj\n"
-    )
-    scope = {"new": _new, "twin": twin, "cls": cls}
-    exec(code, scope)  # noqa: S102 - code built above from the dataclass's own field names
-    build = scope["build"]
-    build.__doc__ = f"{cls.__name__} from the values of its {len(names)} fields, in order"
-    build.__qualname__ = f"_builder.<{cls.__name__}>"
-    default = [None] * len(names)
-    if type(build(default)) is not cls:  # a layout mismatch raises TypeError here
-        raise TypeError(f"cannot build {cls.__name__}")
-    return build
-
-
-def _area_builder(cls: type) -> Callable[[list[Any]], Any]:
-    """Areas inherit their slots, so they have no twin; they are few, the class call will do."""
-    names = tuple(f.name for f in dataclasses.fields(cls))
-    return lambda values: cls(**dict(zip(names, values)))
-
-
-class _Form:
-    """How one kind of element becomes one model class.
-
-    `base` holds the class's field defaults in field order, the schema's defaults winning;
-    `layouts` caches, per distinct attribute-name tuple seen, which attribute feeds which
-    field and how it is parsed (real maps have a handful of layouts for 10^5 elements)."""
-
-    __slots__ = ("cls", "spec", "at", "attrs_at", "base", "build", "layouts", "serial")
-
-    def __init__(self, cls: type, spec: tuple[AttrField, ...]) -> None:
-        fields = dataclasses.fields(cls)
-        self.cls = cls
-        self.spec = spec
-        self.at = {f.name: i for i, f in enumerate(fields)}
-        self.attrs_at = self.at["attrs"]
-        base = [None if f.default is dataclasses.MISSING else f.default for f in fields]
-        for f in spec:
-            base[self.at[f.name]] = f.default
-        self.base = base
-        self.build = _area_builder(cls) if issubclass(cls, Area) else _builder(cls)
-        self.layouts: dict[tuple[str, ...], tuple] = {}
-        self.serial = 0
-
-    def layout(self, names: tuple[str, ...]) -> tuple:
-        """``(names, extract)`` for elements whose attribute names are `names`: `extract(el,
-        values, out, reader)` stores the typed attributes into `out` (field order) and raises
-        MapFileError for a required one missing or empty, or a value its codec refuses."""
-        low: dict[str, int] = {}
-        for i, name in enumerate(names):
-            low.setdefault(name.lower(), i)
-        present = []
-        for f in self.spec:
-            index = low.get(f.xml.lower())
-            if index is not None:
-                present.append((self.at[f.name], index, _fast_parse(f.codec), f))
-        missing = tuple(f for f in self.spec if f.required and low.get(f.xml.lower()) is None)
-        self.serial += 1
-        plan = (names, _extractor(f"{self.cls.__name__} layout {self.serial}", present, missing))
-        self.layouts[names] = plan
-        return plan
-
-
-def _extractor(label: str, present: list[tuple], missing: tuple) -> Callable[..., None]:
-    """Straight-line code for one attribute layout (as dataclasses generates __init__): per
-    typed attribute a local read, a truth test and one conversion; no loop, no unpacking of
-    plan tuples. Conversions the fast parse refuses go to the codec's own (`parse_slow`)."""
-    ns: dict[str, Any] = {}
-    src = ["def extract(el, values, out, reader):"]
-    for k, (at, index, parse, f) in enumerate(present):
-        ns[f"F{k}"] = f
-        src.append(f"    t = values[{index}]")
-        src.append("    if t:")
-        if parse is None:
-            src.append(f"        out[{at}] = t")
-        else:
-            ns[f"P{k}"] = parse
-            src += ["        try:", f"            out[{at}] = P{k}(t)", "        except ValueError:",
-                    f"            out[{at}] = reader.parse_slow(el, F{k}, t)"]
-        if f.required:
-            src += ["    else:", f"        raise reader.error(el, {f'attribute {f.xml} is missing or empty'!r})"]
-    if missing:
-        src.append(f"    raise reader.error(el, {f'attribute {missing[0].xml} is missing or empty'!r})")
-    src.append("    return None")
-    filename = f"<kctool map parser: {label}>"
-    text = "\n".join(src) + "\n"
-    linecache.cache[filename] = (len(text), None, text.splitlines(True), filename)
-    exec(compile(text, filename, "exec"), ns)  # noqa: S102 - built above from the schema's own names
-    return ns["extract"]
-
-
-def _fast_parse(codec: schema.Codec) -> Callable[[str], Any] | None:
-    """The parse to try first: None = keep the text; the `int` builtin for integers (what
-    the codec tries first too; anything it refuses goes to the codec). Others: the codec."""
-    if codec.parse is schema.STR.parse:
-        return None
-    if codec.parse is schema.INT.parse:
-        return int
-    return codec.parse
-
-
-_FORMS_OF: dict[type, tuple[AttrField, ...]] = {
-    Header: schema.HEADER,
-    PathTemplate: schema.TEMPLATE,
-    Property: schema.PROPERTY,
-    Point: schema.POINT,
-    Curve: schema.CURVE,
-    **{cls: AREA_FIELDS[tag] for tag, cls in AREA_CLASSES.items()},
-}
 
 
 def _describe(el: etree._Element) -> str:
@@ -267,7 +180,7 @@ class _Reader:
 
     def __init__(self, source: str) -> None:
         self.source = source
-        self.forms = {cls: _Form(cls, spec) for cls, spec in _FORMS_OF.items()}
+        self.forms = forms()
         self.floats: dict[str, float] = {}  # coordinate text → value, see xy()
         self.point_ids: dict[str, int] = {}  # curve-end id text → point id, see curve_end()
         # field positions the two hot kinds fill after fields(), looked up once per parse
@@ -282,7 +195,7 @@ class _Reader:
         return MapFileError(message, path=self.source, line=el.sourceline, element=_describe(el))
 
     # -- attributes -----------------------------------------------------------------------
-    def fields(self, el: etree._Element, form: _Form) -> list[Any]:
+    def fields(self, el: etree._Element, form: Form) -> list[Any]:
         """The values of `form`'s class in field order: defaults, then the typed attributes
         of `el`, and `attrs` (all attributes as read). The caller fills in the rest."""
         names = tuple(el.keys())

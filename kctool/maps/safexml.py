@@ -53,11 +53,21 @@ NESTED_TAGS = frozenset({
 })
 
 
-def _parser() -> etree.XMLParser:
+def _parser(target: object | None = None) -> etree.XMLParser:
     # A fresh parser per call: lxml parsers keep state and are not safe to share across threads.
-    parser = etree.XMLParser(**_HARDENED)
+    parser = etree.XMLParser(target=target, **_HARDENED) if target is not None else etree.XMLParser(**_HARDENED)
     parser.resolvers.add(_RefuseResolver())
     return parser
+
+
+def target_parser(target: object) -> etree.XMLParser:
+    """A parser with the same hardened options that builds no tree: it calls `target`'s
+    ``start(tag, attrib)``, ``end(tag)``, ``doctype(…)`` and ``close()`` (lxml's
+    parser-target interface; see kctool/maps/fastparse.py). Call `precheck` on the bytes
+    first, and give the target a ``doctype`` that refuses: the tree's docinfo check does not
+    exist here. A target parser does not raise for namespace errors; its ``error_log`` has
+    them."""
+    return _parser(target)
 
 
 def _mb(n: int) -> str:
@@ -100,7 +110,9 @@ def _line_of(data: bytes, offset: int) -> int:
     return data.count(b"\n", 0, offset) + 1
 
 
-def _precheck(data: bytes, source: str, max_bytes: int) -> None:
+def precheck(data: bytes, source: str, max_bytes: int) -> None:
+    """Refuse, before any parsing, data over `max_bytes`, empty data and (in an
+    ASCII-compatible encoding) a DOCTYPE near the start."""
     if len(data) > max_bytes:
         raise MapFileError(
             f"map data is {_mb(len(data))}; more than {_mb(max_bytes)} is refused", path=source
@@ -135,7 +147,7 @@ def parse_document(
     data: bytes, *, source: str = "<memory>", max_bytes: int = DEFAULT_MAX_BYTES
 ) -> etree._Element:
     """Parse `data` into its whole tree (for the writer), or raise MapFileError."""
-    _precheck(data, source, max_bytes)
+    precheck(data, source, max_bytes)
     try:
         root = etree.fromstring(data, _parser())
     except etree.XMLSyntaxError as exc:
@@ -164,7 +176,7 @@ def iter_top_level(
     400 MB libxml2 tree. ``index`` counts as `top_level` does; the first item has index -1
     and is the root itself, so the caller can check it before any work. Raises MapFileError
     for anything unsafe or malformed."""
-    _precheck(data, source, max_bytes)
+    precheck(data, source, max_bytes)
     events = etree.iterparse(io.BytesIO(data), events=("end",), tag=KNOWN_TOP, **_HARDENED)
     events.resolvers.add(_RefuseResolver())
     root = None

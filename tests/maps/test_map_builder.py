@@ -1,4 +1,4 @@
-"""The parser's ``__class__`` fast path (`parser._builder`) gives the very objects the plain
+"""The parser's ``__class__`` fast path (`forms.builder`) gives the very objects the plain
 constructor gives, and refuses model classes it cannot build that way (rules in model.py)."""
 
 from __future__ import annotations
@@ -11,7 +11,8 @@ import pytest
 
 from kctool.maps import model
 from kctool.maps.demo_site import synthetic_site
-from kctool.maps.parser import _builder, parse_map
+from kctool.maps.forms import builder as _builder
+from kctool.maps.parser import parse_map
 from kctool.maps.writer import save_map
 
 BUILT = (model.Header, model.PathTemplate, model.Property, model.Point, model.Curve)
