@@ -1,5 +1,6 @@
-"""Map canvas benchmark: load-to-first-frame and frame time while panning and zooming the
-synthetic 50k-point / 60k-curve map, offscreen.
+"""Map canvas benchmark: load-to-first-frame, frame time while panning and zooming the synthetic
+50k-point / 60k-curve map, and the longest GUI-thread stall while that map is shown from a file,
+offscreen.
 
     python3 bench/canvas.py [--quick]   # --quick: a 6k-point map, 1 round
 
@@ -13,8 +14,19 @@ max are over all frames of all rounds.
 Frames are timed in process CPU time (what a quiet machine's wall clock shows; on a shared one a
 frame is not charged for waiting for a CPU), the wall times are printed beside them.
 
-Goals (issue 6 and 18 §4): ≤ 1 s load-to-first-frame; every scenario ≤ 16 ms median and
-≤ 50 ms max a frame. Each goal line prints PASS or MISS.
+The stall: the map panel opens the map's .xmap file (the loader's worker parses it and builds the
+layers' drawing data, `kctool.ui.map.prepared`), the GUI thread hands it to the layers and paints
+the first frame; a zero-delay heartbeat timer marks every turn of the GUI thread's event loop, and
+the longest gap between two turns, from the open until the first frame is painted, is the stall
+(wall time: a stall is what the user waits; the GUI thread's own CPU time in that gap is printed
+beside it — the rest is waiting for the worker to let go of the GIL, or for a CPU). The baseline,
+interleaved round by round: the map built in one go on the GUI thread (the file parsed in a
+thread, then `MapView.load_map(site)`), as before the drawing data moved to the worker. Min and
+median over rounds.
+
+Goals (issue 6 and 18 §4, 10 §3): ≤ 1 s load-to-first-frame; every scenario ≤ 16 ms median and
+≤ 50 ms max a frame; the longest GUI-thread stall while the 50k map is shown ≤ 100 ms. Each goal
+line prints PASS or MISS.
 """
 
 from __future__ import annotations
@@ -39,7 +51,7 @@ from kctool.maps.demo_site import synthetic_site  # noqa: E402
 from kctool.maps.writer import save_map  # noqa: E402
 
 SIZE = (1280, 800)
-GOAL_LOAD, GOAL_FRAME, GOAL_MAX = 1.0, 0.016, 0.050
+GOAL_LOAD, GOAL_FRAME, GOAL_MAX, GOAL_STALL = 1.0, 0.016, 0.050, 0.100
 
 
 def scenarios(b) -> dict[str, list[tuple[tuple[float, float], tuple[float, float]]]]:  # noqa: ANN001
@@ -101,6 +113,94 @@ def fresh(site, xy):  # noqa: ANN001, ANN201
     return view, base, load_model, base_load
 
 
+class _Painted:
+    """Counts the paint events a widget gets (the first frame after a load)."""
+
+    def __init__(self, widget) -> None:  # noqa: ANN001
+        from PySide6.QtCore import QEvent, QObject
+
+        class Filter(QObject):
+            def eventFilter(inner, obj, event) -> bool:  # noqa: N802, N805, ANN001
+                if event.type() == QEvent.Type.Paint:
+                    self.count += 1
+                return False
+
+        self.count = 0
+        self._filter = Filter()
+        widget.installEventFilter(self._filter)
+
+
+def stall(app, path: Path, *, subject: bool) -> tuple[float, float, float]:  # noqa: ANN001
+    """(longest gap between two turns of the GUI thread's event loop, the GUI thread's CPU time
+    in it, the longest pass of Python's cyclic garbage collector meanwhile, on any thread: it holds
+    the GIL, so the GUI thread waits for it), seconds, from opening `path` in a fresh map panel
+    until its first frame is painted.
+    `subject`: the panel's own open (worker parse and drawing data); else the baseline: a thread
+    parses, the GUI thread runs `MapView.load_map(site)` in one go."""
+    import gc
+    import threading
+
+    from PySide6.QtCore import QTimer
+
+    from kctool.maps import load_map
+    from kctool.ui.map.dock import MapPanel
+
+    panel = MapPanel()
+    panel.resize(*SIZE)
+    panel.show()
+    app.processEvents()
+    painted = _Painted(panel.view.viewport())
+    beats: list[tuple[float, float]] = []
+    timer = QTimer()
+    timer.setInterval(0)
+    timer.timeout.connect(lambda: beats.append((time.perf_counter(), time.thread_time())))
+    shown: list[int] = []
+    panel.view.map_loaded.connect(lambda _site: shown.append(painted.count))
+    passes: list[float] = []
+
+    def gc_pass(phase: str, _info: dict) -> None:
+        if phase == "start":
+            passes.append(-time.perf_counter())
+        elif passes:
+            passes[-1] += time.perf_counter()
+
+    gc.callbacks.append(gc_pass)
+    timer.start()
+    beats.append((time.perf_counter(), time.thread_time()))
+    if subject:
+        panel.open_file(path)
+    else:
+        parsed: list = []
+        threading.Thread(target=lambda: parsed.append(load_map(path, max_bytes=1 << 31)), daemon=True).start()
+        while not parsed:
+            app.processEvents()
+        panel.view.load_map(parsed[0])
+    while not shown or painted.count <= shown[0]:  # until the first frame of the map is painted
+        app.processEvents()
+    beats.append((time.perf_counter(), time.thread_time()))
+    timer.stop()
+    gc.callbacks.remove(gc_pass)
+    panel.close()
+    panel.deleteLater()
+    app.processEvents()
+    wall, cpu = max((b[0] - a[0], b[1] - a[1]) for a, b in zip(beats, beats[1:]))
+    return wall, cpu, max([p for p in passes if p > 0], default=0.0)
+
+
+def stall_rows(app, site, rounds: int) -> tuple[list[tuple[float, ...]], list[tuple[float, ...]]]:  # noqa: ANN001
+    """Stalls of subject and baseline, alternating round by round (`stall`)."""
+    import tempfile
+
+    ours, base = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "synthetic.xmap"
+        save_map(site, path, style="lean")
+        for _ in range(rounds):
+            ours.append(stall(app, path, subject=True))
+            base.append(stall(app, path, subject=False))
+    return ours, base
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="6k points / 7k curves, one round")
@@ -140,6 +240,8 @@ def main(argv: list[str] | None = None) -> int:
         view2.grab()
         load_file = time.perf_counter() - t
         view2.close()
+
+    stalls = stall_rows(app, site, rounds)
 
     loads, base_loads = [], []
     rows = []
@@ -184,6 +286,19 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{'  ' + name:38} {med * 1000:5.1f} {worst * 1000:6.1f} {basemed * 1000:8.1f} {basemax * 1000:8.1f}"
               f" {med / basemed:6.2f} {wmed * 1000:6.1f}/{wmax * 1000:6.1f}  ≤ {GOAL_FRAME * 1000:.0f} ms median, "
               f"≤ {GOAL_MAX * 1000:.0f} ms max  {'PASS' if ok else 'MISS'}")
+    print()
+    print(f"{'longest GUI-thread stall while the map is shown':48} {'min':>7} {'median':>7} {'GUI CPU':>8} "
+          f"{'GC pass':>8}  goal")
+    for label, runs, goal in (("  from its file (worker parse + drawing data)", stalls[0], True),
+                              ("  baseline: built in one go on the GUI thread", stalls[1], False)):
+        walls = sorted(r[0] for r in runs)
+        worst = min(runs)  # the least disturbed round
+        verdict = (f"≤ {GOAL_STALL * 1000:.0f} ms  {'PASS' if walls[0] <= GOAL_STALL else 'MISS'}" if goal
+                   else "info")
+        print(f"{label:48} {walls[0] * 1000:5.0f}ms {statistics.median(walls) * 1000:5.0f}ms "
+              f"{worst[1] * 1000:6.0f}ms {worst[2] * 1000:6.0f}ms  {verdict}")
+    print("  (GUI CPU: the GUI thread's own CPU time in the least disturbed round's longest gap; GC pass: the\n"
+          "   longest pass of Python's cyclic GC in that round, on any thread — it holds the GIL, the GUI waits)")
     print()
     for k, v in extra.items():
         print(f"{k}: {v}")

@@ -62,6 +62,41 @@ class MapPanel(QWidget):
         self.search_model = PointSearchModel(self)
         self.recent = RecentMaps(qsettings, self)
 
+        self._build_toolbar()
+        self._build_legend()
+        status = self._build_status()
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(0)
+        layout.addWidget(self.toolbar)
+        layout.addWidget(self.splitter, 1)
+        layout.addLayout(status)
+
+        self.view.map_loaded.connect(self.on_map_loaded)
+        self.view.load_failed.connect(self.on_load_failed)
+        self.view.cursor_moved.connect(self.on_cursor_moved)
+        self.view.message.connect(self.on_message)
+        self.view.tool_changed.connect(self.on_tool_changed)
+        self.layers.layer_toggled.connect(self.on_layer_toggled)
+        self.recent.changed.connect(self.on_recent_changed)
+
+        self._trail_timer = QTimer(self)
+        self._trail_timer.setInterval(1000)
+        self._trail_timer.timeout.connect(self.on_trail_timer)
+        self._trail_timer.start()
+
+        from kctool.ui.i18n import language
+
+        language().changed.connect(self.retranslate)
+        self.retranslate()
+        self.on_recent_changed(self.recent.paths())
+        from kctool.ui.map.extras import attach_extras  # follow, measure, full screen, map-name check
+
+        self.view.map_extras = attach_extras(self)
+
+    # -- construction ---------------------------------------------------------------------------
+    def _build_toolbar(self) -> None:
+        """Open (with recent maps), Fit, the picking tools, Clear, Vehicles ▸, then the search."""
         self.toolbar = QToolBar(self)
         self.toolbar.setIconSize(QSize(16, 16))
         self.toolbar.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
@@ -105,7 +140,11 @@ class MapPanel(QWidget):
         self.vehicles_button.setToolButtonStyle(Qt.ToolButtonStyle.ToolButtonTextBesideIcon)
         self.toolbar.addWidget(self.vehicles_button)
         self.toolbar.addSeparator()
+        self._build_search()
 
+    def _build_search(self) -> None:
+        """The point search box (a completer over the map's points) and the Legend toggle."""
+        icons = self.style()
         self.search = QLineEdit(self)
         self.search.setObjectName("mapSearch")
         self.search.setClearButtonEnabled(True)
@@ -127,6 +166,8 @@ class MapPanel(QWidget):
         self.act_legend.setCheckable(True)
         self.act_legend.setChecked(True)
 
+    def _build_legend(self) -> None:
+        """The legend / layer tree beside the canvas, in a splitter with it."""
         self.legend = QTreeView(self)
         self.legend.setModel(self.layers)
         self.legend.setHeaderHidden(True)
@@ -148,6 +189,8 @@ class MapPanel(QWidget):
         self.splitter.setCollapsible(0, False)
         self.splitter.setSizes([900, 230])
 
+    def _build_status(self) -> QHBoxLayout:
+        """The status line: the cursor's coordinates, the note, the load's progress and Cancel."""
         self.coords = QLabel(self)
         self.coords.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         font = self.coords.font()
@@ -180,35 +223,7 @@ class MapPanel(QWidget):
         self.loader.cancelled.connect(self.on_loader_cancelled)
         self.loader.finished.connect(self.on_loader_finished)
         self.view.file_opener = self.open_file  # a file dropped on the canvas loads here too
-
-        layout = QVBoxLayout(self)
-        layout.setContentsMargins(0, 0, 0, 0)
-        layout.setSpacing(0)
-        layout.addWidget(self.toolbar)
-        layout.addWidget(self.splitter, 1)
-        layout.addLayout(status)
-
-        self.view.map_loaded.connect(self.on_map_loaded)
-        self.view.load_failed.connect(self.on_load_failed)
-        self.view.cursor_moved.connect(self.on_cursor_moved)
-        self.view.message.connect(self.on_message)
-        self.view.tool_changed.connect(self.on_tool_changed)
-        self.layers.layer_toggled.connect(self.on_layer_toggled)
-        self.recent.changed.connect(self.on_recent_changed)
-
-        self._trail_timer = QTimer(self)
-        self._trail_timer.setInterval(1000)
-        self._trail_timer.timeout.connect(self.on_trail_timer)
-        self._trail_timer.start()
-
-        from kctool.ui.i18n import language
-
-        language().changed.connect(self.retranslate)
-        self.retranslate()
-        self.on_recent_changed(self.recent.paths())
-        from kctool.ui.map.extras import attach_extras  # follow, measure, full screen, map-name check
-
-        self.view.map_extras = attach_extras(self)
+        return status
 
     # -- text -----------------------------------------------------------------------------------
     def on_act_legend_triggered(self, _checked: bool) -> None:

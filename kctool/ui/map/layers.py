@@ -709,6 +709,9 @@ class LabelLayer(MapLayer):
         return idx if idx.size <= style.LABEL_MAX_POINTS else None
 
     def paint(self, p: QPainter, *args: object) -> None:
+        """The labels of the points in view, thinned by priority on one overlap grid (vehicles'
+        boxes, then picks, then points): one function because the grid, the reserved boxes and
+        the per-label loop share their state and it runs on every label frame."""
         self.last_count = 0
         #: the labels the last paint drew: point id → box in device px from the view's corner
         self.last_rects: dict[str, QRectF] = {}

@@ -502,6 +502,9 @@ class PickOverlay(PixelItem):
         self._outlined(p, head, spec)
 
     def paint(self, p: QPainter, *args: object) -> None:
+        """Every pick in one pass (path, flags with their labels, pose, spot, ring): long because
+        it is one straight sequence of small drawings sharing the device transform, not for
+        any branching."""
         p.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         t = p.transform()
         if len(self.path_xy) >= 2:

@@ -72,6 +72,56 @@ def test_a_large_map_loads_while_the_event_loop_keeps_running(panel, qtbot, big_
     assert "50000 points" in panel.info.text()
 
 
+def test_a_large_maps_layers_are_built_while_the_event_loop_runs(panel, qtbot, big_map, monkeypatch) -> None:  # noqa: ANN001
+    """Showing the 50k map does not block the GUI: its drawing data (curve tiles and their paths,
+    arrows, labels, areas) is built in the worker while the GUI thread keeps turning its event
+    loop, and the first whole-map frame after it is shown tessellates no curve on the GUI thread."""
+    import threading
+
+    from kctool.ui.map import layers
+    from kctool.ui.map import loader as loader_module
+
+    gui = threading.get_ident()
+    spans: list[tuple[int, float, float]] = []  # (thread, start, end) of each prepare_map
+    real_prepare = loader_module.prepare_map
+
+    def timed_prepare(site, **kw):  # noqa: ANN001, ANN202
+        start = time.monotonic()
+        try:
+            return real_prepare(site, **kw)
+        finally:
+            spans.append((threading.get_ident(), start, time.monotonic()))
+
+    monkeypatch.setattr(loader_module, "prepare_map", timed_prepare)
+    tessellated_on_gui: list[int] = []
+    real_tile = layers.CurveTiles.tile
+
+    def counted_tile(self, step, k):  # noqa: ANN001, ANN202
+        if threading.get_ident() == gui and k not in self.built.get(step, {}):
+            tessellated_on_gui.append(k)
+        return real_tile(self, step, k)
+
+    monkeypatch.setattr(layers.CurveTiles, "tile", counted_tile)
+    turns: list[float] = []
+    beat = QTimer()
+    beat.setInterval(0)  # a turn of the GUI thread's event loop
+    beat.timeout.connect(lambda: turns.append(time.monotonic()))
+    beat.start()
+    try:
+        with qtbot.waitSignal(panel.view.map_loaded, timeout=60_000):
+            panel.open_file(big_map)
+    finally:
+        beat.stop()
+    assert len(panel.view.site.points) == 50_000
+    [(thread, start, end)] = spans
+    assert thread != gui  # built in the worker
+    during = [t for t in turns if start <= t <= end]
+    assert len(during) >= 10, (len(during), end - start)  # the event loop ran while the layers were built
+    panel.view.grab()  # the first frame of the whole map
+    assert panel.view.curves.last_level in layers.CurveLayer.PREBUILT
+    assert tessellated_on_gui == []
+
+
 def test_cancel_stops_the_load_and_keeps_the_map_shown(panel, qtbot, big_map) -> None:  # noqa: ANN001
     _loaded(panel, qtbot, WAREHOUSE)
     before = panel.view.site
