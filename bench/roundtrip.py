@@ -1,43 +1,55 @@
 """Round trips through session + simulator over loopback UDP, against a raw UDP echo.
 
-    python3 bench/roundtrip.py            # about 40 s
-    python3 bench/roundtrip.py --quick    # about 15 s, for development
+    python3 bench/roundtrip.py            # about 80 s
+    python3 bench/roundtrip.py --quick    # about 30 s, for development
     python3 bench/roundtrip.py --json
 
-Both peers — a raw echo (`socket.recvfrom` / `sendto`, nothing else) and `kctool sim --ready`
-— run in their own processes, as a controller does, and both stay up for the whole run. The
-subject (a 0x17 exchange through `BlockingClient`: session core, simulator core, codec both
-ways) and the baseline (a raw socket client against the echo, the same 28-byte request) are
-interleaved in small blocks, so both see the same machine; each line prints min and median of
-the per-exchange wall times and the time the subject adds over the baseline.
+The peers run in their own processes, as a controller does, and stay up for the whole run: a
+raw echo (`recvfrom` / `sendto`, nothing else), a raw responder (the same loop, answering with a
+0x17 reply prepared once, only the sequence number copied in: what the session needs to see a
+reply, at the cost of an echo), and `kctool sim --ready` as a user starts it, support log file
+included (in a temporary folder, KCTOOL_LOG_DIR). The client side is `BlockingClient` with the
+CLI's logging set up the same way, or a raw socket. Every subject is interleaved with the
+baseline in small blocks, so all see the same machine; each line prints min and median of the
+per-exchange wall times and the time the subject adds over the baseline.
 
-1. **Paced** at the controller's 50 ms (one exchange per 51 ms slot): what a client polling a
-   real controller sees. Goal (issue 18): session + simulator add ≤ 0.3 ms (median).
+1. **Paced** at the controller's 50 ms (one exchange per 51 ms slot, the caller waiting between
+   requests): what a client polling a real controller sees. Goal (issue 18): session +
+   simulator add ≤ 0.3 ms (median) over the raw client ↔ raw echo round trip.
 2. **Back-to-back** (the next exchange as soon as the previous reply is in; the session's
    pacing slot is opened at once by a clock that jumps 50 ms between requests — the RTT itself
-   is timed with `perf_counter`): the Python work without the idle wake-ups. Reported, with the
-   raw echo's own paced − back-to-back difference, which is what idle pacing costs any UDP
-   peer on this machine (not our code).
-3. **2048-segment 0xF5 upload** at 50 ms pacing (bench/upload.py's task: 69 packets) against its
-   real floor: 68 × 50 ms between the first and the last packet, plus one round trip (the
-   paced median measured in 1.). Goal: ≤ the floor + 2 %.
-4. **20 Hz polling** 0x17/0x15/0xAF for --duration s: a reply that misses its 50 ms slot is a
+   is timed with `perf_counter`): the same work without the idle time. Reported.
+3. **Where the paced time goes** (printed under a MISS, and always with --json): the same
+   interleaved run also times the raw client against the simulator (what the simulator
+   process adds) and the session against the raw responder (what the client side adds), and
+   the simulator in a thread of the client's process (the layout the GUI and the tests use),
+   for comparison. Then, in process and sans-I/O, the Python work of each half back to back,
+   after 51 ms asleep and after 51 ms of busy spinning, and the cold run's pieces.
+4. **2048-segment 0xF5 upload** at 50 ms pacing (bench/upload.py's task: 69 packets) against a
+   raw client's paced upload to the echo (68 × 50 ms + its round trips). Goal: ≤ 1.02 ×.
+5. **20 Hz polling** 0x17/0x15/0xAF for --duration s: a reply that misses its 50 ms slot is a
    missed deadline. Goal: 0 missed.
+6. **Python work per exchange**, in process (session core for the client, simulator core for
+   the peer), hot. Goal: ≤ 25.5 µs, half the ~51 µs issue 18 measured (client ~24, sim ~27).
 
-5. **Python work per exchange**, in process (sans-I/O: session core for the client, simulator
-   core for the peer), hot and after evicting the CPU caches. Goal: ≤ 25.5 µs hot, half the
-   ~51 µs issue 18 measured (client ~24, simulator ~27).
+What was measured on this machine (2 vCPUs of a shared KVM host) while writing this bench:
 
-Where the paced time goes (measured on this machine while writing this bench): the same
-simulator code takes ~30 µs per datagram back to back and ~240 µs paced — the server's
-receive-handle-send, timed inside the process. Nothing else runs in between; the difference is
-the CPU caches (and branch predictors) other processes filled during the 50 ms of idle time,
-which the in-process "after cache eviction" line reproduces (~100-130 µs per side instead of
-~12-16 µs). A raw echo touches far less memory per datagram, so its own paced penalty is
-~0.14 ms. That part of the paced figure shrinks only with less Python per exchange, which is
-what the hot line tracks.
+- The idle wake-up is not where the time goes. The raw echo pays ~0.1 ms for pacing (its
+  paced − back-to-back), and so does every other peer; it is in the baseline.
+- The GIL is not either: the simulator runs in its own process, whose other thread sleeps.
+  In a thread of the client's process the round trip is shorter, not longer.
+- The log file was: `kctool sim` wrote its per-request line (a LogRecord, the local time, the
+  handler's rollover check, a write) before sending the reply, ~0.25 ms paced; the CLI's
+  client wrote 'sent' and 'reply' lines between request and reply, ~0.4 ms paced. Both are now
+  written after the I/O (kctool/session/deferred_log.py).
+- What is left is Python code running cold. The same in-process work takes 5-8 × longer after
+  51 ms of *busy spinning* as after none, as much as after 51 ms asleep: nothing in our
+  processes runs in between, the host's other tenants refill the caches and branch predictors
+  of our vCPU (a minimal echo has little code to reload; the session and simulator halves run
+  a codec, a handler and a few dozen functions each). Per exchange that is ~20-25 µs of hot
+  Python per side, ~0.15-0.3 ms per side cold. It shrinks only with less code per exchange.
 
-Every line says its goal and PASS or MISS.
+Every line says its goal and PASS, MISS or (reported).
 """
 
 from __future__ import annotations
@@ -45,12 +57,16 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import logging
+import os
 import select
 import socket
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -65,37 +81,58 @@ import upload  # noqa: E402
 
 QUICK = "--quick" in sys.argv
 SLOT = 0.051  # s: one exchange per pacing slot (the controller's 50 ms, and a little)
-PACED_ROUNDS, PACED_BLOCK = (8, 5) if QUICK else (20, 10)
+PACED_ROUNDS, PACED_BLOCK = (6, 5) if QUICK else (14, 8)
 B2B_ROUNDS, B2B_BLOCK = (10, 50) if QUICK else (30, 100)
 GOAL_ADDED_MS = 0.3
 GOAL_UPLOAD = 1.02
 GOAL_WORK_US = 25.5
 
-ECHO = """
+#: the raw peer: echoes the datagram, or (argv "reply") answers with the reply it was given once,
+#: the request's sequence number copied in (bytes 0x12-0x13) — two slices, no decoding
+PEER = """
 import socket, sys
+reply = bytes.fromhex(sys.argv[1]) if len(sys.argv) > 1 else None
 s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
 s.bind(("127.0.0.1", 0))
 print(s.getsockname()[1], flush=True)
+if reply is None:
+    while True:
+        d, a = s.recvfrom(2048)
+        s.sendto(d, a)
+head, tail = reply[:0x12], reply[0x14:]
 while True:
     d, a = s.recvfrom(2048)
-    s.sendto(d, a)
+    s.sendto(head + d[0x12:0x14] + tail, a)
 """
 
 
+def _canned_reply() -> bytes:
+    from kctool.sim import SimConfig, Simulator
+
+    sim = Simulator(SimConfig(ready=True))
+    return sim.receive_datagram(p.encode_request(0x17, sequence=1), ("127.0.0.1", 1), 0.0)[0].data
+
+
 @contextlib.contextmanager
-def peers():
-    """The raw echo and `kctool sim --ready` in their own processes: {"echo": addr, "sim": addr}."""
+def peers(log_dir: str) -> Iterator[dict]:
+    """The raw echo, the raw responder and `kctool sim --ready` in their own processes, and a
+    SimServer in a thread of this one: {"echo": addr, "responder": addr, "sim": addr, "thread": addr}."""
+    from kctool.sim import SimConfig, SimServer
+
     procs = []
+    env = dict(os.environ, KCTOOL_LOG_DIR=log_dir)
     try:
-        echo = subprocess.Popen([sys.executable, "-c", ECHO], stdout=subprocess.PIPE, text=True)
-        procs.append(echo)
+        for args in ([], [_canned_reply().hex()]):
+            procs.append(subprocess.Popen([sys.executable, "-c", PEER, *args], stdout=subprocess.PIPE, text=True))
         sim = subprocess.Popen([sys.executable, "-m", "kctool", "sim", "--port", "0", "--ready", "--no-prompt"],
-                               cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+                               cwd=ROOT, env=env, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         procs.append(sim)
-        echo_port = int(echo.stdout.readline())
+        echo_port, responder_port = (int(proc.stdout.readline()) for proc in procs[:2])
         banner = sim.stdout.readline()
         sim_port = int(banner.split("127.0.0.1:")[1].split()[0].rstrip(",;"))
-        yield {"echo": ("127.0.0.1", echo_port), "sim": ("127.0.0.1", sim_port)}
+        with SimServer(SimConfig(ready=True), ports=[0]) as in_thread:
+            yield {"echo": ("127.0.0.1", echo_port), "responder": ("127.0.0.1", responder_port),
+                   "sim": ("127.0.0.1", sim_port), "thread": in_thread.addresses[0]}
     finally:
         for proc in procs:
             proc.terminate()
@@ -121,117 +158,261 @@ def _wait_until(t: float) -> None:
         time.sleep(0.0005)
 
 
-def _raw_block(sock: socket.socket, addr, msg: bytes, n: int, paced: bool) -> list[float]:
-    out = []
-    for _ in range(n):
-        t_next = time.perf_counter() + SLOT
-        t0 = time.perf_counter()
-        sock.sendto(msg, addr)
-        sock.recvfrom(2048)
-        out.append(time.perf_counter() - t0)
-        if paced:
-            _wait_until(t_next)
-    return out
+class RawClient:
+    """A socket, `sendto` and `recvfrom`: the baseline's client."""
+
+    def __init__(self, addr) -> None:
+        self.addr, self.msg = addr, p.encode_request(0x17, sequence=1)
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.settimeout(1.0)
+
+    def exchange(self) -> None:
+        self.sock.sendto(self.msg, self.addr)
+        self.sock.recvfrom(2048)
+
+    def close(self) -> None:
+        self.sock.close()
 
 
-def _session_block(client: BlockingClient, clock: JumpClock | None, n: int, paced: bool) -> list[float]:
-    out = []
-    for _ in range(n):
-        t_next = time.perf_counter() + SLOT
-        if clock is not None:
-            clock.jump()
-        t0 = time.perf_counter()
-        ex = client.request(0x17)
-        out.append(time.perf_counter() - t0)
+class SessionClient:
+    """`BlockingClient.request(0x17)`, checked; `clock` jumps a slot per request when given."""
+
+    def __init__(self, addr, clock: JumpClock | None) -> None:
+        profile = ConnectionProfile.single(*addr, pacing_ms=50, read_retries=0)
+        self.clock = clock
+        self.client = BlockingClient(profile, **({"clock": clock} if clock else {}))
+
+    def exchange(self) -> None:
+        if self.clock is not None:
+            self.clock.jump()
+        ex = self.client.request(0x17)
         if ex.reply is None or ex.reply.exec_code != 0:
-            raise SystemExit("the simulator did not answer 0x17 correctly")
+            raise SystemExit("the peer did not answer 0x17 correctly")
+
+    def close(self) -> None:
+        self.client.close()
+
+
+def _block(fn: Callable[[], None], n: int, paced: bool) -> list[float]:
+    out = []
+    for _ in range(n):
+        t_next = time.perf_counter() + SLOT
+        t0 = time.perf_counter()
+        fn()
+        out.append(time.perf_counter() - t0)
         if paced:
             _wait_until(t_next)
     return out
 
 
-def interleaved(addrs: dict, paced: bool) -> dict:
-    """Raw and session blocks alternating; per-exchange wall times of each."""
+#: (name, client kind, peer): the baseline first, the subject second
+CASES = (("baseline", "raw", "echo"), ("subject", "session", "sim"), ("raw_to_sim", "raw", "sim"),
+         ("session_to_responder", "session", "responder"), ("sim_in_thread", "session", "thread"))
+
+
+def interleaved(addrs: dict, paced: bool) -> dict[str, list[float]]:
+    """Every case in blocks, rotating who goes first; per-exchange wall times of each."""
     rounds, block = (PACED_ROUNDS, PACED_BLOCK) if paced else (B2B_ROUNDS, B2B_BLOCK)
-    msg = p.encode_request(0x17, sequence=1)
-    clock = None if paced else JumpClock()
-    profile = ConnectionProfile.single(*addrs["sim"], pacing_ms=50, read_retries=0)
-    raw: list[float] = []
-    ours: list[float] = []
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as sock, \
-            BlockingClient(profile, **({"clock": clock} if clock else {})) as client:
-        sock.settimeout(1.0)
-        _raw_block(sock, addrs["echo"], msg, 5, paced)  # warm both paths
-        _session_block(client, clock, 5, paced)
+    clients = {name: (RawClient(addrs[peer]) if kind == "raw" else SessionClient(addrs[peer], None if paced
+                                                                                 else JumpClock()))
+               for name, kind, peer in CASES}
+    times: dict[str, list[float]] = {name: [] for name in clients}
+    try:
+        for c in clients.values():
+            _block(c.exchange, 5, paced)  # warm every path
+        names = list(clients)
         for r in range(rounds):
-            first_raw = r % 2 == 0  # alternate who goes first
-            for kind in (("raw", "ours") if first_raw else ("ours", "raw")):
-                if kind == "raw":
-                    raw += _raw_block(sock, addrs["echo"], msg, block, paced)
-                else:
-                    ours += _session_block(client, clock, block, paced)
-    return {"raw": raw, "ours": ours}
+            for name in names[r % len(names):] + names[:r % len(names)]:
+                times[name] += _block(clients[name].exchange, block, paced)
+    finally:
+        for c in clients.values():
+            c.close()
+    return times
 
 
-# -- in process: the Python work per exchange, hot and with the caches cold -----------------------
+# -- in process: the Python work of each half, hot, after idle, after spinning -------------------
 
-def _in_process() -> dict:
-    """Client (session core) and simulator (core) halves of one 0x17 exchange, sans-I/O, in
-    process CPU time: hot (back to back), and after evicting the CPU caches (64 MB touched),
-    which is what a paced exchange meets on a machine where other processes ran for 50 ms."""
-    from kctool.session.core import Session
-    from kctool.sim import SimConfig, Simulator, SiteView
+class Halves:
+    """Client (session core) and simulator (core) halves of one 0x17 exchange, sans-I/O. Log
+    lines are deferred as the adapters do and written outside the timed part (`flush`)."""
 
-    sim = Simulator(SimConfig(ready=True), site=SiteView.load())
-    session = Session(ConnectionProfile.single("127.0.0.1", 17800, pacing_ms=50))
-    peer, me = ("127.0.0.1", 17800), ("127.0.0.1", 40000)
-    clock = [1000.0]
-    replies: dict[bytes, bytes] = {}
-    request = p.encode_request(0x17, sequence=1)
+    def __init__(self) -> None:
+        from kctool.session.core import Session
+        from kctool.sim import SimConfig, Simulator, SiteView
 
-    def client() -> None:
-        session.request(0x17, now=clock[0])
-        data = session.datagrams_to_send(clock[0])[0][0]
-        reply = replies.get(data[0x12:0x14])
+        self.sim = Simulator(SimConfig(ready=True), site=SiteView.load())
+        self.session = Session(ConnectionProfile.single("127.0.0.1", 17800, pacing_ms=50))
+        self.sim.lines.defer = self.session.lines.defer = True
+        self.peer, self.me = ("127.0.0.1", 17800), ("127.0.0.1", 40000)
+        self.now = 1000.0
+        self.replies: dict[bytes, bytes] = {}
+        self.request = p.encode_request(0x17, sequence=1)
+        for _ in range(66000):  # every sequence number once: the client's replies come from a cache
+            self.client()
+        self.flush()
+
+    def client(self) -> None:
+        s, now = self.session, self.now
+        s.request(0x17, now=now)
+        data = s.datagrams_to_send(now)[0][0]
+        reply = self.replies.get(data[0x12:0x14])
         if reply is None:
-            reply = replies[data[0x12:0x14]] = sim.receive_datagram(data, me, clock[0])[0].data
-        session.receive_datagram(reply, peer, clock[0])
-        session.events()
-        clock[0] += SLOT
-        session.handle_timer(clock[0])
+            reply = self.replies[data[0x12:0x14]] = self.sim.receive_datagram(data, self.me, now)[0].data
+        s.receive_datagram(reply, self.peer, now)
+        s.events()
+        self.now += SLOT
+        s.handle_timer(self.now)
 
-    def simulator() -> None:
-        clock[0] += SLOT
-        sim.receive_datagram(request, me, clock[0])
-        sim.handle_timer(clock[0])
+    def simulator(self) -> None:
+        self.now += SLOT
+        self.sim.receive_datagram(self.request, self.me, self.now)
+        self.sim.handle_timer(self.now)
 
-    for _ in range(66000):  # every sequence number once: the client's replies come from a cache
-        client()
-    buf = bytearray(64 * 1024 * 1024)
+    def flush(self) -> None:
+        self.sim.lines.flush()
+        self.session.lines.flush()
 
-    def timed(fn, cold: bool, n: int) -> list[float]:
-        out = []
-        for _ in range(n):
-            if cold:
-                buf[::64] = bytes(len(buf) // 64)
+
+def _spin(seconds: float) -> None:
+    end = time.perf_counter() + seconds
+    while time.perf_counter() < end:
+        pass
+
+
+@contextlib.contextmanager
+def cores_not_logging() -> Iterator[None]:
+    """The session's and the simulator's loggers above their per-exchange levels: the cores'
+    work alone (the adapters write those lines after the I/O; `log_lines` times them)."""
+    loggers = [logging.getLogger(name) for name in ("kctool.session", "kctool.sim")]
+    levels = [lg.level for lg in loggers]
+    for lg in loggers:
+        lg.setLevel(logging.WARNING)
+    try:
+        yield
+    finally:
+        for lg, level in zip(loggers, levels):
+            lg.setLevel(level)
+
+
+def log_lines(halves: Halves, n: int = 200) -> dict:
+    """What writing the deferred lines of one exchange costs, hot, through the CLI's log file
+    (process CPU time): the client's 'sent' and 'reply' lines, the simulator's request line."""
+    out = {}
+    for name, lines in (("client", halves.session.lines), ("simulator", halves.sim.lines)):
+        fn = getattr(halves, name)
+        spent = 0.0
+        for _ in range(5):
+            for _ in range(n // 5):
+                fn()
+            count = lines.pending
             t = time.process_time()
-            fn()
-            out.append(time.process_time() - t)
-        return out
+            halves.flush()
+            spent += time.process_time() - t
+        out[name] = {"us_per_exchange": spent / n * 1e6, "lines_per_exchange": count / (n // 5)}
+    return out
 
+
+def python_work(halves: Halves) -> dict:
+    """Per half: hot (blocks of 200, process CPU time), and single calls back to back, after
+    51 ms asleep and after 51 ms of busy spinning (wall time, interleaved). Without writing
+    log lines (cores_not_logging)."""
     res = {}
-    for name, fn in (("client", client), ("simulator", simulator)):
+    n = 12 if QUICK else 40
+    for name in ("client", "simulator"):
+        fn = getattr(halves, name)
         hot = []
-        for _ in range(5 if QUICK else 15):  # blocks of 200, the minimum block mean is the figure
+        for _ in range(5 if QUICK else 15):
             t = time.process_time()
             for _ in range(200):
                 fn()
             hot.append((time.process_time() - t) / 200)
-        cold = timed(fn, True, 50 if QUICK else 150)
+            halves.flush()
+        single: dict[str, list[float]] = {"back_to_back": [], "after_sleep": [], "after_spin": []}
+        for _ in range(n):
+            for mode in single:
+                if mode == "after_sleep":
+                    time.sleep(SLOT)
+                elif mode == "after_spin":
+                    _spin(SLOT)
+                else:
+                    fn()
+                t = time.perf_counter()
+                fn()
+                single[mode].append(time.perf_counter() - t)
+                halves.flush()
         res[name] = {"hot_min_us": min(hot) * 1e6, "hot_median_us": statistics.median(hot) * 1e6,
-                     "cold_median_us": statistics.median(cold) * 1e6}
+                     **{f"{mode}_median_us": statistics.median(xs) * 1e6 for mode, xs in single.items()}}
     return res
 
+
+@contextlib.contextmanager
+def _timed_pieces(targets: list[tuple[object, str, str]], into: dict[str, list[float]]) -> Iterator[None]:
+    """Wrap each (owner, attribute) with a perf_counter timer appending to into[label]."""
+    saved = []
+    for owner, attr, label in targets:
+        get = owner.__getitem__ if isinstance(owner, dict) else lambda a, o=owner: getattr(o, a)
+        fn = get(attr)
+
+        def timed(*a, _fn=fn, _label=label, **kw):
+            t = time.perf_counter()
+            try:
+                return _fn(*a, **kw)
+            finally:
+                into.setdefault(_label, []).append(time.perf_counter() - t)
+
+        saved.append((owner, attr, fn))
+        if isinstance(owner, dict):
+            owner[attr] = timed
+        else:
+            setattr(owner, attr, timed)
+    try:
+        yield
+    finally:
+        for owner, attr, fn in reversed(saved):
+            if isinstance(owner, dict):
+                owner[attr] = fn
+            else:
+                setattr(owner, attr, fn)
+
+
+def cold_pieces(halves: Halves) -> dict[str, dict[str, float]]:
+    """Each half after 51 ms asleep with its main pieces timed (a timer per call adds ~0.2 µs):
+    median µs per piece, and the whole half."""
+    import kctool.protocol as proto
+    import kctool.sim.core as simcore
+    from kctool.session.core import Session
+    from kctool.sim.core import Simulator
+
+    pieces = {
+        "client": [(Session, "request", "Session.request (encode, queue, send slot)"),
+                   (proto, "build_datagram", "  of which the request's bytes"),
+                   (Session, "receive_datagram", "Session.receive_datagram (match, decode, events)"),
+                   (proto, "decode", "  of which decode (the 0x17 reply)"),
+                   (Session, "events", "Session.events"), (Session, "handle_timer", "Session.handle_timer")],
+        "simulator": [(Simulator, "_advance", "vehicle brought up to date (idle step)"),
+                      (simcore, "check_header", "header check"),
+                      (simcore.HANDLERS, 0x17, "0x17 handler (the reply's values)"),
+                      (Simulator, "_encode", "reply encode"), (Simulator, "_see_auth", "auth code count"),
+                      (Simulator, "handle_timer", "handle_timer")],
+    }
+    out = {}
+    for name, targets in pieces.items():
+        fn = getattr(halves, name)
+        into: dict[str, list[float]] = {}
+        whole = []
+        with _timed_pieces(targets, into):
+            for _ in range(12 if QUICK else 40):
+                time.sleep(SLOT)
+                t = time.perf_counter()
+                fn()
+                whole.append(time.perf_counter() - t)
+                halves.flush()
+        out[name] = {"whole": statistics.median(whole) * 1e6,
+                     **{label: statistics.median(xs) * 1e6 for label, xs in into.items()}}
+    return out
+
+
+# -- the upload, the polling ----------------------------------------------------------------------
 
 def raw_upload(addr, packets: int, pacing_s: float) -> float:
     """The baseline upload: `packets` datagrams to the raw echo, one per pacing slot (the same
@@ -247,10 +428,6 @@ def raw_upload(addr, packets: int, pacing_s: float) -> float:
             sock.sendto(msg, addr)
             sock.recvfrom(2048)
         return time.monotonic() - t0
-
-
-def _ms(xs: list[float]) -> tuple[float, float]:
-    return min(xs) * 1000, statistics.median(xs) * 1000
 
 
 def polling(addr, duration: float) -> dict:
@@ -273,16 +450,83 @@ def polling(addr, duration: float) -> dict:
             "rate_hz": sent / elapsed}
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--duration", type=float, default=5.0 if QUICK else 15.0, help="polling phase, seconds")
-    ap.add_argument("--quick", action="store_true", help="fewer rounds")
-    ap.add_argument("--json", action="store_true")
-    args = ap.parse_args()
+# -- report ---------------------------------------------------------------------------------------
 
+def _ms(xs: list[float]) -> tuple[float, float]:
+    return min(xs) * 1000, statistics.median(xs) * 1000
+
+
+def rtt_rows(times: dict[str, list[float]]) -> dict:
+    base_min, base_med = _ms(times["baseline"])
+    rows = {}
+    for name, xs in times.items():
+        lo, med = _ms(xs)
+        rows[name] = {"min_ms": lo, "median_ms": med, "added_min_ms": lo - base_min,
+                      "added_median_ms": med - base_med, "n": len(xs)}
+    return rows
+
+
+def verdict(ok: bool) -> str:
+    return "PASS" if ok else "MISS"
+
+
+def print_rtt(label: str, rows: dict, goal: float | None) -> None:
+    s, b = rows["subject"], rows["baseline"]
+    added = f"{s['added_min_ms']:7.3f}/{s['added_median_ms']:.3f}ms"
+    tail = (f"added median ≤ {goal} ms  {verdict(s['added_median_ms'] <= goal)}" if goal is not None
+            else "(reported)")
+    print(f"{label:<42} {s['min_ms']:7.3f}/{s['median_ms']:.3f}ms {b['min_ms']:7.3f}/{b['median_ms']:.3f}ms "
+          f"{added:>17}  {tail}")
+
+
+def print_breakdown(res: dict) -> None:
+    """Where the paced time goes, measured (printed under a MISS)."""
+    paced, b2b = res["rtt"]["paced"], res["rtt"]["back_to_back"]
+    print("  where the paced round trip goes (medians, ms; the same interleaved run):")
+    rows = (("baseline", "raw client ↔ raw echo (the baseline)"),
+            ("raw_to_sim", "raw client ↔ kctool sim: the simulator process adds"),
+            ("session_to_responder", "BlockingClient ↔ raw responder: the client side adds"),
+            ("subject", "BlockingClient ↔ kctool sim: together they add"),
+            ("sim_in_thread", "BlockingClient ↔ SimServer thread in the client's process"))
+    for key, text in rows:
+        r, q = paced[key], b2b[key]
+        extra = "" if key == "baseline" else f"  +{r['added_median_ms']:.3f} (back-to-back +{q['added_median_ms']:.3f})"
+        print(f"    {text:<58} {r['median_ms']:.3f}{extra}")
+    parts = paced["raw_to_sim"]["added_median_ms"] + paced["session_to_responder"]["added_median_ms"]
+    print(f"    {'the two sides added separately, summed':<58} +{parts:.3f}")
+    print(f"    {'idle pacing costs the raw echo itself (paced − back-to-back)':<58} "
+          f"{paced['baseline']['median_ms'] - b2b['baseline']['median_ms']:+.3f}  (in the baseline)")
+    print("  the same Python in process, sans-I/O (µs, median per call):")
+    for side, w in res["python_work"].items():
+        print(f"    {side:<10} back to back {w['back_to_back_median_us']:6.1f}   after 51 ms asleep "
+              f"{w['after_sleep_median_us']:6.1f}   after 51 ms busy spinning {w['after_spin_median_us']:6.1f}")
+    print("  after 51 ms asleep, piece by piece (µs, median; a timer per piece):")
+    for side, pieces in res["cold_pieces"].items():
+        print(f"    {side}: whole half {pieces['whole']:.1f}")
+        for label, us in pieces.items():
+            if label != "whole":
+                print(f"      {label:<52} {us:6.1f}")
+    work = res["python_work"].values()
+    spin = sum(w["after_spin_median_us"] for w in work)
+    sleep = sum(w["after_sleep_median_us"] for w in work)
+    hot = sum(w["back_to_back_median_us"] for w in work)
+    if spin >= 0.7 * sleep:
+        print(f"  why the rest stays: after 51 ms of busy spinning the halves take {spin / hot:.1f}× their\n"
+              f"  back-to-back time, after 51 ms asleep {sleep / hot:.1f}×: it is not the idle state (no wake-up\n"
+              "  setting removes it) but the code each half runs — codec, handler, session bookkeeping, a\n"
+              "  few dozen Python functions — reloaded into caches and branch predictors that other\n"
+              "  work on the host used meanwhile. The raw echo runs three lines. What was ours (log writes\n"
+              "  between request and reply, the selector wrapper) is off the path; the rest shrinks\n"
+              "  only with less Python per exchange.")
+    else:
+        print(f"  after 51 ms of busy spinning the halves take {spin / hot:.1f}× their back-to-back time,\n"
+              f"  after 51 ms asleep {sleep / hot:.1f}×: here part of the paced cost is the idle state itself.")
+
+
+def measure(args: argparse.Namespace, log_dir: str) -> dict:
     task = upload.Task.new(0xF5, [dict(end_tag_id=(i % 2000) + 1, dx=1200, heading=0, speed=80)
                                   for i in range(upload.SEGMENTS)])
-    with peers() as addrs:
+    with peers(log_dir) as addrs:
         paced = interleaved(addrs, paced=True)
         b2b = interleaved(addrs, paced=False)
         poll = polling(addrs["sim"], args.duration)
@@ -291,55 +535,69 @@ def main() -> None:
             up = upload.one_run(task)
             uploads.append(up["wall_s"])
             raw_uploads.append(raw_upload(addrs["echo"], up["packets"], upload.PACING_MS / 1000))
-    work = _in_process()
-
-    rows = {}
-    for name, data in (("paced", paced), ("back_to_back", b2b)):
-        raw_min, raw_med = _ms(data["raw"])
-        our_min, our_med = _ms(data["ours"])
-        rows[name] = {"raw_min_ms": raw_min, "raw_median_ms": raw_med, "ours_min_ms": our_min,
-                      "ours_median_ms": our_med, "added_min_ms": our_min - raw_min,
-                      "added_median_ms": our_med - raw_med, "n": len(data["ours"])}
-    idle_cost = rows["paced"]["raw_median_ms"] - rows["back_to_back"]["raw_median_ms"]
-    rtt_s = rows["paced"]["ours_median_ms"] / 1000
+    with cores_not_logging():  # the warm-up's 66000 exchanges need not go to the log file
+        halves = Halves()
+    lines = log_lines(halves)
+    with cores_not_logging():
+        work, pieces = python_work(halves), cold_pieces(halves)
+    res = {"rtt": {"paced": rtt_rows(paced), "back_to_back": rtt_rows(b2b)}, "polling": poll,
+           "python_work": work, "cold_pieces": pieces, "log_lines": lines}
+    rtt_s = res["rtt"]["paced"]["subject"]["median_ms"] / 1000
     floor = (up["packets"] - 1) * upload.PACING_MS / 1000 + rtt_s
     wall = min(uploads)
-    result = {"rtt": rows, "raw_echo_idle_pacing_cost_ms": idle_cost, "polling": poll, "python_work": work,
-              "upload": {"packets": up["packets"], "wall_s": wall, "floor_s": floor, "ratio": wall / floor,
-                         "raw_wall_s": min(raw_uploads), "ratio_to_raw": wall / min(raw_uploads),
-                         "goal": GOAL_UPLOAD}}
+    res["upload"] = {"packets": up["packets"], "wall_s": wall, "floor_s": floor, "ratio": wall / floor,
+                     "raw_wall_s": min(raw_uploads), "ratio_to_raw": wall / min(raw_uploads), "goal": GOAL_UPLOAD}
+    return res
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--duration", type=float, default=5.0 if QUICK else 15.0, help="polling phase, seconds")
+    ap.add_argument("--quick", action="store_true", help="fewer rounds")
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory(prefix="kctool-bench-log-") as log_dir:
+        os.environ["KCTOOL_LOG_DIR"] = log_dir  # the client logs as the CLI does, into a throw-away folder
+        from kctool.support.logs import reset_for_tests, setup_logging
+
+        setup_logging(console_level=logging.WARNING)
+        try:
+            res = measure(args, log_dir)
+        finally:
+            reset_for_tests()  # closes the log file before the folder goes
     if args.json:
-        print(json.dumps(result, indent=2))
+        print(json.dumps(res, indent=2))
         return
+    report(res)
 
-    def verdict(ok: bool) -> str:
-        return "PASS" if ok else "MISS"
 
-    print(f"{'case':<40} {'ours min/med':>17} {'raw min/med':>17} {'added min/med':>17}  goal")
-    for name, label, goal in (("paced", "0x17 RTT, paced at 50 ms", GOAL_ADDED_MS),
-                              ("back_to_back", "0x17 RTT, back-to-back", None)):
-        r = rows[name]
-        added = f"{r['added_min_ms']:7.3f}/{r['added_median_ms']:.3f}ms"
-        tail = (f"added median ≤ {goal} ms  {verdict(r['added_median_ms'] <= goal)}" if goal is not None
-                else "reported (no goal)")
-        print(f"{label:<40} {r['ours_min_ms']:7.3f}/{r['ours_median_ms']:.3f}ms "
-              f"{r['raw_min_ms']:7.3f}/{r['raw_median_ms']:.3f}ms {added:>17}  {tail}")
-    print(f"{'raw echo: paced − back-to-back median':<40} {idle_cost:16.3f}ms {'':>17} {'':>17}  "
-          "what idle pacing costs any UDP peer here (reported)")
-    u = result["upload"]
-    print(f"{'2048-segment 0xF5 upload, 50 ms pacing':<40} {u['wall_s']:16.3f}s {u['floor_s']:16.3f}s "
+def report(res: dict) -> None:
+    print(f"(Python {sys.version.split()[0]}, {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.2f}, "
+          f"{'--quick' if QUICK else 'full'} run; ms are wall time per exchange, min/median)")
+    print(f"{'case':<42} {'ours min/med':>17} {'raw min/med':>17} {'added min/med':>17}  goal")
+    print_rtt("0x17 RTT, paced at 50 ms", res["rtt"]["paced"], GOAL_ADDED_MS)
+    if res["rtt"]["paced"]["subject"]["added_median_ms"] > GOAL_ADDED_MS:
+        print_breakdown(res)
+    print_rtt("0x17 RTT, back-to-back", res["rtt"]["back_to_back"], None)
+    u = res["upload"]
+    print(f"{'2048-segment 0xF5 upload, 50 ms pacing':<42} {u['wall_s']:16.3f}s {u['floor_s']:16.3f}s "
           f"{u['ratio']:16.3f}×  vs the floor {u['packets'] - 1} × 50 ms + one RTT (reported)")
-    print(f"{'  the same, vs raw paced sends to the echo':<40} {u['wall_s']:16.3f}s {u['raw_wall_s']:16.3f}s "
+    print(f"{'  the same, vs raw paced sends to the echo':<42} {u['wall_s']:16.3f}s {u['raw_wall_s']:16.3f}s "
           f"{u['ratio_to_raw']:16.3f}×  ≤ {GOAL_UPLOAD}× the raw client's upload  "
           f"{verdict(u['ratio_to_raw'] <= GOAL_UPLOAD)}")
+    work = res["python_work"]
     total_hot = work["client"]["hot_min_us"] + work["simulator"]["hot_min_us"]
     for side in ("client", "simulator"):
         w = work[side]
-        print(f"{'Python per exchange, ' + side:<40} {w['hot_min_us']:8.1f}/{w['hot_median_us']:.1f}µs "
-              f"{'':>17} {w['cold_median_us']:14.1f}µs  hot min/median; after cache eviction (right)")
-    print(f"{'Python per exchange, both sides (hot)':<40} {total_hot:15.1f}µs {'':>17} {'':>17}  "
+        print(f"{'Python per exchange, ' + side:<42} {w['hot_min_us']:8.1f}/{w['hot_median_us']:.1f}µs "
+              f"{'':>17} {w['after_sleep_median_us']:14.1f}µs  hot min/median; after 51 ms asleep (right)")
+    print(f"{'Python per exchange, both sides (hot)':<42} {total_hot:15.1f}µs {'':>17} {'':>17}  "
           f"≤ {GOAL_WORK_US} µs (half the 51 µs of issue 18)  {verdict(total_hot <= GOAL_WORK_US)}")
-    print(f"{'20 Hz polling 0x17/0x15/0xAF, missed':<40} {poll['missed']:>17} {poll['requests']:>13} req "
+    for side, lg in res["log_lines"].items():
+        print(f"{'  + its log lines, ' + side:<42} {lg['us_per_exchange']:15.1f}µs {'':>17} {'':>17}  "
+              f"{lg['lines_per_exchange']:.0f} line(s) to the log file, written after the I/O (reported)")
+    poll = res["polling"]
+    print(f"{'20 Hz polling 0x17/0x15/0xAF, missed':<42} {poll['missed']:>17} {poll['requests']:>13} req "
           f"{poll['worst_rtt_ms']:14.2f}ms  0 missed  {verdict(poll['missed'] == 0)} "
           f"({poll['rate_hz']:.1f} req/s, worst RTT, {poll['duration_s']:.0f} s)")
 

@@ -142,12 +142,18 @@ class Session:
             raise LocalProtocolError(f"retries must be 0 or more, got {retries}")
         body = dict(body or {})
         seq = self.next_sequence()
-        datagram = p.encode_request(cmd, body, sequence=seq, auth_code=self.profile.auth_code,
-                                    keep_counts=keep_counts, unchecked=unchecked, overrides=overrides)
+        if cmd.request is None and not body and not overrides:  # a query without data (0x17 …): the header
+            datagram = p.build_datagram(cmd.code, p.REQUEST, b"", sequence=seq, auth_code=self.profile.auth_code)
+        else:
+            datagram = p.encode_request(cmd, body, sequence=seq, auth_code=self.profile.auth_code,
+                                        keep_counts=keep_counts, unchecked=unchecked, overrides=overrides)
         ex = Exchange(next(self._ids), cmd, body, self.profile.endpoint_for(cmd), seq, datagram, now,
                       (timeout_ms or self.profile.timeout_ms) / 1000.0, retries, tag)
         lane = self._urgent if urgent else self._queues
-        lane.setdefault(ex.endpoint, deque()).append(ex)
+        q = lane.get(ex.endpoint)
+        if q is None:
+            q = lane[ex.endpoint] = deque()
+        q.append(ex)
         self._pump(now)
         return ex
 

@@ -50,6 +50,11 @@ class DeferredLog:
     def pending(self) -> int:
         return len(self._lines)
 
+    def flush_if_older(self, seconds: float) -> None:
+        """`flush()` if the oldest kept line is `seconds` old or more."""
+        if self._lines and time.time() - self._lines[0][0] >= seconds:
+            self.flush()
+
     def flush(self) -> None:
         """Write the kept lines in order, each with the time it was made."""
         if not self._lines:

@@ -20,6 +20,10 @@ from kctool.session.profile import ConnectionProfile
 from kctool.transport.resolve import open_socket, resolved
 
 
+#: session log lines wait at most about this long for an idle moment (s)
+LOG_AGE_S = 1.0
+
+
 class BlockingClient:
     def __init__(self, profile: ConnectionProfile, *, on_event: Callable[[Event], None] | None = None,
                  clock: Callable[[], float] = time.monotonic) -> None:
@@ -62,6 +66,9 @@ class BlockingClient:
     def request(self, command, body=None, **kw: Any) -> Exchange:
         """Send one request and wait until it is answered or has timed out (after its retries)."""
         self.events = []
+        # a caller that waits between requests itself gives the client no idle moment: lines
+        # older than a second are written now, before the request leaves
+        self.session.lines.flush_if_older(LOG_AGE_S)
         ex = self.session.request(command, body, now=self.clock(), **kw)
         self.run_until(lambda: ex.done)
         return ex

@@ -92,3 +92,16 @@ def test_simulator_request_line_deferred_until_flushed(caplog):
         sim.lines.flush()
     assert any("0x17 seq=5" in r.getMessage() and "accepted, reply exec 0x00" in r.getMessage()
                for r in caplog.records)
+
+
+def test_flush_if_older_writes_only_when_the_oldest_line_is_old_enough(caplog):
+    lines = DeferredLog(logging.getLogger(LOGGER))
+    lines.defer = True
+    with caplog.at_level(logging.DEBUG, logger=LOGGER):
+        lines.log(logging.INFO, "old")
+        lines.flush_if_older(10.0)
+        assert caplog.records == [] and lines.pending == 1
+        time.sleep(0.02)
+        lines.log(logging.INFO, "new")
+        lines.flush_if_older(0.015)
+    assert [r.getMessage() for r in caplog.records] == ["old", "new"] and lines.pending == 0
