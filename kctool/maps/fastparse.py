@@ -14,7 +14,8 @@ templates, areas). Anything else raises `Fallback` and `parse_map` reads the fil
 tree reader, so that every message, line number and lenient reading stays the tree reader's
 own: an error of any kind (the fast reader never reports one itself), comments, CDATA,
 processing instructions, a DOCTYPE, annotations, unknown or oddly cased elements, a curve
-end without a usable id, a number `float()` refuses, a raw ``>`` in an attribute value.
+end without a usable id, a number `float()` refuses, a raw ``>`` in an attribute value, an
+``&amp;`` (a target is handed ``&#38;`` for it).
 A fast attempt costs nothing it keeps; a file that falls back costs one fast attempt more
 than before (usually a fraction: most fall back at the first odd element).
 
@@ -26,6 +27,7 @@ line 65535 where libxml2's own are off by one); the reader checks it saw as many
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from typing import Any
 
@@ -64,6 +66,9 @@ class _FromProgress(Exception):
         self.exc = exc
 
 
+#: a reference to '&': without entity substitution libxml2 hands a target "&#38;" where the
+#: tree has "&" (every other reference arrives decoded)
+_AMPERSAND = re.compile(rb"&(?:amp|#0*38|#x0*26);")
 #: child names the tree reader matches in any case among a point's or a curve's children
 _CHILD_NAMES = frozenset({"pos", "property", "start_pos", "end_pos", "control1_pos", "control2_pos"})
 
@@ -173,6 +178,8 @@ def fast_parse(data: bytes, *, source: str = "<memory>", progress: Callable[[int
     found = structure(data)
     if found is None:
         raise Fallback("comments, CDATA, a DOCTYPE, processing instructions, a raw '>' or UTF-16")
+    if data.find(b"&") >= 0 and _AMPERSAND.search(data):
+        raise Fallback("an '&' in a value: libxml2 hands a parser target '&#38;' for it")
     depths, lines = found
     target = _Target(depths, lines, progress, every)
     parser = target_parser(target)
