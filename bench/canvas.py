@@ -49,6 +49,7 @@ from PySide6.QtWidgets import QApplication  # noqa: E402
 from kctool.maps import geometry_of  # noqa: E402
 from kctool.maps.demo_site import synthetic_site  # noqa: E402
 from kctool.maps.writer import save_map  # noqa: E402
+from kctool.ui import gc_guard  # noqa: E402
 
 SIZE = (1280, 800)
 GOAL_LOAD, GOAL_FRAME, GOAL_MAX, GOAL_STALL = 1.0, 0.016, 0.050, 0.100
@@ -207,6 +208,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--rounds", type=int, default=None, help="fresh views per scenario (default 3)")
     args = ap.parse_args(argv)
     app = QApplication.instance() or QApplication([])
+    gc_guard.install(app)  # as the application does (kctool.ui.app): collections on this thread, by its rule
     n_points, n_curves = (6000, 7000) if args.quick else (50_000, 60_000)
     rounds = args.rounds or (1 if args.quick else 3)
 

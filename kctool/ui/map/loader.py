@@ -28,6 +28,7 @@ from PySide6.QtCore import QCoreApplication, QObject, QThread, Qt, Signal
 from kctool.maps.errors import MapFileError
 from kctool.maps.parser import Cancelled, estimate_elements, parse_map
 from kctool.maps.safexml import DEFAULT_MAX_BYTES, read_limited
+from kctool.ui.gc_guard import bulk_allocation
 from kctool.ui.map.layers import CurveLayer
 from kctool.ui.map.prepared import prepare_map
 
@@ -65,12 +66,13 @@ class _LoadJob(QThread):
             self._check()
             self.progress_made.emit(5)
             total = estimate_elements(data)
-            site = parse_map(data, source=self.path, max_bytes=self.max_bytes,
-                             progress=lambda n: self._tick(n, total))
-            del data
-            self._check()
-            self.progress_made.emit(90)
-            prepared = prepare_map(site, levels=CurveLayer.PREBUILT, check=self._check)
+            with bulk_allocation():  # the map is long-lived: no collection walks it while it is built
+                site = parse_map(data, source=self.path, max_bytes=self.max_bytes,
+                                 progress=lambda n: self._tick(n, total))
+                del data
+                self._check()
+                self.progress_made.emit(90)
+                prepared = prepare_map(site, levels=CurveLayer.PREBUILT, check=self._check)
             self._check()
             self.progress_made.emit(100)
             self.done.emit(prepared)
