@@ -2,6 +2,9 @@
 
     python3 tools/update_translations.py
 
+The sources are the GUI (kctool/ui) and the Qt-free core modules whose messages the GUI shows
+translated: every module outside kctool/ui that marks texts with `kctool.protocol.text`'s
+``QT_TRANSLATE_NOOP`` (task checks, encoder errors, checklist and relay messages; `core_sources`).
 `pyside6-lupdate` keeps existing translations and marks new strings "unfinished"; translate those
 in Qt Linguist (``pyside6-linguist kctool/resources/i18n/kctool_zh_CN.ts``) or by hand, then run this again
 so `pyside6-lrelease` writes the .qm the application loads. Commit both files. The protocol labels'
@@ -28,8 +31,21 @@ def tool(name: str) -> str:
     return found
 
 
+#: how a core module marks its messages for the catalogue
+CORE_MARK = "from kctool.protocol.text import"
+
+
+def core_sources() -> list[Path]:
+    """The modules outside kctool/ui that hold marked messages (they import the core's marker)."""
+    ui = REPO / "kctool" / "ui"
+    return sorted(p for p in (REPO / "kctool").rglob("*.py")
+                  if ui not in p.parents and CORE_MARK in (text := p.read_text(encoding="utf-8"))
+                  and "QT_TRANSLATE_NOOP(" in text)
+
+
 def main() -> int:
-    sources = sorted(str(p.relative_to(REPO)) for p in (REPO / "kctool" / "ui").rglob("*.py"))
+    gui = sorted((REPO / "kctool" / "ui").rglob("*.py"))
+    sources = [str(p.relative_to(REPO)) for p in (*gui, *core_sources())]
     TS.parent.mkdir(parents=True, exist_ok=True)
     subprocess.run([tool("pyside6-lupdate"), "-no-obsolete", "-locations", "none", *sources,
                     "-ts", str(TS.relative_to(REPO))], cwd=REPO, check=True)

@@ -31,6 +31,7 @@ from kctool.checklists.results import Answer, PacketRecord, RunInfo, RunReport, 
 from kctool.checklists.schema import EXEC
 from kctool.checklists.variables import names_in, request_body, substitute
 from kctool.errors import KctoolError
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.protocol.registry import Command
 from kctool.session.events import Exchange, ExchangeState
 
@@ -77,8 +78,12 @@ class Refused:
 @dataclass(frozen=True)
 class UploadOutcome:
     ok: bool
-    message: str
+    message: Text | str
     exchanges: list[Exchange]
+
+
+#: the catalogue context of a run's messages (kctool_zh_CN.ts)
+CTX = "kctool.checklists"
 
 
 class ChecklistRun:
@@ -131,11 +136,11 @@ class ChecklistRun:
         if self._current is not None:
             r = self.results[self._current]
             if r.state is StepState.RUNNING:
-                self._finish(self._current, StepState.FAILED, f"aborted: {reason}")
+                self._finish(self._current, StepState.FAILED, Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "aborted: {reason}"), reason=reason))
         for i, r in enumerate(self.results):
             if r.state is StepState.PENDING and i in self._span:
                 r.state = StepState.SKIPPED
-                r.message = f"not run: {reason}"
+                r.message = Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "not run: {reason}"), reason=reason)
                 self._tell(i)
         self.info.aborted = reason
         self.info.finished = self.wall()
@@ -169,16 +174,18 @@ class ChecklistRun:
             try:
                 state, message = yield from self._execute(r)
             except KctoolError as exc:  # a value the protocol refuses at run time (a saved variable …)
-                state, message = StepState.FAILED, str(exc)
+                state, message = StepState.FAILED, text_of(exc)
             except KeyError as exc:  # a variable no step saved (its step failed before saving)
-                state, message = StepState.FAILED, f"variable ${{{exc.args[0]}}} has no value"
+                state, message = StepState.FAILED, Text(CTX, QT_TRANSLATE_NOOP(
+                    "kctool.checklists", "variable ${{{name}}} has no value"), name=exc.args[0])
             except (TypeError, ValueError) as exc:  # a saved value of the wrong shape for this field
-                state, message = StepState.FAILED, f"cannot build the request: {exc}"
+                state, message = StepState.FAILED, Text(CTX, QT_TRANSLATE_NOOP(
+                    "kctool.checklists", "cannot build the request: {error}"), error=str(exc))
             self._finish(i, state, message)
         self._current = None
         self.info.finished = self.wall()
 
-    def _finish(self, i: int, state: StepState, message: str) -> None:
+    def _finish(self, i: int, state: StepState, message: Text | str) -> None:
         r = self.results[i]
         r.state, r.message = state, message
         r.elapsed = self.clock() - self._t0
@@ -191,16 +198,15 @@ class ChecklistRun:
     def _scope(self, step: Step) -> dict[str, Any]:
         return {**self.variables, **substitute(step.scope, self.variables)} if step.scope else self.variables
 
-    def _execute(self, r: StepResult) -> Generator[Op, Any, tuple[StepState, str]]:
+    def _execute(self, r: StepResult) -> Generator[Op, Any, tuple[StepState, Text]]:
         s = r.step
         if s.kind == "wait":
             yield Sleep(s.seconds)
-            return StepState.PASSED, f"waited {s.seconds:g} s"
+            return StepState.PASSED, Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "waited {s} s"), s=f"{s.seconds:g}")
         if s.kind == "prompt":
             ans = yield Ask(substitute(s.text, self._scope(s)), s)
             r.answer = ans if isinstance(ans, Answer) else Answer(False, "no answer")
-            return (StepState.PASSED if r.answer.passed else StepState.FAILED,
-                    ("passed" if r.answer.passed else "failed") + (f": {r.answer.comment}" if r.answer.comment else ""))
+            return (StepState.PASSED if r.answer.passed else StepState.FAILED), _answer_text(r.answer)
         if s.kind == "send":
             body = request_body(s.command, substitute(s.set, self._scope(s)))
             return (yield from self._send_and_check(r, s.command, body, s.expect))
@@ -213,7 +219,7 @@ class ChecklistRun:
             return (yield from self._upload(r, cmd, packets))
         if s.kind == "preset":
             return (yield from self._preset(r))
-        return StepState.FAILED, f"unknown step kind {s.kind!r}"  # the loader lets none through
+        return StepState.FAILED, Text.plain(f"unknown step kind {s.kind!r}")  # the loader lets none through
 
     def _timeout_ms(self, s: Step) -> int | None:
         return None if s.reply_timeout is None else max(1, int(s.reply_timeout * 1000))
@@ -228,21 +234,22 @@ class ChecklistRun:
         return res
 
     def _send_and_check(self, r: StepResult, command: Command, body: dict,
-                        expect: list[Condition]) -> Generator[Op, Any, tuple[StepState, str]]:
+                        expect: list[Condition]) -> Generator[Op, Any, tuple[StepState, Text]]:
         res = yield from self._exchange(r, command, body)
         if isinstance(res, Refused):
-            return StepState.FAILED, f"refused: {res.reason}"
+            return StepState.FAILED, _refused(res)
         if res.state is not ExchangeState.ANSWERED:
             return StepState.FAILED, _no_reply(res)
         conds = expect if any(c.path == EXEC for c in expect) else [Condition(EXEC, "eq", 0)] + list(expect)
         r.checks = check(self._resolved(conds, r.step), res.reply)
         bad = r.failed_checks
         if bad:
-            return StepState.FAILED, "; ".join(f"expected {c.expected}, got {c.got_text}" for c in bad)
+            return StepState.FAILED, Text.join("; ", [Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.checklists", "expected {expected}, got {got}"), expected=c.expected, got=c.got_text) for c in bad])
         self._save(r, res)
-        return StepState.PASSED, ", ".join(c.expected for c in r.checks) + " ✓"
+        return StepState.PASSED, Text.plain(", ".join(c.expected for c in r.checks) + " ✓")
 
-    def _poll(self, r: StepResult) -> Generator[Op, Any, tuple[StepState, str]]:
+    def _poll(self, r: StepResult) -> Generator[Op, Any, tuple[StepState, Text]]:
         s = r.step
         deadline = self.clock() + s.timeout
         last: Exchange | None = None
@@ -251,13 +258,13 @@ class ChecklistRun:
             tick = self.clock()
             res = yield from self._exchange(r, s.command, body)
             if isinstance(res, Refused):
-                return StepState.FAILED, f"refused: {res.reason}"
+                return StepState.FAILED, _refused(res)
             if res.state is ExchangeState.ANSWERED:
                 last = res
                 r.checks = check(self._resolved(s.until, s), res.reply)
                 if not r.failed_checks:
                     self._save(r, res)
-                    return StepState.PASSED, f"met after {r.exchanges} request(s)"
+                    return StepState.PASSED, Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "met after {n} request(s)"), n=r.exchanges)
             now = self.clock()
             if now >= deadline:
                 break
@@ -266,24 +273,28 @@ class ChecklistRun:
                 yield Sleep(wait)
         if last is None:
             r.checks = check(s.until, None)
-            return StepState.FAILED, f"timed out after {s.timeout:g} s: no reply to any of {r.exchanges} request(s)"
-        return StepState.FAILED, f"timed out after {s.timeout:g} s ({r.exchanges} request(s)); the last reply is checked"
+            return StepState.FAILED, Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.checklists", "timed out after {s} s: no reply to any of {n} request(s)"),
+                s=f"{s.timeout:g}", n=r.exchanges)
+        return StepState.FAILED, Text(CTX, QT_TRANSLATE_NOOP(
+            "kctool.checklists", "timed out after {s} s ({n} request(s)); the last reply is checked"),
+            s=f"{s.timeout:g}", n=r.exchanges)
 
-    def _upload(self, r: StepResult, command: Command, packets: list[dict]) -> Generator[Op, Any, tuple[StepState, str]]:
+    def _upload(self, r: StepResult, command: Command, packets: list[dict]) -> Generator[Op, Any, tuple[StepState, Text]]:
         r.body = {"packets": len(packets)}
         res = yield Upload(command, packets, self._timeout_ms(r.step))
         if isinstance(res, Refused):
-            return StepState.FAILED, f"refused: {res.reason}"
+            return StepState.FAILED, _refused(res)
         for ex in res.exchanges:
             r.exchanges += 1
             self._record(r, ex, keep_all=True)
-        return (StepState.PASSED if res.ok else StepState.FAILED), res.message
+        return (StepState.PASSED if res.ok else StepState.FAILED), Text.plain(res.message)
 
-    def _preset(self, r: StepResult) -> Generator[Op, Any, tuple[StepState, str]]:
+    def _preset(self, r: StepResult) -> Generator[Op, Any, tuple[StepState, Text]]:
         from kctool.presets import resolve
 
         if self.presets is None:
-            return StepState.FAILED, "no preset store to read presets from"
+            return StepState.FAILED, Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "no preset store to read presets from"))
         folder, _, name = r.step.preset.rpartition("/")
         preset = self.presets.get(folder, name)
         if preset.is_task:
@@ -293,8 +304,10 @@ class ChecklistRun:
             return (yield from self._upload(r, cmd, packets))
         res = resolve(preset)
         if res.command is None or res.dropped:
-            why = "; ".join(str(d) for d in res.dropped) or "its command is gone"
-            return StepState.FAILED, f"preset {r.step.preset} no longer fits the protocol: {why}"
+            why = Text.plain("; ".join(str(d) for d in res.dropped)) if res.dropped \
+                else Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "its command is gone"))
+            return StepState.FAILED, Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.checklists", "preset {name} no longer fits the protocol: {why}"), name=r.step.preset, why=why)
         return (yield from self._send_and_check(r, res.command, res.body, r.step.expect))
 
     def _resolved(self, conditions: list[Condition], step: Step) -> list[Condition]:
@@ -325,13 +338,28 @@ def _outcome(ex: Exchange) -> str:
     if ex.state is ExchangeState.ANSWERED and ex.reply is not None:
         code = ex.reply.exec_code or 0
         return f"exec 0x{code:02X} {ex.reply.exec_meaning()}"
-    return _no_reply(ex)
+    return str(_no_reply(ex))
 
 
-def _no_reply(ex: Exchange) -> str:
+def _no_reply(ex: Exchange) -> Text:
     if ex.state is ExchangeState.CANCELLED:
-        return "cancelled before a reply came"
-    return f"no reply from {ex.endpoint} within {ex.timeout * 1000:.0f} ms ({ex.attempts} attempt(s))"
+        return Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "cancelled before a reply came"))
+    return Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "no reply from {endpoint} within {ms} ms ({n} attempt(s))"),
+                endpoint=ex.endpoint, ms=f"{ex.timeout * 1000:.0f}", n=ex.attempts)
+
+
+def _refused(res: Refused) -> Text:
+    return Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "refused: {reason}"), reason=res.reason)
+
+
+def _answer_text(answer: Answer) -> Text:
+    """"passed", "failed", or either with the engineer's comment."""
+    if answer.comment:
+        source = QT_TRANSLATE_NOOP("kctool.checklists", "passed: {comment}") if answer.passed \
+            else QT_TRANSLATE_NOOP("kctool.checklists", "failed: {comment}")
+        return Text(CTX, source, comment=answer.comment)
+    return Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "passed") if answer.passed
+                else QT_TRANSLATE_NOOP("kctool.checklists", "failed"))
 
 
 __all__ = ["Answer", "Ask", "ChecklistRun", "CheckResult", "Op", "Refused", "Send", "Sleep", "Upload",

@@ -8,6 +8,7 @@ from typing import Any
 
 from kctool.checklists.expect import CheckResult
 from kctool.checklists.model import Checklist, Step
+from kctool.protocol.text import Text
 
 
 class StepState(enum.Enum):
@@ -40,17 +41,28 @@ class Answer:
 
 @dataclass
 class StepResult:
+    """`text` is the outcome's sentence as a `Text` (the GUI shows it translated); `message` is
+    its English (reports, the CLI)."""
+
     step: Step
     state: StepState = StepState.PENDING
     started: float | None = None  # wall clock (time.time) when it began
     elapsed: float = 0.0  # seconds
-    message: str = ""
+    text: Text = field(default_factory=lambda: Text.plain(""))
     body: dict[str, Any] = field(default_factory=dict)  # the request values sent
     checks: list[CheckResult] = field(default_factory=list)
     saved: dict[str, Any] = field(default_factory=dict)
     packets: list[PacketRecord] = field(default_factory=list)
     exchanges: int = 0  # all exchanges (a poll keeps only its first and last packets)
     answer: Answer | None = None
+
+    @property
+    def message(self) -> str:
+        return str(self.text)
+
+    @message.setter
+    def message(self, value: Text | str) -> None:
+        self.text = Text.plain(value)
 
     @property
     def failed_checks(self) -> list[CheckResult]:

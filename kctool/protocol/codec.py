@@ -21,6 +21,7 @@ from kctool.protocol.header import (
     HEADER_SIZE, MAX_DATA, REPLY, REQUEST, SERVICE_CODE, SPEC_AUTH_CODE, VERSION, Header, exec_meaning,
 )
 from kctool.protocol.plan import compile_layout, decode_area, encode_area
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
 from kctool.protocol.plan.datagram import datagram_decoder
 from kctool.protocol.plan.fastpath import STATE as FAST
 from kctool.protocol.registry import Command, Registry
@@ -157,15 +158,19 @@ def encode_body(command: Command | int | str, message_type: int, body: Any = Non
     body = _as_mapping(body)
     if layout is None:
         if body:
-            raise LocalProtocolError(f"{cmd.hex} {cmd.en}: the spec defines no data for this "
-                                     f"{'reply' if message_type else 'request'}; got fields {sorted(body)}")
+            raise LocalProtocolError(Text("kctool.protocol", QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{cmd} {name}: the spec defines no data for this reply; got fields {fields}")
+                if message_type else QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{cmd} {name}: the spec defines no data for this request; got fields {fields}"),
+                cmd=cmd.hex, name=cmd.name, fields=sorted(body)))
         return b""
     data = encode_area(compile_layout(layout), body, keep_counts=keep_counts, unchecked=unchecked)
     if message_type == REPLY and cmd.reply_padding:
         data += bytes(cmd.reply_padding)  # what real controllers send (Command.reply_padding)
     if len(data) > MAX_DATA and not unchecked:
-        raise LocalProtocolError(f"{cmd.hex} {cmd.en}: the data area would be {len(data)} bytes; the "
-                                 f"protocol allows at most {MAX_DATA} (header field data_length, spec §3.1)")
+        raise LocalProtocolError(Text("kctool.protocol", QT_TRANSLATE_NOOP(
+            "kctool.protocol", "{cmd} {name}: the data area would be {n} bytes; the protocol allows at most {max} "
+            "(header field data_length, spec §3.1)"), cmd=cmd.hex, name=cmd.name, n=len(data), max=MAX_DATA))
     return data
 
 

@@ -5,6 +5,11 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass
 
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
+
+_SEVERITY_TEXT = (QT_TRANSLATE_NOOP("kctool.protocol", "info"), QT_TRANSLATE_NOOP("kctool.protocol", "warning"),
+                  QT_TRANSLATE_NOOP("kctool.protocol", "error"))
+
 
 class Severity(enum.IntEnum):
     INFO = 0
@@ -14,6 +19,11 @@ class Severity(enum.IntEnum):
     @property
     def label(self) -> str:
         return self.name.lower()
+
+    @property
+    def text(self) -> Text:
+        """`label` as a `Text` the GUI shows translated."""
+        return Text("kctool.protocol", _SEVERITY_TEXT[self.value])
 
 
 @dataclass(frozen=True)

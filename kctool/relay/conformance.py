@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 from kctool.capture.exchanges import Record
 from kctool.protocol.header import ExecCode
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
 from kctool.session.profile import MIN_PACING_MS
 
 DISPATCHER, VEHICLE = "dispatcher", "vehicle"
@@ -38,13 +39,27 @@ RULES = ("too-fast", "sequence-reused", "reply-not-awaited", "subscription-expir
          "data-length", "unmatched-reply")
 
 
+#: the catalogue context of the findings' sentences (kctool_zh_CN.ts)
+CTX = "kctool.relay"
+
+
 @dataclass(frozen=True)
 class Finding:
+    """`text` is the sentence as a `Text` (the GUI shows it translated); `message` its English."""
+
     rule: str
     side: str  # "dispatcher" | "vehicle"
-    message: str
+    text: Text
     time: float
     record: Record | None = None
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.text, Text):
+            object.__setattr__(self, "text", Text.plain(self.text))
+
+    @property
+    def message(self) -> str:
+        return str(self.text)
 
     def __str__(self) -> str:
         where = f" (frame {self.record.index})" if self.record is not None and self.record.index else ""
@@ -59,6 +74,10 @@ def _ms(s: float) -> str:
     return f"{s * 1000:.1f} ms"
 
 
+def _addr(a: tuple) -> str:
+    return f"{a[0]}:{a[1]}"
+
+
 class Conformance:
     def __init__(self, *, min_interval_ms: float = MIN_PACING_MS, open_window: float = OPEN_WINDOW) -> None:
         self.min_interval = min_interval_ms / 1000.0
@@ -69,7 +88,7 @@ class Conformance:
         self._pending_orders: dict[int, tuple[tuple, tuple[int, int, int]]] = {}
         self.counts: Counter[tuple[str, str]] = Counter()
 
-    def _found(self, out: list, rule: str, side: str, message: str, t: float, rec: Record | None) -> None:
+    def _found(self, out: list, rule: str, side: str, message: Text | str, t: float, rec: Record | None) -> None:
         out.append(Finding(rule, side, message, t, rec))
         self.counts[(rule, side)] += 1
 
@@ -94,21 +113,22 @@ class Conformance:
             gap = rec.time - prev.time
             retransmit = prev.data == rec.data
             if gap < self.min_interval:
-                self._found(out, "too-fast", DISPATCHER,
-                            f"{rec.packet.summary()} {_ms(gap)} after the previous request to "
-                            f"{rec.dst[0]}:{rec.dst[1]}; the controller needs at least {_ms(self.min_interval)}",
-                            rec.time, rec)
+                self._found(out, "too-fast", DISPATCHER, Text(CTX, QT_TRANSLATE_NOOP(
+                    "kctool.relay", "{packet} {gap} after the previous request to {dst}; the controller needs at "
+                    "least {min}"), packet=rec.packet.summary(), gap=_ms(gap), dst=_addr(rec.dst),
+                    min=_ms(self.min_interval)), rec.time, rec)
             still_open = prev.reply is None and gap < self.open_window
             if still_open and not retransmit:
                 if prev.sequence == rec.sequence:
-                    self._found(out, "sequence-reused", DISPATCHER,
-                                f"{rec.packet.summary()} reuses sequence {rec.sequence} of "
-                                f"{prev.packet.summary()} sent {_ms(gap)} earlier and not answered yet",
-                                rec.time, rec)
+                    self._found(out, "sequence-reused", DISPATCHER, Text(CTX, QT_TRANSLATE_NOOP(
+                        "kctool.relay", "{packet} reuses sequence {seq} of {prev} sent {gap} earlier and not "
+                        "answered yet"), packet=rec.packet.summary(), seq=rec.sequence, prev=prev.packet.summary(),
+                        gap=_ms(gap)), rec.time, rec)
                 else:
-                    self._found(out, "reply-not-awaited", DISPATCHER,
-                                f"{rec.packet.summary()} sent {_ms(gap)} after seq={prev.sequence} "
-                                f"(0x{prev.code:02X}) without waiting for its reply", rec.time, rec)
+                    self._found(out, "reply-not-awaited", DISPATCHER, Text(CTX, QT_TRANSLATE_NOOP(
+                        "kctool.relay", "{packet} sent {gap} after seq={seq} (0x{code:02X}) without waiting for its "
+                        "reply"), packet=rec.packet.summary(), gap=_ms(gap), seq=prev.sequence, code=prev.code),
+                        rec.time, rec)
         if rec.code == SUBSCRIBE and rec.packet.ok:
             self._subscribe(rec)
         elif rec.code == ORDER and rec.packet.ok:
@@ -134,17 +154,22 @@ class Conformance:
             return
         first = seqs[0]
         last = self._orders.get(link)
-        problem = ""
+        problem: Text | None = None
         if last is not None and last[0] == order:
             if key != last[1] + 1:
-                problem = f"task key {key} of order {order} does not follow {last[1]}"
+                problem = Text(CTX, QT_TRANSLATE_NOOP("kctool.relay", "task key {key} of order {order} does not "
+                                                                      "follow {last}"), key=key, order=order, last=last[1])
             elif first != last[2]:
-                problem = (f"task key {key} of order {order} starts at sequence {first}; the last one "
-                           f"ended at {last[2]}")
+                problem = Text(CTX, QT_TRANSLATE_NOOP(
+                    "kctool.relay", "task key {key} of order {order} starts at sequence {first}; the last one ended "
+                    "at {last}"), key=key, order=order, first=first, last=last[2])
         elif first != 0:
-            problem = f"new order {order} starts at sequence {first}, not 0"
+            problem = Text(CTX, QT_TRANSLATE_NOOP("kctool.relay", "new order {order} starts at sequence {first}, "
+                                                                  "not 0"), order=order, first=first)
         if not problem and seqs != list(range(first, first + len(seqs))):
-            problem = f"order {order} task key {key}: sequence numbers {seqs} are not consecutive"
+            problem = Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.relay", "order {order} task key {key}: sequence numbers {seqs} are not consecutive"),
+                order=order, key=key, seqs=seqs)
         if problem:
             self._found(out, "order-sequence", DISPATCHER, problem, rec.time, rec)
         self._pending_orders[id(rec)] = (link, (order, key, seqs[-1]))
@@ -153,9 +178,9 @@ class Conformance:
         req = rec.request
         if req is None:
             if not rec.pushed:
-                self._found(out, "unmatched-reply", VEHICLE,
-                            f"{rec.packet.summary()} answers no request from {rec.dst[0]}:{rec.dst[1]}",
-                            rec.time, rec)
+                self._found(out, "unmatched-reply", VEHICLE, Text(CTX, QT_TRANSLATE_NOOP(
+                    "kctool.relay", "{packet} answers no request from {dst}"), packet=rec.packet.summary(),
+                    dst=_addr(rec.dst)), rec.time, rec)
             return
         pending = self._pending_orders.pop(id(req), None)
         if pending is not None and rec.packet.exec_code == ExecCode.OK:
@@ -167,9 +192,10 @@ class Conformance:
         for key, (expiry, rec) in list(self._subs.items()):
             if now > expiry:
                 del self._subs[key]
-                self._found(out, "subscription-expired", DISPATCHER,
-                            f"0xB1 subscription uuid={key[2]!r} from {key[0][0]}:{key[0][1]} ran out "
-                            f"{_ms(now - expiry)} before a renewal (sent at seq={rec.sequence})", expiry, rec)
+                self._found(out, "subscription-expired", DISPATCHER, Text(CTX, QT_TRANSLATE_NOOP(
+                    "kctool.relay", "0x{code:02X} subscription uuid={uuid!r} from {src} ran out {late} before a "
+                    "renewal (sent at seq={seq})"), code=SUBSCRIBE, uuid=key[2], src=_addr(key[0]),
+                    late=_ms(now - expiry), seq=rec.sequence), expiry, rec)
         return out
 
     def total(self) -> int:

@@ -22,26 +22,56 @@ from typing import Any
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
 from kctool.protocol.diagnostics import Severity
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.tasks.kinds import TaskKind, resolve_kind
 from kctool.tasks.records import record_problems
 from kctool.tasks.task import Task
+
+
+#: the catalogue context of the task tools' messages (kctool_zh_CN.ts)
+CTX = "kctool.tasks"
+
+_WHERE = {
+    "segments": QT_TRANSLATE_NOOP("kctool.tasks", "segment {n}"),
+    "landmarks": QT_TRANSLATE_NOOP("kctool.tasks", "landmark {n}"),
+    "tagmarks": QT_TRANSLATE_NOOP("kctool.tasks", "tagmark {n}"),
+}
 
 
 @dataclass(frozen=True)
 class Finding:
     """`index`: 0-based segment (None: the task as a whole); `field`: the field's path inside the
     segment (``heading``, ``actions[0].action.params.height``) or a task parameter; `table` is
-    "segments" ("landmarks"/"tagmarks" for 0xE0)."""
+    "segments" ("landmarks"/"tagmarks" for 0xE0). `text` is the sentence as a `Text` (the GUI
+    shows it translated); `message` is its English."""
 
     severity: Severity
     index: int | None
     field: str | None
-    message: str
+    text: Text
     table: str = "segments"
 
+    def __post_init__(self) -> None:
+        if not isinstance(self.text, Text):
+            object.__setattr__(self, "text", Text.plain(self.text))
+
+    @property
+    def message(self) -> str:
+        return str(self.text)
+
+    def describe(self) -> Text:
+        """"error: segment 3: …" as a `Text`."""
+        if self.index is None:
+            where = Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "task"))
+        elif self.table in _WHERE:
+            where = Text(CTX, _WHERE[self.table], n=self.index + 1)
+        else:
+            where = Text.plain(f"{self.table} {self.index + 1}")
+        return Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "{severity}: {where}: {message}"),
+                    severity=self.severity.text, where=where, message=self.text)
+
     def __str__(self) -> str:
-        where = "task" if self.index is None else f"{self.table[:-1]} {self.index + 1}"
-        return f"{self.severity.label}: {where}: {self.message}"
+        return str(self.describe())
 
 
 _QR = (TaskKind.QR, TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS, TaskKind.SPLICE_QR)
@@ -56,7 +86,8 @@ def check_task(kind: TaskKind | int | str | None, task: Task | Mapping[str, Any]
         # raw dicts may hold anything: check them record by record, without building a SegmentList
         return _check_raw(resolve_kind(kind), d)
     if kind is not None and resolve_kind(kind) != t.kind:
-        return [Finding(Severity.ERROR, None, None, f"the task is a {t.kind.hex} task, not {resolve_kind(kind).hex}")]
+        return [Finding(Severity.ERROR, None, None, Text(CTX, QT_TRANSLATE_NOOP(
+            "kctool.tasks", "the task is a {kind} task, not {expected}"), kind=t.kind.hex, expected=resolve_kind(kind).hex))]
     tags = t.tagmarks.to_list() if t.tagmarks is not None else []
     return _check(t.kind, t.params, t.segments.to_list(), tags)
 
@@ -83,11 +114,13 @@ def _check(kind: TaskKind, params: dict, segs: list, tags: list) -> list[Finding
     # task parameters
     for name in params:
         if name in spec.derived:
-            out.append(Finding(W, None, name, f"'{name}' is derived from the segments; the value given "
-                                              f"({params[name]!r}) is not sent"))
+            out.append(Finding(W, None, name, Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "'{name}' is derived from the segments; the value given ({value!r}) is not sent"),
+                name=name, value=params[name])))
         elif name not in spec.params:
-            out.append(Finding(E, None, name, f"{kind.hex} has no task parameter '{name}'; "
-                                              f"it takes {', '.join(spec.params)}"))
+            out.append(Finding(E, None, name, Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "{kind} has no task parameter '{name}'; it takes {known}"),
+                kind=kind.hex, name=name, known=", ".join(spec.params))))
     good_params = {k: v for k, v in params.items() if k in spec.params}
     header = Task(kind, params=good_params).header()
     # derived fields are checked by the length rules below; give them a legal stand-in here
@@ -95,29 +128,38 @@ def _check(kind: TaskKind, params: dict, segs: list, tags: list) -> list[Finding
     try:
         p.encode_body(kind.command, p.REQUEST, {**header, table: [{}]})  # the header alone; segments below
     except LocalProtocolError as e:
-        out.append(Finding(E, None, e.field, str(e)))
+        out.append(Finding(E, None, e.field, text_of(e)))
     if header.get("angle_limit_enabled") == 0 and header.get("angle_limit"):
-        out.append(Finding(W, None, "angle_limit", f"angle limit {header['angle_limit']}° is set but the limit "
-                                                   "is not enabled; the controller ignores it"))
+        out.append(Finding(W, None, "angle_limit", Text(CTX, QT_TRANSLATE_NOOP(
+            "kctool.tasks", "angle limit {value}° is set but the limit is not enabled; the controller ignores it"),
+            value=header["angle_limit"])))
 
     # length
     n = len(segs)
     if n == 0:
-        out.append(Finding(E, None, table, "the task has no segments; store at least one"))
+        out.append(Finding(E, None, table, Text(CTX, QT_TRANSLATE_NOOP(
+            "kctool.tasks", "the task has no segments; store at least one"))))
     elif n > spec.max_total:
-        hint = " — use 0xF5 for up to 2048" if kind is TaskKind.QR else ""
-        out.append(Finding(E, None, table, f"{n} segments; {kind.hex} takes at most {spec.max_total}{hint}"))
+        if kind is TaskKind.QR:
+            long_qr = spec_of(TaskKind.LONG_QR)
+            msg = Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "{n} segments; {kind} takes at most {max} — use "
+                                                              "{long} for up to {long_max}"),
+                       n=n, kind=kind.hex, max=spec.max_total, long=long_qr.kind.hex, long_max=long_qr.max_total)
+        else:
+            msg = Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "{n} segments; {kind} takes at most {max}"),
+                       n=n, kind=kind.hex, max=spec.max_total)
+        out.append(Finding(E, None, table, msg))
 
     # each segment, with the codec's own checks
     bad = set()
     for i, seg in enumerate(segs):
         for e in record_problems(spec.segment_layout, seg):
             bad.add(i)
-            out.append(Finding(E, i, e.field, str(e), table))
+            out.append(Finding(E, i, e.field, text_of(e), table))
     if spec.tag_layout is not None:
         for i, tag in enumerate(tags):
             for e in record_problems(spec.tag_layout, tag):
-                out.append(Finding(E, i, e.field, str(e), "tagmarks"))
+                out.append(Finding(E, i, e.field, text_of(e), "tagmarks"))
 
     if kind in _QR:
         out.extend(_qr_rules(segs))
@@ -131,7 +173,7 @@ def _check(kind: TaskKind, params: dict, segs: list, tags: list) -> list[Finding
         try:
             packet_sizes(Task.new(kind, segs, tags, **good_params))
         except LocalProtocolError as e:
-            out.append(Finding(E, getattr(e, "index", None), e.field, str(e), table))
+            out.append(Finding(E, getattr(e, "index", None), e.field, text_of(e), table))
     out.sort(key=lambda f: (f.table != table, -1 if f.index is None else f.index, -int(f.severity)))
     return out
 
@@ -149,13 +191,14 @@ def _qr_rules(segs: list) -> list[Finding]:
             prev = segs[i - 1]
             tag, heading = _get(seg, "end_tag_id"), _get(seg, "heading") or 0
             if tag is not None and tag == _get(prev, "end_tag_id") and heading == (_get(prev, "heading") or 0):
-                out.append(Finding(
-                    Severity.ERROR, i, "end_tag_id",
-                    f"same end tag {tag} and heading {_deg(heading)} as segment {i}: the vehicle will not run "
-                    "it (两条任务之间必须有不同的ID点或不同的角度) — change the tag or the heading, or delete it"))
+                out.append(Finding(Severity.ERROR, i, "end_tag_id", Text(CTX, QT_TRANSLATE_NOOP(
+                    "kctool.tasks", "same end tag {tag} and heading {heading} as segment {prev}: the vehicle will "
+                    "not run it (两条任务之间必须有不同的ID点或不同的角度) — change the tag or the heading, or delete it"),
+                    tag=tag, heading=_deg(heading), prev=i)))
         moves = bool(_get(seg, "dx") or _get(seg, "dy"))
         if moves and not _get(seg, "speed"):
-            out.append(Finding(Severity.WARNING, i, "speed", "the segment moves (dx/dy set) at speed 0 cm/s"))
+            out.append(Finding(Severity.WARNING, i, "speed", Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "the segment moves (dx/dy set) at speed 0 cm/s"))))
     return out
 
 
@@ -170,31 +213,31 @@ def _magnetic_rules(landmarks: list, tags: list) -> list[Finding]:
     for j, tag in enumerate(tags):
         sid = _get(tag, "segment_id")
         if sid not in ids:
-            out.append(Finding(Severity.ERROR, j, "segment_id",
-                               f"tag {_get(tag, 'tag_id')} belongs to segment id {sid}, which is not in the task",
-                               "tagmarks"))
+            out.append(Finding(Severity.ERROR, j, "segment_id", Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "tag {tag} belongs to segment id {sid}, which is not in the task"),
+                tag=_get(tag, "tag_id"), sid=sid), "tagmarks"))
             continue
         by_segment.setdefault(sid, []).append(_get(tag, "tag_id"))
     for i, sid in enumerate(ids):
         if ids.count(sid) > 1 and ids.index(sid) == i:
-            out.append(Finding(Severity.WARNING, i, "segment_id",
-                               f"segment id {sid} appears {ids.count(sid)} times; tagmarks name segments by id, "
-                               "so their tags cannot be told apart", "landmarks"))
+            out.append(Finding(Severity.WARNING, i, "segment_id", Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "segment id {sid} appears {n} times; tagmarks name segments by id, so their tags "
+                "cannot be told apart"), sid=sid, n=ids.count(sid)), "landmarks"))
         if sid not in by_segment:
-            out.append(Finding(Severity.ERROR, i, "segment_id", f"segment id {sid} has no tags; send its start and "
-                                                                "end tags", "landmarks"))
+            out.append(Finding(Severity.ERROR, i, "segment_id", Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "segment id {sid} has no tags; send its start and end tags"), sid=sid), "landmarks"))
     for i in range(len(ids) - 1):
         a, b = by_segment.get(ids[i]), by_segment.get(ids[i + 1])
         if not a or not b or ids[i] == ids[i + 1]:
             continue
         junction = a[-1]
         if junction not in b:
-            out.append(Finding(Severity.ERROR, i + 1, "tagmarks",
-                               f"tag {junction} ends segment id {ids[i]} and must be sent again for segment id "
-                               f"{ids[i + 1]} (a tag between two segments counts once for each, §7.1)",
-                               "landmarks"))
+            out.append(Finding(Severity.ERROR, i + 1, "tagmarks", Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "tag {tag} ends segment id {sid} and must be sent again for segment id {next} (a tag "
+                "between two segments counts once for each, §7.1)"), tag=junction, sid=ids[i], next=ids[i + 1]),
+                "landmarks"))
         elif b[0] != junction:
-            out.append(Finding(Severity.WARNING, i + 1, "tagmarks",
-                               f"segment id {ids[i + 1]} should start with tag {junction}, where segment id "
-                               f"{ids[i]} ends; its first tag is {b[0]}", "landmarks"))
+            out.append(Finding(Severity.WARNING, i + 1, "tagmarks", Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "segment id {sid} should start with tag {tag}, where segment id {prev} ends; its "
+                "first tag is {first}"), sid=ids[i + 1], tag=junction, prev=ids[i], first=b[0]), "landmarks"))
     return out

@@ -34,6 +34,7 @@ import construct as cs
 from kctool.fileio import atomic_write_text
 from kctool.protocol.jsonify import plain
 from kctool.protocol.schema import FieldInfo, schema_of
+from kctool.protocol.text import text_of
 from kctool.tasks.errors import FileProblem, TaskFileError
 from kctool.tasks.kinds import TaskKind, default_record, resolve_kind, spec_of
 from kctool.tasks.records import record_problems
@@ -245,7 +246,7 @@ def _read_record(layout, header: list[str], mapping: list[Column | None], start:
         try:
             value = _parse_cell(c, cell)
         except ValueError as e:
-            problems.append(FileProblem(start, h, str(e)))
+            problems.append(FileProblem(start, h, text_of(e)))
             continue
         if value is _DEFAULT:
             continue
@@ -254,7 +255,7 @@ def _read_record(layout, header: list[str], mapping: list[Column | None], start:
         else:
             rec[c.name] = value
     for e in record_problems(layout, rec):
-        problems.append(FileProblem(start, _column_for(e.field, where), str(e)))
+        problems.append(FileProblem(start, _column_for(e.field, where), text_of(e)))
     return rec
 
 

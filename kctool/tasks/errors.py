@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from kctool.errors import InputFileError, LocalProtocolError
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
 
 
 class TaskError(LocalProtocolError):
@@ -21,22 +22,38 @@ class TaskError(LocalProtocolError):
 
 @dataclass(frozen=True)
 class FileProblem:
-    """One bad place in a task file: `line` is the file line (1-based), `column` a header name."""
+    """One bad place in a task file: `line` is the file line (1-based), `column` a header name;
+    `text` the sentence as a `Text` (the GUI shows it translated), `message` its English."""
 
     line: int | None
     column: str | None
-    message: str
+    text: Text
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.text, Text):
+            object.__setattr__(self, "text", Text.plain(self.text))
+
+    @property
+    def message(self) -> str:
+        return str(self.text)
 
     def __str__(self) -> str:
         return self.describe(with_line=True)
 
     def describe(self, *, with_line: bool) -> str:
-        where = []
+        return str(self.describe_text(with_line=with_line))
+
+    def describe_text(self, *, with_line: bool) -> Text:
+        """"line 4, column 'speed': …" as a `Text`."""
+        where: list[Text] = []
         if with_line and self.line is not None:
-            where.append(f"line {self.line}")
+            where.append(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "line {n}"), n=self.line))
         if self.column is not None:
-            where.append(f"column {self.column!r}")
-        return (", ".join(where) + ": " if where else "") + self.message
+            where.append(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "column {name!r}"), name=self.column))
+        if not where:
+            return self.text
+        return Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "{where}: {message}"),
+                    where=Text.join(", ", where), message=self.text)
 
 
 class TaskFileError(InputFileError):
@@ -54,7 +71,13 @@ class TaskFileError(InputFileError):
 
     def report(self) -> str:
         """Every problem, one a line, for a dialog or the terminal."""
+        return str(self.report_text())
+
+    def report_text(self) -> Text:
+        """`report` as a `Text` (the GUI shows it translated)."""
         if not self.path:
-            return "\n".join(str(p) for p in self.problems)
-        return "\n".join(f"{self.path}:{p.line}: {p.describe(with_line=False)}" if p.line is not None
-                         else f"{self.path}: {p}" for p in self.problems)
+            return Text.join("\n", [p.describe_text(with_line=True) for p in self.problems])
+        return Text.join("\n", [
+            Text(None, "{path}:{line}: {problem}", path=self.path, line=p.line, problem=p.describe_text(with_line=False))
+            if p.line is not None else Text(None, "{path}: {problem}", path=self.path, problem=p.describe_text(with_line=True))
+            for p in self.problems])

@@ -33,6 +33,7 @@ from typing import Any
 from kctool.maps import RouteError, RouteGraph, SiteMap, body_heading, geometry_of
 from kctool.maps.model import Curve, PathTemplate
 from kctool.tasks.errors import TaskError
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.tasks.kinds import TaskKind, default_record, resolve_kind, spec_of
 
 
@@ -42,14 +43,16 @@ def segments_from_map(site: SiteMap, point_ids: Sequence[int], kind: TaskKind | 
     """Segments driving through `point_ids` in order (at least two points)."""
     kind = resolve_kind(kind)
     if kind is TaskKind.MAGNETIC:
-        raise TaskError("0xE0 magnetic tasks are made of strip segments and tags, not QR hops; "
-                        "build them in the magnetic editor")
+        raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP(
+            "kctool.tasks", "{kind} magnetic tasks are made of strip segments and tags, not QR hops; build them in "
+            "the magnetic editor"), kind=kind.hex))
     if len(point_ids) < 2:
-        raise TaskError(f"pick at least two points (a start and an end); got {len(point_ids)}")
+        raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "pick at least two points (a start and an end); got {n}"),
+                             n=len(point_ids)))
     points = site.points_by_id
     for pid in point_ids:
         if pid not in points:
-            raise TaskError(f"point {pid} is not on the map")
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "point {id} is not on the map"), id=pid))
     graph = graph or RouteGraph(site)
     curves = _hops(site, graph, list(point_ids))
     geo = geometry_of(site)
@@ -63,7 +66,8 @@ def segments_from_map(site: SiteMap, point_ids: Sequence[int], kind: TaskKind | 
             heading = body_heading(curve, shape.point_at(0.0).angle)
         a, b = points[curve.start_id], points[curve.end_id]
         if not b.qr_id:
-            raise TaskError(f"point {b.id} has no QR tag (qr_id 0); a QR segment must end on a tag")
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP(
+                "kctool.tasks", "point {id} has no QR tag (qr_id 0); a QR segment must end on a tag"), id=b.id))
         end_heading = body_heading(curve, shape.point_at(shape.length).angle)
         wx, wy = b.x - a.x, b.y - a.y
         c, s = math.cos(heading), math.sin(heading)
@@ -90,7 +94,8 @@ def _hops(site: SiteMap, graph: RouteGraph, ids: list[int]) -> list[Curve]:
     out: list[Curve] = []
     for a, b in zip(ids, ids[1:]):
         if a == b:
-            raise TaskError(f"point {a} is picked twice in a row; a segment needs two different points")
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP(
+                "kctool.tasks", "point {id} is picked twice in a row; a segment needs two different points"), id=a))
         direct = [ci for nxt, _, ci in graph.adjacency.get(a, ()) if nxt == b]
         if direct:
             out.append(site.curves[min(direct, key=lambda ci: float(geometry_of(site).lengths[ci]))])
@@ -98,7 +103,8 @@ def _hops(site: SiteMap, graph: RouteGraph, ids: list[int]) -> list[Curve]:
         try:
             r = graph.route(a, b)
         except RouteError as e:
-            raise TaskError(f"no way from point {a} to point {b}: {e}") from None
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "no way from point {a} to point {b}: {error}"),
+                                 a=a, b=b, error=text_of(e))) from None
         out.extend(site.curves[step.curve_index] for step in r.steps)
     return out
 
@@ -122,4 +128,6 @@ def _speed_cm_s(site: SiteMap, curve: Curve, default_speed: float | None) -> int
               site.header.map_line_speed, _template_speed(default_line), default_speed or 0.0):
         if v and v > 0:
             return round(v * 100)
-    raise TaskError(f"curve {curve.key} has no speed and the map gives no default; pass default_speed (m/s)")
+    raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP(
+        "kctool.tasks", "curve {curve} has no speed and the map gives no default; pass default_speed (m/s)"),
+        curve=curve.key))

@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from kctool.errors import InputFileError, LocalProtocolError
+from kctool.protocol.text import text_of
 from kctool.fileio import atomic_write_text, decode_text, loads_json
 from kctool.protocol.jsonify import plain
 from kctool.tasks.errors import FileProblem, TaskFileError
@@ -122,7 +123,7 @@ def task_from_dict(doc: Any, *, path: str | None = None) -> Task:
             continue
         for i, row in enumerate(rows):
             for e in record_problems(layout, row):
-                problems.append(FileProblem(None, f"{key}[{i}].{e.field}" if e.field else f"{key}[{i}]", str(e)))
+                problems.append(FileProblem(None, f"{key}[{i}].{e.field}" if e.field else f"{key}[{i}]", text_of(e)))
     if problems:
         raise TaskFileError(problems, path=path)
     try:

@@ -14,6 +14,7 @@ from typing import Any
 
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import PACKET_LIMIT, TaskKind, spec_of
 from kctool.tasks.records import encode_record
@@ -56,14 +57,25 @@ def plan(kind: TaskKind, header: dict[str, Any], segs: list[dict], tags: list[di
     """(body, data-area bytes) of each packet, in sending order; raises TaskError."""
     spec = spec_of(kind)
     n = len(segs)
-    what = "landmarks (segments)" if kind is TaskKind.MAGNETIC else "segments"
+    magnetic = kind is TaskKind.MAGNETIC
     if n == 0:
-        raise TaskError(f"{kind.label()}: the task has no {what}; store at least one")
+        raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP(
+            "kctool.tasks", "{kind}: the task has no landmarks (segments); store at least one") if magnetic
+            else QT_TRANSLATE_NOOP("kctool.tasks", "{kind}: the task has no segments; store at least one"),
+            kind=kind.label))
     if n > spec.max_total:
         long_qr = spec_of(TaskKind.LONG_QR)
-        hint = f" (use {long_qr.kind.hex} for up to {long_qr.max_total})" if kind is TaskKind.QR else ""
-        raise TaskError(f"{kind.label()}: {n} {what}; the command takes at most {spec.max_total}{hint}",
-                        field=spec.table)
+        if kind is TaskKind.QR:
+            msg = Text("kctool.tasks", QT_TRANSLATE_NOOP(
+                "kctool.tasks", "{kind}: {n} segments; the command takes at most {max} (use {long} for up to "
+                "{long_max})"), long=long_qr.kind.hex, long_max=long_qr.max_total, kind=kind.label, n=n,
+                max=spec.max_total)
+        else:
+            msg = Text("kctool.tasks", QT_TRANSLATE_NOOP(
+                "kctool.tasks", "{kind}: {n} landmarks (segments); the command takes at most {max}") if magnetic
+                else QT_TRANSLATE_NOOP("kctool.tasks", "{kind}: {n} segments; the command takes at most {max}"),
+                kind=kind.label, n=n, max=spec.max_total)
+        raise TaskError(msg, field=spec.table)
     sizes = [_segment_size(spec.segment_layout, s, i) for i, s in enumerate(segs)]
 
     if kind is TaskKind.MAGNETIC:
@@ -72,8 +84,9 @@ def plan(kind: TaskKind, header: dict[str, Any], segs: list[dict], tags: list[di
         body = {**header, "landmarks": segs, "tagmarks": tags}
         size = _body_size(kind, body)
         if size > PACKET_LIMIT:
-            raise TaskError(f"{kind.label()}: {n} landmarks and {len(tags)} tagmarks make {size} bytes; "
-                            f"one packet holds at most {PACKET_LIMIT}")
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP(
+                "kctool.tasks", "{kind}: {n} landmarks and {tags} tagmarks make {size} bytes; one packet holds at "
+                "most {limit}"), kind=kind.label, n=n, tags=len(tags), size=size, limit=PACKET_LIMIT))
         return [(body, size)]
 
     if kind is TaskKind.QR:
@@ -91,9 +104,10 @@ def plan(kind: TaskKind, header: dict[str, Any], segs: list[dict], tags: list[di
                 break
             size, count = nxt, count + 1
         if count == 0:
-            raise TaskError(f"{kind.label()}: segment {start + 1} alone is {sizes[start]} bytes with its "
-                            f"actions; with the {fixed}-byte packet header it does not fit in {PACKET_LIMIT}",
-                            index=start, field="actions")
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP(
+                "kctool.tasks", "{kind}: segment {n} alone is {size} bytes with its actions; with the {fixed}-byte "
+                "packet header it does not fit in {limit}"), kind=kind.label, n=start + 1, size=sizes[start],
+                fixed=fixed, limit=PACKET_LIMIT), index=start, field="actions")
         chunk = segs[start:start + count]
         if kind is TaskKind.SPLICE_QR:
             body = {**copy.deepcopy(header), "path_sequence": first_path_sequence + len(out), "segments": chunk}
@@ -108,14 +122,17 @@ def _segment_size(layout, seg: dict, index: int, what: str = "segment") -> int:
     try:
         return len(encode_record(layout, seg))
     except LocalProtocolError as e:
-        raise TaskError(f"{what} {index + 1}: {e}", index=index, field=e.field) from None
+        where = QT_TRANSLATE_NOOP("kctool.tasks", "tag {n}: {error}") if what == "tag" \
+            else QT_TRANSLATE_NOOP("kctool.tasks", "segment {n}: {error}")
+        raise TaskError(Text("kctool.tasks", where, n=index + 1, error=text_of(e)),
+                        index=index, field=e.field) from None
 
 
 def _body_size(kind: TaskKind, body: dict, *, unchecked: bool = False) -> int:
     try:
         return len(p.encode_body(kind.command, p.REQUEST, body, unchecked=unchecked))
     except LocalProtocolError as e:
-        raise TaskError(f"{kind.label()}: {e}", field=e.field) from None
+        raise TaskError(Text(None, "{kind}: {error}", kind=kind.label, error=text_of(e)), field=e.field) from None
 
 
 def _fixed_size(kind: TaskKind, header: dict) -> int:

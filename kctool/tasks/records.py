@@ -15,6 +15,7 @@ import construct as cs
 from kctool.errors import LocalProtocolError
 from kctool.protocol.layouts import encode_layout
 from kctool.protocol.schema import schema_of
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
 from kctool.tasks.kinds import default_record
 
 #: counts and sizes the codec derives; accepted in a record (decoded packets carry them) and ignored
@@ -24,7 +25,7 @@ DERIVED_KEYS = frozenset({"action_count", "param_size"})
 def encode_record(layout: cs.Struct, record: Any) -> bytes:
     """The bytes of one segment/tag as the codec builds them; raises LocalProtocolError."""
     if not isinstance(record, dict):
-        raise LocalProtocolError(f"expected a mapping of field names to values, got {type(record).__name__}")
+        raise LocalProtocolError(_not_a_mapping(record))
     return encode_layout(layout, record)
 
 
@@ -35,7 +36,7 @@ def record_size(layout: cs.Struct, record: dict) -> int:
 def record_problems(layout: cs.Struct, record: Any, *, limit: int = 32) -> list[LocalProtocolError]:
     """Every field of `record` the codec refuses, each as its LocalProtocolError (`.field` set)."""
     if not isinstance(record, dict):
-        return [LocalProtocolError(f"expected a mapping of field names to values, got {type(record).__name__}")]
+        return [LocalProtocolError(_not_a_mapping(record))]
     work = copy.deepcopy(record)
     defaults = default_record(layout)
     out: list[LocalProtocolError] = []
@@ -54,6 +55,11 @@ def record_problems(layout: cs.Struct, record: Any, *, limit: int = 32) -> list[
                 del work[top]  # an unknown name, or a count
     order = {f.name: i for i, f in enumerate(schema_of(layout).fields)}
     return sorted(out, key=lambda e: order.get(_top_field(e.field) or "", -1))
+
+
+def _not_a_mapping(record: Any) -> Text:
+    return Text("kctool.tasks", QT_TRANSLATE_NOOP(
+        "kctool.tasks", "expected a mapping of field names to values, got {type}"), type=type(record).__name__)
 
 
 def _top_field(path: str | None) -> str | None:

@@ -21,6 +21,7 @@ from typing import Any
 import construct as cs
 
 from kctool.errors import LocalProtocolError
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import TaskKind, default_record, spec_of
 from kctool.tasks.packets import Totals, task_header, totals
@@ -162,14 +163,15 @@ class SegmentList:
         n = len(self._items)
         i = index + n if index < 0 else index
         if not 0 <= i < n:
-            raise TaskError(f"there is no segment {index + 1 if index >= 0 else index} "
-                            f"(the list holds {n})", index=index)
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "there is no segment {n} (the list holds {count})"),
+                                 n=index + 1 if index >= 0 else index, count=n), index=index)
         return i
 
     def _complete(self, given: Mapping[str, Any]) -> dict[str, Any]:
         """`given` over the defaults; a bit field given in part gets the other bits at 0."""
         if not isinstance(given, Mapping):
-            raise TaskError(f"a segment is a mapping of field names to values, not {type(given).__name__}")
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "a segment is a mapping of field names to values, not {type}"),
+                                 type=type(given).__name__))
         rec = default_record(self.layout)
         for k, v in copy.deepcopy(dict(given)).items():
             rec[k] = {**rec[k], **v} if isinstance(v, dict) and isinstance(rec.get(k), dict) else v
@@ -181,8 +183,10 @@ class SegmentList:
             try:
                 encode_record(self.layout, rec)
             except LocalProtocolError as e:
-                what = "tag" if self.tags else "segment"
-                raise TaskError(f"{what} {index + 1}: {e}", index=index, field=e.field) from None
+                where = QT_TRANSLATE_NOOP("kctool.tasks", "tag {n}: {error}") if self.tags \
+                    else QT_TRANSLATE_NOOP("kctool.tasks", "segment {n}: {error}")
+                raise TaskError(Text("kctool.tasks", where, n=index + 1, error=text_of(e)),
+                                index=index, field=e.field) from None
         return rec
 
     def _notify(self, change: Change) -> None:

@@ -23,6 +23,7 @@ from typing import Any
 
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import TaskKind
 from kctool.tasks.packets import plan
@@ -44,7 +45,8 @@ def split_task(kind: TaskKind | int | str | None, task: Task | Mapping[str, Any]
         try:
             p.encode_body(t.kind.command, p.REQUEST, body)
         except LocalProtocolError as e:  # pragma: no cover - the plan measured with the same codec
-            raise TaskError(f"packet {i + 1} of {len(bodies)}: {e}", field=e.field) from None
+            raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "packet {n} of {total}: {error}"), n=i + 1,
+                                 total=len(bodies), error=text_of(e)), field=e.field) from None
     return bodies
 
 

@@ -30,8 +30,11 @@ from typing import Any
 from kctool import protocol as p
 from kctool.session.core import Session
 from kctool.session.events import Cancelled, DatagramSent, Exchange, ReplyReceived, TimedOut
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import TaskKind
+
+CTX = "kctool.tasks"
 
 
 class PacketState(enum.Enum):
@@ -55,8 +58,8 @@ class UploadState(enum.Enum):
 @dataclass
 class PacketStatus:
     index: int
-    #: where the packet sits: "offset 30" (0xF5/0xF6), "path sequence 2" (0xF7), "" otherwise
-    position: str
+    #: where the packet sits: "offset 30" (0xF5/0xF6), "path sequence 2" (0xF7), None otherwise
+    where: Text | None
     segments: int
     state: PacketState = PacketState.WAITING
     exec_code: int | None = None
@@ -65,6 +68,18 @@ class PacketStatus:
 
     def meaning(self, lang: str = "en") -> str:
         return "" if self.exec_code is None else p.exec_meaning(self.exec_code, lang)
+
+    @property
+    def position(self) -> str:
+        """`where` in English ("" for none)."""
+        return "" if self.where is None else str(self.where)
+
+    @property
+    def at(self) -> Text:
+        """" (offset 30)" to follow the packet's number, or nothing."""
+        if self.where is None:
+            return Text(None, "")
+        return Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", " ({where})"), where=self.where)
 
 
 @dataclass(frozen=True)
@@ -99,16 +114,21 @@ class PacketAcked:
 @dataclass(frozen=True)
 class UploadFinished:
     """The upload ended: `state` DONE, FAILED (refused or timed out) or CANCELLED.
-    `message` is a sentence for the user; for a refusal `exec_code` and its meanings."""
+    `text` is a sentence for the user (`message` its English); for a refusal `exec_code` and its
+    meanings."""
 
     state: UploadState
     progress: Progress
-    message: str
+    text: Text
     index: int | None = None  # the packet that failed
     exec_code: int | None = None
     meaning_en: str = ""
     meaning_zh: str = ""
     elapsed: float = 0.0
+
+    @property
+    def message(self) -> str:
+        return str(self.text)
 
 
 UploadEvent = PacketSent | PacketAcked | UploadFinished
@@ -125,12 +145,13 @@ class Uploader:
         #: the task kind, or None for other commands (a list of 0xAE messages uploads the same way)
         self.kind = TaskKind(self.command.code) if self.command.code in TaskKind._value2member_map_ else None
         if not packets:
-            raise TaskError("nothing to upload: no packets")
+            raise TaskError(Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "nothing to upload: no packets")))
         self.packets = [dict(b) for b in packets]
         self.faults = {int(k): dict(v) for k, v in (faults or {}).items()}
         for k in self.faults:
             if not 0 <= k < len(self.packets):
-                raise TaskError(f"fault for packet {k}: the upload has packets 0..{len(self.packets) - 1}")
+                raise TaskError(Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "fault for packet {k}: the upload has packets 0..{last}"),
+                                     k=k, last=len(self.packets) - 1))
         self.timeout_ms = timeout_ms
         self.tag = tag
         self.status = [PacketStatus(i, _position(b), len(_rows(b))) for i, b in enumerate(self.packets)]
@@ -158,7 +179,7 @@ class Uploader:
 
     def start(self, now: float) -> None:
         if self.state is not UploadState.IDLE:
-            raise TaskError(f"this upload is already {self.state.value}")
+            raise TaskError(Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "this upload is already {state}"), state=self.state.value))
         self.state = UploadState.RUNNING
         self._started = now
         self._send(0, now)
@@ -183,25 +204,26 @@ class Uploader:
                 if st.index + 1 < len(self.packets):
                     self._send(st.index + 1, now)
                 else:
-                    out.append(self._finish(UploadState.DONE, now, f"{len(self.packets)} packet(s), "
-                                            f"{self.progress.segments_done} segment(s) acknowledged"))
+                    out.append(self._finish(UploadState.DONE, now, Text(CTX, QT_TRANSLATE_NOOP(
+                        "kctool.tasks", "{packets} packet(s), {segments} segment(s) acknowledged"),
+                        packets=len(self.packets), segments=self.progress.segments_done)))
                 return out
             st.state = PacketState.REFUSED
             code = st.exec_code
-            return [self._finish(
-                UploadState.FAILED, now,
-                f"packet {st.index + 1} of {len(self.packets)}{_at(st)} refused: exec code 0x{code:02X} "
-                f"{p.exec_meaning(code)} ({p.exec_meaning(code, 'zh')}); upload stopped",
+            return [self._finish(UploadState.FAILED, now, Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "packet {n} of {total}{at} refused: exec code 0x{code:02X} {meaning} ({meaning_zh}); "
+                "upload stopped"), n=st.index + 1, total=len(self.packets), at=st.at, code=code,
+                meaning=lambda lang: p.exec_meaning(code, lang), meaning_zh=p.exec_meaning(code, "zh")),
                 st.index, code)]
         if isinstance(event, TimedOut):
             st.state = PacketState.TIMED_OUT
             waited = ex.timeout * ex.attempts
-            return [self._finish(UploadState.FAILED, now,
-                                 f"packet {st.index + 1} of {len(self.packets)}{_at(st)}: no reply within "
-                                 f"{waited * 1000:.0f} ms; upload stopped", st.index)]
+            return [self._finish(UploadState.FAILED, now, Text(CTX, QT_TRANSLATE_NOOP(
+                "kctool.tasks", "packet {n} of {total}{at}: no reply within {ms} ms; upload stopped"),
+                n=st.index + 1, total=len(self.packets), at=st.at, ms=f"{waited * 1000:.0f}"), st.index)]
         if isinstance(event, Cancelled):  # someone else cancelled our exchange
             st.state = PacketState.CANCELLED
-            return [self._finish(UploadState.CANCELLED, now, "upload cancelled", st.index)]
+            return [self._finish(UploadState.CANCELLED, now, Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "upload cancelled")), st.index)]
         return []
 
     def cancel(self, now: float) -> list[UploadEvent]:
@@ -216,9 +238,9 @@ class Uploader:
             if st.exchange is not None and not st.exchange.done:
                 self.session.cancel(st.exchange, now)
         pr = self.progress
-        ev.append(self._finish(UploadState.CANCELLED, now,
-                               f"upload cancelled after {pr.packets_done} of {pr.packets_total} packet(s)",
-                               self._current))
+        ev.append(self._finish(UploadState.CANCELLED, now, Text(CTX, QT_TRANSLATE_NOOP(
+            "kctool.tasks", "upload cancelled after {done} of {total} packet(s)"), done=pr.packets_done,
+            total=pr.packets_total), self._current))
         return ev
 
     # -- internals ------------------------------------------------------------------------------
@@ -237,7 +259,7 @@ class Uploader:
         st.exchange = self.session.request(self.command, body, now=now, retries=0, timeout_ms=self.timeout_ms,
                                            tag=(self.tag, index), **kw)
 
-    def _finish(self, state: UploadState, now: float, message: str, index: int | None = None,
+    def _finish(self, state: UploadState, now: float, message: Text, index: int | None = None,
                 code: int | None = None) -> UploadFinished:
         self.state = state
         self.result = UploadFinished(
@@ -251,16 +273,13 @@ def _rows(body: Mapping[str, Any]) -> list:
     return list(body.get("segments", body.get("landmarks", body.get("points", []))))
 
 
-def _position(body: Mapping[str, Any]) -> str:
+def _position(body: Mapping[str, Any]) -> Text | None:
     if "path_sequence" in body:
-        return f"path sequence {body['path_sequence']}"
+        return Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "path sequence {n}"), n=body["path_sequence"])
     if "segment_offset" in body:
-        return f"offset {body['segment_offset']}"
-    return ""
+        return Text(CTX, QT_TRANSLATE_NOOP("kctool.tasks", "offset {n}"), n=body["segment_offset"])
+    return None
 
-
-def _at(st: PacketStatus) -> str:
-    return f" ({st.position})" if st.position else ""
 
 
 # -- a blocking helper for scripts ------------------------------------------------------------

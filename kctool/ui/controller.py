@@ -181,7 +181,7 @@ class AppController(QObject):
         if app is not None:
             app.aboutToQuit.connect(self.shutdown)
         if self.profiles.load_problem:
-            window.statusBar().showMessage(self.profiles.load_problem, 10000)
+            window.show_status(self.profiles.load_problem, 10000)
         self._after_profile_change(disarm=True, first=True)
 
     # life -------------------------------------------------------------------------------------
@@ -446,8 +446,8 @@ class AppController(QObject):
     def on_bar_doctor_requested(self) -> None:
         self.run_doctor()
 
-    def on_bar_message(self, text: str) -> None:
-        self.window.statusBar().showMessage(text, 8000)
+    def on_bar_message(self, text) -> None:
+        self.window.show_status(text, 8000)  # a Msg follows a language switch
 
     # the doctor ---------------------------------------------------------------------------------
     def run_doctor(self, show: bool = True) -> ConnectionDoctor:

@@ -9,9 +9,13 @@ owners keep a `Msg` and render it through Qt's translator each time::
 
 ``QT_TRANSLATE_NOOP`` marks the source for lupdate; the context is the one the catalogue holds
 the text under (a class's ``self.tr`` files its strings under the class name). An argument may be
-a plain value, another `Msg`, or a callable with no arguments that returns the text in the
-current language (a command's name: ``lambda: cmd.name(i18n.lang())``); ``Msg.plain(text)`` is a
-line that has no translation (a file path, a message a library wrote).
+a plain value, another `Msg` or a core `Text`, or a callable that returns the text in a language:
+given the language code (``kind.label``) or nothing (``lambda: cmd.name(i18n.lang())``);
+``Msg.plain(text)`` is a line that has no translation (a file path, a message a library wrote).
+
+`Msg` is the core's `kctool.protocol.text.Text` (the Qt-free record task checks, encoder errors,
+checklist and relay messages are kept as) with Qt's translator: one rendering rule for both.
+`render(x)` shows either kind, or a plain string, in the current language.
 """
 
 from __future__ import annotations
@@ -20,58 +24,44 @@ from typing import Any
 
 from PySide6.QtCore import QCoreApplication
 
+from kctool.protocol.text import Text, text_of
+from kctool.ui import i18n
 
-def _value(v: Any) -> Any:
-    if isinstance(v, Msg):
-        return v.render()
-    if callable(v):
-        return v()
-    return v
+__all__ = ["Msg", "Text", "concat", "qt_translate", "render", "text_of"]
 
 
-class Msg:
+def qt_translate(context: str, source: str) -> str:
+    """`source` in the current language from the installed catalogues."""
+    text = QCoreApplication.translate(context, source)
+    if text == source and context:  # plain functions' tr("…") are filed under ""
+        text = QCoreApplication.translate("", source)
+    return text
+
+
+class Msg(Text):
     """One line of live text: `context` and `source` (the catalogue's message id) and the
-    `str.format` arguments it is rendered with."""
+    `str.format` arguments it is rendered with; ``str()`` is the current language."""
 
-    __slots__ = ("context", "source", "args")
+    __slots__ = ()
 
-    def __init__(self, context: str | None, source: str, /, **args: Any) -> None:
-        self.context, self.source, self.args = context, source, args
-
-    @classmethod
-    def plain(cls, text: str) -> Msg:
-        """A line shown as it is in every language (no catalogue entry)."""
-        return cls(None, "{text}", text=text)
-
-    def render(self) -> str:
-        if self.context is None:
-            text = self.source
-        else:
-            text = QCoreApplication.translate(self.context, self.source)
-            if text == self.source and self.context:  # plain functions' tr("…") are filed under ""
-                text = QCoreApplication.translate("", self.source)
-        if not self.args:
-            return text
-        try:
-            return text.format(**{k: _value(v) for k, v in self.args.items()})
-        except (KeyError, IndexError, ValueError):  # a bad translation never loses the line
-            return self.source.format(**{k: _value(v) for k, v in self.args.items()})
+    def render(self, translate=None, lang: str | None = None) -> str:
+        return super().render(translate or qt_translate, lang or i18n.lang())
 
     def __str__(self) -> str:
         return self.render()
 
-    def __repr__(self) -> str:
-        return f"Msg({self.context!r}, {self.source!r}, **{self.args!r})"
 
-
-def render(text: Msg | str | None) -> str:
-    """A `Msg` rendered now; a plain string (or None → "") as it is."""
+def render(text: Text | str | None) -> str:
+    """A `Msg` or core `Text` rendered now in the current language; a plain string (or None → "")
+    as it is."""
     if text is None:
         return ""
-    return text.render() if isinstance(text, Msg) else str(text)
+    if isinstance(text, Text):
+        return text.render(qt_translate, i18n.lang())
+    return str(text)
 
 
-def concat(*parts: Msg | str) -> Msg:
+def concat(*parts: Any) -> Msg:
     """Several pieces rendered one after the other (a prefix and a translated message)."""
     names = {f"p{i}": p for i, p in enumerate(parts)}
     return Msg(None, "".join("{" + k + "}" for k in names), **names)

@@ -11,6 +11,7 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox
 from kctool import protocol as p
 from kctool.live.export import read_csv
 from kctool.ui.events.dock import EventsDock
+from kctool.ui.live_text import render
 from kctool.ui.plots.dock import PlotDock
 from kctool.ui.plots.live import LiveValues
 
@@ -64,7 +65,7 @@ def test_plot_exports_report_what_they_wrote(qtbot, tmp_path, settings, dialogs)
         live.feed(p.decode(p.encode_reply(0x17, {"battery": 0.9 - i * 0.001})), t0 + i * 0.05)
     dock.redraw()
     messages = []
-    dock.message.connect(messages.append)
+    dock.message.connect(lambda m: messages.append(render(m)))  # a Msg record, shown in the language
     answer["path"] = str(tmp_path / "plot.csv")
     dock.actions_.export_csv_dialog()
     rows = len(read_csv(tmp_path / "plot.csv")) - 1

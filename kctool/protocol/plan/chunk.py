@@ -8,9 +8,9 @@ import struct as st
 from collections.abc import Mapping
 from operator import itemgetter
 
-from kctool.errors import LocalProtocolError
 from kctool.protocol.plan import fastpath
-from kctool.protocol.plan.checks import check_number
+from kctool.protocol.plan.checks import check_number, refused
+from kctool.protocol.text import QT_TRANSLATE_NOOP
 from kctool.protocol.plan.slots import _CountSlot, _NumSlot, _Slot
 from kctool.protocol.plan.state import DecodeState, EncodeState
 
@@ -104,7 +104,8 @@ class ChunkOp:
             if isinstance(s, (_NumSlot,)) and not isinstance(s, _CountSlot):
                 v = value.get(s.name)
                 check_number(prefix + s.name, s.code, s.meta, s.default() if v is None else v)
-        raise LocalProtocolError(f"{prefix or 'body'}: values do not fit the layout")
+        raise refused(prefix or "body", QT_TRANSLATE_NOOP(
+            "kctool.protocol", "{path}: values do not fit the layout"), field=None)
 
 
 

@@ -8,10 +8,10 @@ from typing import Any
 
 import construct as cs
 
-from kctool.errors import LocalProtocolError
 from kctool.protocol.diagnostics import Severity, Span
 from kctool.protocol.meta import FieldKind, FieldMeta
-from kctool.protocol.plan.checks import _as_bytes
+from kctool.protocol.plan.checks import _as_bytes, refused
+from kctool.protocol.text import QT_TRANSLATE_NOOP
 from kctool.protocol.plan.chunk import ChunkOp
 from kctool.protocol.plan.state import _NO_META, DecodeState, EncodeState, _Truncated, resolve
 
@@ -65,14 +65,16 @@ class StructPlan:
                 out += data
                 return
         if not isinstance(value, Mapping):
-            raise LocalProtocolError(f"{prefix.rstrip('.') or 'body'}: expected a mapping of fields "
-                                     f"({self.title}), got {value!r}", field=prefix.rstrip(".") or None)
+            raise refused(prefix.rstrip(".") or "body", QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: expected a mapping of fields ({title}), got {value!r}"),
+                          field=prefix.rstrip(".") or None, title=self.title, value=value)
         extra = value.keys() - self.known
         if extra:
             name = sorted(extra)[0]
             known = ", ".join(n for n, m in self.fields if m.kind is FieldKind.VALUE) or "(none)"
-            raise LocalProtocolError(f"{prefix}{name}: no such field in {self.title}; known fields: {known}",
-                                     field=prefix + name)
+            raise refused(prefix + name, QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: no such field in {title}; known fields: {known}"),
+                          title=self.title, known=known)
         if self.key_defaults:
             value = {**self.key_defaults, **value}
         inner = (value, scope)
@@ -177,15 +179,19 @@ class TableOp:
         v = value.get(self.name)
         v = [] if v is None else v
         if not isinstance(v, (list, tuple)):
-            raise LocalProtocolError(f"{path}: expected a list, got {v!r}", field=path)
+            raise refused(path, QT_TRANSLATE_NOOP("kctool.protocol", "{path}: expected a list, got {value!r}"), value=v)
         limit = self.limit
         if limit is not None and len(v) > limit and not es.unchecked:
-            raise LocalProtocolError(f"{path}: {len(v)} entries given, at most {limit} allowed", field=path)
+            raise refused(path, QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: {n} entries given, at most {limit} allowed"),
+                          n=len(v), limit=limit)
         if len(v) < self.min_count and not es.unchecked:
-            raise LocalProtocolError(f"{path}: {len(v)} entries given, at least {self.min_count} required",
-                                     field=path)
+            raise refused(path, QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: {n} entries given, at least {min} required"),
+                          n=len(v), min=self.min_count)
         if self.capacity is not None and len(v) > self.capacity:
-            raise LocalProtocolError(f"{path}: {len(v)} entries do not fit {self.capacity} slots", field=path)
+            raise refused(path, QT_TRANSLATE_NOOP("kctool.protocol", "{path}: {n} entries do not fit {capacity} slots"),
+                          n=len(v), capacity=self.capacity)
         enc = self.element.encode
         fast = getattr(self.element, "fast_encode", None)
         if fast is not None:

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import struct as st
 
-from kctool.errors import LocalProtocolError
 from kctool.protocol import types as T
 from kctool.protocol.diagnostics import Severity, Span
 from kctool.protocol.meta import FieldMeta
-from kctool.protocol.plan.checks import _as_bytes
+from kctool.protocol.plan.checks import _as_bytes, refused
+from kctool.protocol.text import QT_TRANSLATE_NOOP
 from kctool.protocol.plan.ops import StructPlan, VariantPlan, _decode_named
 from kctool.protocol.plan.state import resolve
 
@@ -142,7 +142,8 @@ class SizeOfOp:
         try:
             out += self.struct.pack(v)
         except st.error:
-            raise LocalProtocolError(f"{prefix}{self.name}: size {v} does not fit "
-                                     f"{T.SPEC_TYPE_NAMES[self.code]}", field=prefix + self.name) from None
+            raise refused(prefix + self.name, QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: size {size} does not fit {type}"),
+                          size=v, type=T.SPEC_TYPE_NAMES[self.code]) from None
 
 

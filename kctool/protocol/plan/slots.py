@@ -8,11 +8,11 @@ import struct as st
 from collections.abc import Mapping
 from typing import Any
 
-from kctool.errors import LocalProtocolError
 from kctool.protocol import types as T
 from kctool.protocol.diagnostics import Severity, Span
 from kctool.protocol.meta import FieldMeta
-from kctool.protocol.plan.checks import _as_bytes, _fmt_range, check_number
+from kctool.protocol.plan.checks import _as_bytes, _fmt_range, check_number, refused
+from kctool.protocol.text import QT_TRANSLATE_NOOP
 from kctool.protocol.plan.state import DecodeState, EncodeState, resolve
 
 # --------------------------------------------------------------------------------------------
@@ -91,7 +91,8 @@ class _CountSlot(_NumSlot):
             target = resolve(scope, self.of)
             if target is not None and not isinstance(target, (list, tuple)):
                 path = prefix + self.of
-                raise LocalProtocolError(f"{path}: expected a list, got {target!r}", field=path)
+                raise refused(path, QT_TRANSLATE_NOOP(
+                    "kctool.protocol", "{path}: expected a list, got {value!r}"), value=target)
             v = len(target) if target is not None else 0
         args.append(v)
 
@@ -138,15 +139,17 @@ class _AsciiSlot(_Slot):
             v = self.default() or ""
         path = prefix + self.name
         if not isinstance(v, str):
-            raise LocalProtocolError(f"{path}: expected text, got {v!r}", field=path)
+            raise refused(path, QT_TRANSLATE_NOOP("kctool.protocol", "{path}: expected text, got {value!r}"), value=v)
         try:
             data = v.encode("ascii")
         except UnicodeEncodeError:
-            raise LocalProtocolError(f"{path}: {v!r} is not ASCII (the protocol sends ASCII only)",
-                                     field=path) from None
+            raise refused(path, QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: {value!r} is not ASCII (the protocol sends ASCII only)"),
+                          value=v) from None
         if len(data) > self.size:
-            raise LocalProtocolError(f"{path}: {v!r} is {len(data)} bytes; the field holds {self.size}",
-                                     field=path)
+            raise refused(path, QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: {value!r} is {n} bytes; the field holds {size}"),
+                          value=v, n=len(data), size=self.size)
         args.append(data)
 
 
@@ -183,15 +186,19 @@ class _BitsSlot(_Slot):
         v = value.get(self.name) or {}
         path = prefix + self.name
         if not isinstance(v, Mapping):
-            raise LocalProtocolError(f"{path}: expected a mapping of bit fields, got {v!r}", field=path)
+            raise refused(path, QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: expected a mapping of bit fields, got {value!r}"), value=v)
         known = {f.name: f for f in self.bits.fields}
         for k, b in v.items():
             f = known.get(k)
             if f is None:
-                raise LocalProtocolError(f"{path}: unknown bit field {k!r}; known: {', '.join(known)}",
-                                         field=path)
+                raise refused(path, QT_TRANSLATE_NOOP(
+                    "kctool.protocol", "{path}: unknown bit field {name!r}; known: {known}"),
+                              name=k, known=", ".join(known))
             if not isinstance(b, int) or not 0 <= b < (1 << f.width):
-                raise LocalProtocolError(f"{path}.{k}: {b!r} does not fit {f.width} bit(s)", field=path)
+                raise refused(f"{path}.{k}", QT_TRANSLATE_NOOP(
+                    "kctool.protocol", "{path}: {value!r} does not fit {n} bit(s)"),
+                              field=path, value=b, n=f.width)
         args.append(self.bits.pack(v))
 
     def default(self):
@@ -238,14 +245,17 @@ class _ListSlot(_Slot):
         v = [] if v is None else v
         path = prefix + self.name
         if not isinstance(v, (list, tuple)):
-            raise LocalProtocolError(f"{path}: expected a list, got {v!r}", field=path)
+            raise refused(path, QT_TRANSLATE_NOOP("kctool.protocol", "{path}: expected a list, got {value!r}"), value=v)
         limit = self.capacity
         if self.count_meta is not None and self.count_meta.range is not None:
             limit = min(limit, int(self.count_meta.range[1]))
         if len(v) > limit and not es.unchecked:
-            raise LocalProtocolError(f"{path}: {len(v)} entries given, at most {limit} allowed", field=path)
+            raise refused(path, QT_TRANSLATE_NOOP(
+                "kctool.protocol", "{path}: {n} entries given, at most {limit} allowed"),
+                          n=len(v), limit=limit)
         if len(v) > self.capacity:
-            raise LocalProtocolError(f"{path}: {len(v)} entries do not fit {self.capacity} slots", field=path)
+            raise refused(path, QT_TRANSLATE_NOOP("kctool.protocol", "{path}: {n} entries do not fit {capacity} slots"),
+                          n=len(v), capacity=self.capacity)
         if not es.unchecked:
             for k, item in enumerate(v):
                 check_number(f"{path}[{k}]", self.code, self.meta, item)

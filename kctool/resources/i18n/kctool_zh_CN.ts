@@ -17,11 +17,12 @@
     </message>
     <message>
         <source>Task parameters</source>
-        <extracomment>kinds this editor accepts from a file (task dict, default name) → saves a task preset; set by the app (`set_preset_saver`)</extracomment>
+        <extracomment>a choice may elide its text rather than push the row wider than the dock</extracomment>
         <translation>任务参数</translation>
     </message>
     <message>
         <source>Send task</source>
+        <extracomment>kinds this editor accepts from a file (task dict, default name) → saves a task preset; set by the app (`set_preset_saver`)</extracomment>
         <translation>下发任务</translation>
     </message>
     <message>
@@ -1519,7 +1520,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     <name>MapView</name>
     <message>
         <source>Press at the position and drag towards the heading</source>
-        <extracomment>pan; a click selects a point (no signal beyond hover) click a point → point_picked; shift-click extends a path click successive points → path_picked press at the position, drag towards the heading → pose_picked click a curve → point_on_path_picked Layer keys for `MapView.set_layer_visible`; a group key (&quot;points&quot;, &quot;curves&quot;, &quot;areas&quot;) hides its members too. the canvas key that clears targets, path, pose and spot (Esc is STOP everywhere)</extracomment>
+        <extracomment>pan; a click selects a point (no signal beyond hover) click a point → point_picked; shift-click extends a path click successive points → path_picked press at the position, drag towards the heading → pose_picked click a curve → point_on_path_picked</extracomment>
         <translation>在目标位置按下并朝车头方向拖动</translation>
     </message>
     <message>
@@ -1536,6 +1537,7 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
     <message>
         <source>Fit to map</source>
+        <extracomment>the canvas key that clears targets, path, pose and spot (Esc is STOP everywhere) Layer keys for `MapView.set_layer_visible`; a group key (&quot;points&quot;, &quot;curves&quot;, &quot;areas&quot;) hides its members too. the drawing data of the map shown (`kctool.ui.map.prepared`), None before the first</extracomment>
         <translation>显示全图</translation>
     </message>
     <message>
@@ -2131,6 +2133,14 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>Exported to {path}</source>
         <translation>已导出到 {path}</translation>
+    </message>
+    <message>
+        <source>No task editor takes the preset “{name}”</source>
+        <translation>没有任务编辑器能打开预设“{name}”</translation>
+    </message>
+    <message>
+        <source>Loaded task preset “{name}”</source>
+        <translation>已加载任务预设“{name}”</translation>
     </message>
 </context>
 <context>
@@ -2921,10 +2931,6 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>数据包 {n}/{total}{at}，{segments} 个任务段：已确认（{ms} ms）</translation>
     </message>
     <message>
-        <source>{packets} packet(s), {segments} segment(s) acknowledged</source>
-        <translation>{packets} 个数据包、{segments} 个任务段已确认</translation>
-    </message>
-    <message>
         <source>saved {path}</source>
         <extracomment>(command, body) that starts an uploaded task; None where the packets carry it (0xF7)</extracomment>
         <translation>已保存 {path}</translation>
@@ -3269,14 +3275,464 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
 </context>
 <context>
-    <name>panel</name>
+    <name>kctool.checklists</name>
     <message>
-        <source>No task editor takes the preset “{name}”</source>
-        <translation>没有任务编辑器能打开预设“{name}”</translation>
+        <source>aborted: {reason}</source>
+        <extracomment>a poll keeps its first and this many last packets for the report the catalogue context of a run&apos;s messages (kctool_zh_CN.ts)</extracomment>
+        <translation>已中止：{reason}</translation>
     </message>
     <message>
-        <source>Loaded task preset “{name}”</source>
-        <translation>已加载任务预设“{name}”</translation>
+        <source>not run: {reason}</source>
+        <translation>未运行：{reason}</translation>
+    </message>
+    <message>
+        <source>variable ${{{name}}} has no value</source>
+        <translation>变量 ${{{name}}} 没有值</translation>
+    </message>
+    <message>
+        <source>cannot build the request: {error}</source>
+        <translation>无法构造请求：{error}</translation>
+    </message>
+    <message>
+        <source>waited {s} s</source>
+        <translation>已等待 {s} 秒</translation>
+    </message>
+    <message>
+        <source>expected {expected}, got {got}</source>
+        <translation>期望 {expected}，实际为 {got}</translation>
+    </message>
+    <message>
+        <source>met after {n} request(s)</source>
+        <translation>{n} 次请求后满足条件</translation>
+    </message>
+    <message>
+        <source>timed out after {s} s: no reply to any of {n} request(s)</source>
+        <translation>{s} 秒后超时：{n} 次请求均无应答</translation>
+    </message>
+    <message>
+        <source>timed out after {s} s ({n} request(s)); the last reply is checked</source>
+        <translation>{s} 秒后超时（{n} 次请求）；已检查最后一次应答</translation>
+    </message>
+    <message>
+        <source>no preset store to read presets from</source>
+        <translation>没有可读取预设的预设库</translation>
+    </message>
+    <message>
+        <source>its command is gone</source>
+        <translation>其命令已不存在</translation>
+    </message>
+    <message>
+        <source>preset {name} no longer fits the protocol: {why}</source>
+        <translation>预设 {name} 已不符合协议：{why}</translation>
+    </message>
+    <message>
+        <source>cancelled before a reply came</source>
+        <translation>应答到达前已取消</translation>
+    </message>
+    <message>
+        <source>no reply from {endpoint} within {ms} ms ({n} attempt(s))</source>
+        <translation>{endpoint} 在 {ms} 毫秒内无应答（尝试 {n} 次）</translation>
+    </message>
+    <message>
+        <source>refused: {reason}</source>
+        <translation>被拒绝：{reason}</translation>
+    </message>
+    <message>
+        <source>passed: {comment}</source>
+        <translation>通过：{comment}</translation>
+    </message>
+    <message>
+        <source>failed: {comment}</source>
+        <translation>失败：{comment}</translation>
+    </message>
+    <message>
+        <source>passed</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>失败</translation>
+    </message>
+</context>
+<context>
+    <name>kctool.protocol</name>
+    <message>
+        <source>{cmd} {name}: the spec defines no data for this reply; got fields {fields}</source>
+        <translation>{cmd} {name}：协议没有为此应答定义数据；却给出了字段 {fields}</translation>
+    </message>
+    <message>
+        <source>{cmd} {name}: the spec defines no data for this request; got fields {fields}</source>
+        <translation>{cmd} {name}：协议没有为此请求定义数据；却给出了字段 {fields}</translation>
+    </message>
+    <message>
+        <source>{cmd} {name}: the data area would be {n} bytes; the protocol allows at most {max} (header field data_length, spec §3.1)</source>
+        <translation>{cmd} {name}：数据区将为 {n} 字节；协议最多允许 {max} 字节（报头字段 data_length，规范 §3.1）</translation>
+    </message>
+    <message>
+        <source>info</source>
+        <translation>信息</translation>
+    </message>
+    <message>
+        <source>warning</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>error</source>
+        <translation>错误</translation>
+    </message>
+    <message>
+        <source>{path}: expected a number, got {value!r}</source>
+        <translation>{path}：应为数字，实际为 {value!r}</translation>
+    </message>
+    <message>
+        <source>{path}: {value!r} does not fit a FLOAT (32-bit)</source>
+        <translation>{path}：{value!r} 超出 FLOAT（32 位）的表示范围</translation>
+    </message>
+    <message>
+        <source>{path}: expected an integer, got {value!r}</source>
+        <translation>{path}：应为整数，实际为 {value!r}</translation>
+    </message>
+    <message>
+        <source>{path}: {value!r} is out of range {range}{unit}</source>
+        <translation>{path}：{value!r} 超出范围 {range}{unit}</translation>
+    </message>
+    <message>
+        <source>{path}: {value!r} is not one of its codes: {allowed}</source>
+        <translation>{path}：{value!r} 不是允许的代码之一：{allowed}</translation>
+    </message>
+    <message>
+        <source>{path}: {value!r} is not hex bytes</source>
+        <translation>{path}：{value!r} 不是十六进制字节</translation>
+    </message>
+    <message>
+        <source>{path}: expected bytes, got {value!r}</source>
+        <translation>{path}：应为字节，实际为 {value!r}</translation>
+    </message>
+    <message>
+        <source>{path}: {n} bytes given, the field takes exactly {size}</source>
+        <translation>{path}：给出了 {n} 字节，该字段必须正好为 {size} 字节</translation>
+    </message>
+    <message>
+        <source>{path}: {n} bytes given, the field takes at most {size}</source>
+        <translation>{path}：给出了 {n} 字节，该字段最多 {size} 字节</translation>
+    </message>
+    <message>
+        <source>{path}: values do not fit the layout</source>
+        <extracomment>keys in wire order, so decoded dicts read like the spec&apos;s tables generated fast paths (None where switched off or not applicable): a decoder into the struct&apos;s dict, a whole-struct value builder, (checked, unchecked) packers taking the struct&apos;s mapping or exactly the chunk&apos;s fields (see fastpath.chunk_packer)</extracomment>
+        <translation>{path}：数值与布局不符</translation>
+    </message>
+    <message>
+        <source>{path}: expected a mapping of fields ({title}), got {value!r}</source>
+        <extracomment>values used where a field is not given and something depends on it: variant keys (they choose a layout) and tables that must hold at least one element (checked, unchecked) whole-struct packers for single-chunk structs (see _compile) (buf, pos, base, diags, prefix) -&gt; dict for single-chunk structs without bits/lists (checked, unchecked) whole-struct encoders value -&gt; bytes | None, for structs of chunks and tables of fixed elements (see fastpath.struct_packer); None elsewhere</extracomment>
+        <translation>{path}：应为字段映射（{title}），实际为 {value!r}</translation>
+    </message>
+    <message>
+        <source>{path}: no such field in {title}; known fields: {known}</source>
+        <translation>{path}：{title} 中没有此字段；已知字段：{known}</translation>
+    </message>
+    <message>
+        <source>{path}: expected a list, got {value!r}</source>
+        <translation>{path}：应为列表，实际为 {value!r}</translation>
+    </message>
+    <message>
+        <source>{path}: {n} entries given, at most {limit} allowed</source>
+        <translation>{path}：给出了 {n} 项，最多允许 {limit} 项</translation>
+    </message>
+    <message>
+        <source>{path}: {n} entries given, at least {min} required</source>
+        <translation>{path}：给出了 {n} 项，至少需要 {min} 项</translation>
+    </message>
+    <message>
+        <source>{path}: {n} entries do not fit {capacity} slots</source>
+        <translation>{path}：{n} 项放不进 {capacity} 个槽位</translation>
+    </message>
+    <message>
+        <source>{path}: size {size} does not fit {type}</source>
+        <translation>{path}：大小 {size} 超出 {type} 的范围</translation>
+    </message>
+    <message>
+        <source>{path}: expected text, got {value!r}</source>
+        <translation>{path}：应为文本，实际为 {value!r}</translation>
+    </message>
+    <message>
+        <source>{path}: {value!r} is not ASCII (the protocol sends ASCII only)</source>
+        <translation>{path}：{value!r} 不是 ASCII（协议只传输 ASCII）</translation>
+    </message>
+    <message>
+        <source>{path}: {value!r} is {n} bytes; the field holds {size}</source>
+        <translation>{path}：{value!r} 为 {n} 字节；该字段只能容纳 {size} 字节</translation>
+    </message>
+    <message>
+        <source>{path}: expected a mapping of bit fields, got {value!r}</source>
+        <translation>{path}：应为位域映射，实际为 {value!r}</translation>
+    </message>
+    <message>
+        <source>{path}: unknown bit field {name!r}; known: {known}</source>
+        <translation>{path}：未知位域 {name!r}；已知位域：{known}</translation>
+    </message>
+    <message>
+        <source>{path}: {value!r} does not fit {n} bit(s)</source>
+        <translation>{path}：{value!r} 超出 {n} 位的范围</translation>
+    </message>
+</context>
+<context>
+    <name>kctool.relay</name>
+    <message>
+        <source>{packet} {gap} after the previous request to {dst}; the controller needs at least {min}</source>
+        <extracomment>a request still waits for its reply for this long (s); after it the dispatcher may go on the catalogue context of the findings&apos; sentences (kctool_zh_CN.ts)</extracomment>
+        <translation>{packet} 距上一条发往 {dst} 的请求仅 {gap}；控制器要求至少间隔 {min}</translation>
+    </message>
+    <message>
+        <source>{packet} reuses sequence {seq} of {prev} sent {gap} earlier and not answered yet</source>
+        <translation>{packet} 重复使用了 {gap} 前发送、尚未应答的 {prev} 的序列号 {seq}</translation>
+    </message>
+    <message>
+        <source>{packet} sent {gap} after seq={seq} (0x{code:02X}) without waiting for its reply</source>
+        <translation>{packet} 在 seq={seq}（0x{code:02X}）之后 {gap} 发出，未等待其应答</translation>
+    </message>
+    <message>
+        <source>task key {key} of order {order} does not follow {last}</source>
+        <translation>订单 {order} 的任务键 {key} 没有接续 {last}</translation>
+    </message>
+    <message>
+        <source>task key {key} of order {order} starts at sequence {first}; the last one ended at {last}</source>
+        <translation>订单 {order} 的任务键 {key} 从序号 {first} 开始；上一个结束于 {last}</translation>
+    </message>
+    <message>
+        <source>new order {order} starts at sequence {first}, not 0</source>
+        <translation>新订单 {order} 从序号 {first} 开始，而不是 0</translation>
+    </message>
+    <message>
+        <source>order {order} task key {key}: sequence numbers {seqs} are not consecutive</source>
+        <translation>订单 {order} 任务键 {key}：序号 {seqs} 不连续</translation>
+    </message>
+    <message>
+        <source>{packet} answers no request from {dst}</source>
+        <translation>{packet} 不是对来自 {dst} 的任何请求的应答</translation>
+    </message>
+    <message>
+        <source>0x{code:02X} subscription uuid={uuid!r} from {src} ran out {late} before a renewal (sent at seq={seq})</source>
+        <translation>来自 {src} 的 0x{code:02X} 订阅 uuid={uuid!r} 已过期 {late} 仍未续订（发送于 seq={seq}）</translation>
+    </message>
+</context>
+<context>
+    <name>kctool.tasks</name>
+    <message>
+        <source>segment {n}</source>
+        <extracomment>the catalogue context of the task tools&apos; messages (kctool_zh_CN.ts)</extracomment>
+        <translation>任务段 {n}</translation>
+    </message>
+    <message>
+        <source>landmark {n}</source>
+        <translation>路段 {n}</translation>
+    </message>
+    <message>
+        <source>tagmark {n}</source>
+        <translation>标签 {n}</translation>
+    </message>
+    <message>
+        <source>task</source>
+        <translation>任务</translation>
+    </message>
+    <message>
+        <source>{severity}: {where}: {message}</source>
+        <translation>{severity}：{where}：{message}</translation>
+    </message>
+    <message>
+        <source>the task is a {kind} task, not {expected}</source>
+        <translation>该任务是 {kind} 任务，不是 {expected}</translation>
+    </message>
+    <message>
+        <source>&apos;{name}&apos; is derived from the segments; the value given ({value!r}) is not sent</source>
+        <translation>“{name}”由任务段推算得出；给定的值（{value!r}）不会发送</translation>
+    </message>
+    <message>
+        <source>{kind} has no task parameter &apos;{name}&apos;; it takes {known}</source>
+        <translation>{kind} 没有任务参数“{name}”；它的参数为 {known}</translation>
+    </message>
+    <message>
+        <source>angle limit {value}° is set but the limit is not enabled; the controller ignores it</source>
+        <translation>已设置角度限制 {value}°，但未启用限制；控制器会忽略它</translation>
+    </message>
+    <message>
+        <source>the task has no segments; store at least one</source>
+        <translation>任务没有任务段；请至少存入一段</translation>
+    </message>
+    <message>
+        <source>{n} segments; {kind} takes at most {max} — use {long} for up to {long_max}</source>
+        <translation>{n} 个任务段；{kind} 最多接受 {max} 段——最多 {long_max} 段请用 {long}</translation>
+    </message>
+    <message>
+        <source>{n} segments; {kind} takes at most {max}</source>
+        <translation>{n} 个任务段；{kind} 最多接受 {max} 段</translation>
+    </message>
+    <message>
+        <source>same end tag {tag} and heading {heading} as segment {prev}: the vehicle will not run it (两条任务之间必须有不同的ID点或不同的角度) — change the tag or the heading, or delete it</source>
+        <translation>与任务段 {prev} 的终点标签 {tag} 和角度 {heading} 相同：车辆不会执行它（两条任务之间必须有不同的ID点或不同的角度）——请修改标签或角度，或删除该段</translation>
+    </message>
+    <message>
+        <source>the segment moves (dx/dy set) at speed 0 cm/s</source>
+        <translation>该段有位移（已设 dx/dy），但速度为 0 cm/s</translation>
+    </message>
+    <message>
+        <source>tag {tag} belongs to segment id {sid}, which is not in the task</source>
+        <translation>标签 {tag} 属于路段 ID {sid}，但任务中没有该路段</translation>
+    </message>
+    <message>
+        <source>segment id {sid} appears {n} times; tagmarks name segments by id, so their tags cannot be told apart</source>
+        <translation>路段 ID {sid} 出现了 {n} 次；标签按 ID 指向路段，因此无法区分它们的标签</translation>
+    </message>
+    <message>
+        <source>segment id {sid} has no tags; send its start and end tags</source>
+        <translation>路段 ID {sid} 没有标签；请发送它的起点和终点标签</translation>
+    </message>
+    <message>
+        <source>tag {tag} ends segment id {sid} and must be sent again for segment id {next} (a tag between two segments counts once for each, §7.1)</source>
+        <translation>标签 {tag} 是路段 ID {sid} 的终点，必须为路段 ID {next} 再发送一次（两路段之间的标签对每个路段各算一次，§7.1）</translation>
+    </message>
+    <message>
+        <source>segment id {sid} should start with tag {tag}, where segment id {prev} ends; its first tag is {first}</source>
+        <translation>路段 ID {sid} 应从标签 {tag}（路段 ID {prev} 的终点）开始；它的第一个标签是 {first}</translation>
+    </message>
+    <message>
+        <source>{kind} magnetic tasks are made of strip segments and tags, not QR hops; build them in the magnetic editor</source>
+        <translation>{kind} 磁导航任务由磁条路段和标签组成，而不是二维码点间跳转；请在磁导航任务编辑器中创建</translation>
+    </message>
+    <message>
+        <source>pick at least two points (a start and an end); got {n}</source>
+        <translation>请至少选择两个点（起点和终点）；当前为 {n} 个</translation>
+    </message>
+    <message>
+        <source>point {id} is not on the map</source>
+        <translation>点 {id} 不在地图上</translation>
+    </message>
+    <message>
+        <source>point {id} has no QR tag (qr_id 0); a QR segment must end on a tag</source>
+        <translation>点 {id} 没有二维码标签（qr_id 为 0）；二维码任务段必须终止于标签</translation>
+    </message>
+    <message>
+        <source>point {id} is picked twice in a row; a segment needs two different points</source>
+        <translation>点 {id} 被连续选择了两次；一个任务段需要两个不同的点</translation>
+    </message>
+    <message>
+        <source>no way from point {a} to point {b}: {error}</source>
+        <translation>从点 {a} 到点 {b} 没有路径：{error}</translation>
+    </message>
+    <message>
+        <source>curve {curve} has no speed and the map gives no default; pass default_speed (m/s)</source>
+        <translation>曲线 {curve} 没有速度，地图也没有默认值；请给出 default_speed（m/s）</translation>
+    </message>
+    <message>
+        <source>{kind}: the task has no landmarks (segments); store at least one</source>
+        <extracomment>data-area bytes of each packet, header fields included (≤512 each)</extracomment>
+        <translation>{kind}：任务没有路段；请至少存入一段</translation>
+    </message>
+    <message>
+        <source>{kind}: the task has no segments; store at least one</source>
+        <translation>{kind}：任务没有任务段；请至少存入一段</translation>
+    </message>
+    <message>
+        <source>{kind}: {n} segments; the command takes at most {max} (use {long} for up to {long_max})</source>
+        <translation>{kind}：{n} 个任务段；该命令最多接受 {max} 段（最多 {long_max} 段请用 {long}）</translation>
+    </message>
+    <message>
+        <source>{kind}: {n} landmarks (segments); the command takes at most {max}</source>
+        <translation>{kind}：{n} 个路段；该命令最多接受 {max} 段</translation>
+    </message>
+    <message>
+        <source>{kind}: {n} segments; the command takes at most {max}</source>
+        <translation>{kind}：{n} 个任务段；该命令最多接受 {max} 段</translation>
+    </message>
+    <message>
+        <source>{kind}: {n} landmarks and {tags} tagmarks make {size} bytes; one packet holds at most {limit}</source>
+        <translation>{kind}：{n} 个路段和 {tags} 个标签共 {size} 字节；一个数据包最多容纳 {limit} 字节</translation>
+    </message>
+    <message>
+        <source>{kind}: segment {n} alone is {size} bytes with its actions; with the {fixed}-byte packet header it does not fit in {limit}</source>
+        <translation>{kind}：任务段 {n} 连同其动作就有 {size} 字节；加上 {fixed} 字节的包头，超出了 {limit} 字节</translation>
+    </message>
+    <message>
+        <source>tag {n}: {error}</source>
+        <translation>标签 {n}：{error}</translation>
+    </message>
+    <message>
+        <source>segment {n}: {error}</source>
+        <translation>任务段 {n}：{error}</translation>
+    </message>
+    <message>
+        <source>expected a mapping of field names to values, got {type}</source>
+        <extracomment>counts and sizes the codec derives; accepted in a record (decoded packets carry them) and ignored</extracomment>
+        <translation>应为字段名到值的映射，实际为 {type}</translation>
+    </message>
+    <message>
+        <source>there is no segment {n} (the list holds {count})</source>
+        <translation>没有任务段 {n}（列表中共有 {count} 段）</translation>
+    </message>
+    <message>
+        <source>a segment is a mapping of field names to values, not {type}</source>
+        <translation>任务段应为字段名到值的映射，而不是 {type}</translation>
+    </message>
+    <message>
+        <source>packet {n} of {total}: {error}</source>
+        <translation>数据包 {n}/{total}：{error}</translation>
+    </message>
+    <message>
+        <source> ({where})</source>
+        <extracomment>where the packet sits: &quot;offset 30&quot; (0xF5/0xF6), &quot;path sequence 2&quot; (0xF7), None otherwise</extracomment>
+        <translation>（{where}）</translation>
+    </message>
+    <message>
+        <source>nothing to upload: no packets</source>
+        <extracomment>the task kind, or None for other commands (a list of 0xAE messages uploads the same way)</extracomment>
+        <translation>没有可上传的内容：没有数据包</translation>
+    </message>
+    <message>
+        <source>fault for packet {k}: the upload has packets 0..{last}</source>
+        <translation>数据包 {k} 的故障设置无效：本次上传的数据包为 0..{last}</translation>
+    </message>
+    <message>
+        <source>this upload is already {state}</source>
+        <translation>本次上传已处于 {state} 状态</translation>
+    </message>
+    <message>
+        <source>{packets} packet(s), {segments} segment(s) acknowledged</source>
+        <translation>{packets} 个数据包、{segments} 个任务段已确认</translation>
+    </message>
+    <message>
+        <source>packet {n} of {total}{at} refused: exec code 0x{code:02X} {meaning} ({meaning_zh}); upload stopped</source>
+        <translation>数据包 {n}/{total}{at}被拒绝：执行码 0x{code:02X} {meaning}；上传已停止</translation>
+    </message>
+    <message>
+        <source>packet {n} of {total}{at}: no reply within {ms} ms; upload stopped</source>
+        <translation>数据包 {n}/{total}{at}：{ms} 毫秒内无应答；上传已停止</translation>
+    </message>
+    <message>
+        <source>upload cancelled</source>
+        <translation>上传已取消</translation>
+    </message>
+    <message>
+        <source>upload cancelled after {done} of {total} packet(s)</source>
+        <translation>上传已取消，已完成 {done}/{total} 个数据包</translation>
+    </message>
+    <message>
+        <source>path sequence {n}</source>
+        <translation>路径序号 {n}</translation>
+    </message>
+    <message>
+        <source>offset {n}</source>
+        <translation>偏移 {n}</translation>
+    </message>
+    <message>
+        <source>line {n}</source>
+        <translation>第 {n} 行</translation>
+    </message>
+    <message>
+        <source>column {name!r}</source>
+        <translation>列 {name!r}</translation>
+    </message>
+    <message>
+        <source>{where}: {message}</source>
+        <translation>{where}：{message}</translation>
     </message>
 </context>
 </TS>

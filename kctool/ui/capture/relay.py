@@ -6,7 +6,7 @@ from __future__ import annotations
 import time
 from typing import Any
 
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 from PySide6.QtWidgets import (
     QDialogButtonBox, QFormLayout, QLabel, QLineEdit, QListWidget, QPushButton, QVBoxLayout, QWidget,
 )
@@ -15,6 +15,7 @@ from kctool.errors import KctoolError
 from kctool.relay import Finding, Passed, UdpRelay
 from kctool.ui import i18n
 from kctool.ui.capture.source import CaptureSource
+from kctool.ui.live_text import Msg, render
 
 
 class RelaySession(QObject):
@@ -73,6 +74,8 @@ class RelayDialog(QWidget):
         self.status_label = QLabel()
         self.status_label.setWordWrap(True)
         self.findings = QListWidget()
+        self._shown: list[Finding] = []  # the findings listed, shown again in a new language
+        self._status: Msg | str | None = None  # the status line while relaying or after, as its record
         self.listen_edit.textChanged.connect(self.on_edit_textChanged)
         self.to_edit.textChanged.connect(self.on_edit_textChanged)
         form = QFormLayout()
@@ -95,6 +98,10 @@ class RelayDialog(QWidget):
         self.to_label.setText(self.tr("Forward to (vehicle)"))
         self.start_button.setText(self.tr("Stop relay") if self.session else self.tr("Start relay"))
         self.on_edit_textChanged("")
+        if self._status is not None:
+            self.status_label.setText(render(self._status))
+        for i, f in enumerate(self._shown):
+            self.findings.item(i).setText(self.finding_text(f))
 
     def problem(self) -> str:
         """Why Start is refused (empty when the addresses are valid)."""
@@ -107,7 +114,9 @@ class RelayDialog(QWidget):
         if self.session is None:
             why = self.problem()
             self.start_button.setEnabled(not why)
-            self.status_label.setText(why)
+            if why or self._status is None:
+                self._status = None
+                self.status_label.setText(why)
 
     def on_start_button_clicked(self) -> None:
         if self.session is not None:
@@ -117,18 +126,21 @@ class RelayDialog(QWidget):
         try:
             self.session = RelaySession(pairs, self.source, self)
         except KctoolError as exc:
+            self._status = Msg.plain(str(exc))
             self.status_label.setText(str(exc))
             return
         self.session.finding.connect(self.on_session_finding)
         self.findings.clear()
+        self._shown = []
         a = self.session.addresses[0]
-        self.status_label.setText(self.tr("Relaying {a} ⇄ {b}").format(a=f"{a[0]}:{a[1]}", b=self.to_edit.text()))
+        self._status = Msg("RelayDialog", QT_TRANSLATE_NOOP("RelayDialog", "Relaying {a} ⇄ {b}"), a=f"{a[0]}:{a[1]}",
+                           b=self.to_edit.text())
         self.listen_edit.setEnabled(False)
         self.to_edit.setEnabled(False)
         self.retranslate()
 
     def finding_text(self, f: Finding) -> str:
-        """The side and rule in the GUI's language; the detail as the relay core words it."""
+        """The side, rule and detail in the GUI's language."""
         sides = {"dispatcher": self.tr("dispatcher"), "vehicle": self.tr("vehicle")}
         rules = {"too-fast": self.tr("requests faster than 50 ms"),
                  "sequence-reused": self.tr("sequence number reused while open"),
@@ -138,9 +150,10 @@ class RelayDialog(QWidget):
                  "data-length": self.tr("data_length mismatch"),
                  "unmatched-reply": self.tr("reply to no request")}
         return self.tr("[{side}] {rule}: {detail}").format(
-            side=sides.get(f.side, f.side), rule=rules.get(f.rule, f.rule), detail=f.message)
+            side=sides.get(f.side, f.side), rule=rules.get(f.rule, f.rule), detail=render(f.text))
 
     def on_session_finding(self, f: Finding) -> None:
+        self._shown.append(f)
         self.findings.addItem(self.finding_text(f))
 
     def stop(self) -> None:
@@ -150,8 +163,8 @@ class RelayDialog(QWidget):
         self.session = None
         self.listen_edit.setEnabled(True)
         self.to_edit.setEnabled(True)
+        self._status = Msg.plain(" · ".join(summary.lines()))
         self.retranslate()
-        self.status_label.setText(" · ".join(summary.lines()))
 
     def closeEvent(self, event) -> None:  # noqa: N802
         self.stop()

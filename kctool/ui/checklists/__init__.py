@@ -14,7 +14,7 @@ def attach_checklists(window, controller) -> ChecklistDock:
     """The dock, added to `window` (bottom, tabbed with the traffic log where there is one); the
     presets dock's "Append to checklist" feeds it."""
     dock = ChecklistDock(window, controller)
-    dock.message.connect(lambda text: window.statusBar().showMessage(text, 8000))
+    dock.message.connect(lambda text: window.show_status(text, 8000))  # a Msg follows a language switch
     qd = window.add_dock("checklists", lambda: QCoreApplication.translate("MainWindow", "Checklists"), dock,
                          Qt.DockWidgetArea.BottomDockWidgetArea)
     if "traffic_log" in window.docks and not window.docks["traffic_log"].isHidden():

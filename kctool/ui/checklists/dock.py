@@ -6,14 +6,14 @@ this by hand"). The presets dock's "Append to checklist" adds a preset step to t
 The run itself is `ChecklistDriver`'s (driver.py); this widget shows it and asks it.
 
 Signals:
-    message(str)    a line for the status bar
+    message(object) a line for the status bar (a Msg record, or plain text)
 """
 
 from __future__ import annotations
 
 from pathlib import Path
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import (
     QFileDialog, QFrame, QHBoxLayout, QHeaderView, QLabel, QLineEdit, QPushButton, QSplitter, QTextBrowser,
@@ -27,6 +27,7 @@ from kctool.checklists.variables import names_in, request_body, substitute
 from kctool.errors import KctoolError
 from kctool.ui import i18n
 from kctool.ui.checklists.driver import ChecklistDriver
+from kctool.ui.live_text import Msg, render
 
 COL_NUMBER, COL_STEP, COL_STATE, COL_TIME, COL_RESULT = range(5)
 STATE_COLOURS = {StepState.PASSED: "#2e7d32", StepState.FAILED: "#c62828", StepState.RUNNING: "#1565c0",
@@ -34,7 +35,7 @@ STATE_COLOURS = {StepState.PASSED: "#2e7d32", StepState.FAILED: "#c62828", StepS
 
 
 class ChecklistDock(QWidget):
-    message = Signal(str)
+    message = Signal(object)  # a live_text.Msg (shown again in a new language) or plain text
 
     def __init__(self, window, controller, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -173,7 +174,8 @@ class ChecklistDock(QWidget):
         except ChecklistError as exc:
             self._set_checklist(None)
             self.details.setPlainText(self.tr("This checklist cannot run:") + "\n\n" + str(exc))
-            self.message.emit(self.tr("Checklist {name}: {n} problem(s)").format(name=self.path.name,
+            self.message.emit(Msg("ChecklistDock", QT_TRANSLATE_NOOP("ChecklistDock", "Checklist {name}: {n} problem(s)"),
+                name=self.path.name,
                                                                                  n=len(exc.problems)))
             return False
         self._set_checklist(cl)
@@ -246,23 +248,25 @@ class ChecklistDock(QWidget):
         if self.run is None:
             return
         write_report(self.run.report(), path)
-        self.message.emit(self.tr("Report saved: {path}").format(path=str(path)))
+        self.message.emit(Msg("ChecklistDock", QT_TRANSLATE_NOOP("ChecklistDock", "Report saved: {path}"),
+            path=str(path)))
 
     # presets ----------------------------------------------------------------------------------
     def append_preset(self, preset) -> bool:
         """Append a ``preset:`` step for `preset` to the open checklist file and reload it."""
         if self.path is None or self.driver.busy:
-            self.message.emit(self.tr("Open a checklist first (Checklists ▸ Open…)"))
+            self.message.emit(Msg("ChecklistDock", QT_TRANSLATE_NOOP("ChecklistDock", "Open a checklist first (Checklists ▸ Open…)")))
             return False
         try:
             append_preset_step(self.path, preset.folder, preset.name, presets=self.window.store)
         except (ChecklistError, OSError) as exc:
-            self.message.emit(self.tr("Could not append “{name}”: {why}").format(
+            self.message.emit(Msg("ChecklistDock", QT_TRANSLATE_NOOP("ChecklistDock", "Could not append “{name}”: {why}"),
                 name=preset.name, why="; ".join(p.message for p in exc.problems) if isinstance(exc, ChecklistError)
                 else exc.strerror or exc))
             return False
         self.reload()
-        self.message.emit(self.tr("Appended preset “{name}” to {file}").format(name=preset.name, file=self.path.name))
+        self.message.emit(Msg("ChecklistDock", QT_TRANSLATE_NOOP("ChecklistDock", "Appended preset “{name}” to {file}"),
+            name=preset.name, file=self.path.name))
         self.tree.setCurrentItem(self.tree.topLevelItem(self.tree.topLevelItemCount() - 1))
         return True
 
@@ -283,7 +287,7 @@ class ChecklistDock(QWidget):
             text = "; ".join(self.tr("expected {want}, got {got}").format(want=c.expected, got=c.got_text)
                              for c in r.failed_checks)
         else:
-            text = r.message
+            text = render(r.text)  # the run's sentence in the current language
         it.setText(COL_RESULT, text)
         it.setToolTip(COL_RESULT, text)
 
@@ -328,7 +332,7 @@ class ChecklistDock(QWidget):
         self.window.select_command(s.command, body)
         left = sorted(set(s.set) - set(values))
         if left:
-            self.message.emit(self.tr("Not filled in (saved by an earlier step at run time): {fields}").format(
+            self.message.emit(Msg("ChecklistDock", QT_TRANSLATE_NOOP("ChecklistDock", "Not filled in (saved by an earlier step at run time): {fields}"),
                 fields=", ".join(left)))
         return True
 
@@ -372,7 +376,8 @@ class ChecklistDock(QWidget):
             try:
                 self.save_report(path)
             except OSError as exc:
-                self.message.emit(self.tr("Could not save the report: {why}").format(why=exc.strerror or exc))
+                self.message.emit(Msg("ChecklistDock", QT_TRANSLATE_NOOP("ChecklistDock", "Could not save the report: {why}"),
+                    why=exc.strerror or exc))
 
     def on_tree_itemDoubleClicked(self, item: QTreeWidgetItem, _column: int) -> None:
         self.open_in_form(self.tree.indexOfTopLevelItem(item))
@@ -405,7 +410,7 @@ class ChecklistDock(QWidget):
             nxt = self.selected_index() + 1
             if nxt < self.tree.topLevelItemCount():
                 self.tree.setCurrentItem(self.tree.topLevelItem(nxt))
-        self.message.emit(self.tr("Checklist: {p} passed, {f} failed, {s} skipped").format(
+        self.message.emit(Msg("ChecklistDock", QT_TRANSLATE_NOOP("ChecklistDock", "Checklist: {p} passed, {f} failed, {s} skipped"),
             p=s.passed, f=s.failed, s=s.skipped))
 
 

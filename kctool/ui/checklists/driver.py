@@ -168,4 +168,4 @@ class ChecklistDriver(QObject):
             return
         exchanges = [st.exchange for st in up.status if st.exchange is not None]
         up.deleteLater()
-        self._later(UploadOutcome(result.state is UploadState.DONE, result.message, exchanges))
+        self._later(UploadOutcome(result.state is UploadState.DONE, result.text, exchanges))

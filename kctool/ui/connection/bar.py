@@ -9,7 +9,7 @@ It never touches the session: the controller listens to the store.
 Signals:
     arm_toggled(bool)     the Armed button was pressed (the controller decides and calls set_armed)
     doctor_requested()    the Doctor button
-    message(str)          something for the status bar (a refused edit …)
+    message(object)       something for the status bar (a refused edit …): a Msg or plain text
 """
 
 from __future__ import annotations
@@ -17,11 +17,11 @@ from __future__ import annotations
 import re
 from dataclasses import replace
 
-from PySide6.QtCore import QPointF, Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QPointF, Qt, QTimer, Signal
 from PySide6.QtGui import QColor, QIcon, QPainter, QPainterPath, QPen, QPixmap
 from PySide6.QtWidgets import (
     QComboBox, QHBoxLayout, QInputDialog, QLabel, QLineEdit, QMenu, QMessageBox, QPushButton, QSizePolicy,
-    QSpinBox, QToolButton, QWidget,
+    QSpinBox, QStyle, QStyleOptionFrame, QToolButton, QWidget,
 )
 
 from kctool.errors import LocalProtocolError
@@ -102,7 +102,7 @@ def eye_icon(colour: str = "#455a64") -> QIcon:
 class ConnectionBar(QWidget):
     arm_toggled = Signal(bool)
     doctor_requested = Signal()
-    message = Signal(str)
+    message = Signal(object)  # a live_text.Msg (shown again in a new language) or plain text
 
     def __init__(self, store: ProfileStore, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -114,7 +114,7 @@ class ConnectionBar(QWidget):
         self._short = ""
 
         self.profile_combo = QComboBox()
-        self.profile_combo.setMinimumContentsLength(14)
+        self.profile_combo.setMinimumContentsLength(12)
         self.profile_combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
         self.profile_combo.activated.connect(self.on_profile_combo_activated)
         self.manage_button = QToolButton()
@@ -129,7 +129,7 @@ class ConnectionBar(QWidget):
         self.manage_button.setMenu(self.manage_menu)
 
         self.target_edit = _FitLineEdit()
-        self.target_edit.setMinimumWidth(120)
+        self.target_edit.setMinimumWidth(120)  # show_whole widens it to its text
         self.target_edit.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.target_edit.editingFinished.connect(self.on_target_edit_editingFinished)
         self.endpoints_button = QToolButton()
@@ -140,7 +140,7 @@ class ConnectionBar(QWidget):
         self.auth_label.setObjectName("barLabel")
         self.auth_edit = QLineEdit()
         self.auth_edit.setEchoMode(QLineEdit.EchoMode.Password)
-        self.auth_edit.setMinimumWidth(90)
+        self.auth_edit.setMinimumWidth(76)
         self.auth_edit.setMaximumWidth(130)
         self.auth_edit.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.auth_edit.setMaxLength(64)
@@ -187,22 +187,22 @@ class ConnectionBar(QWidget):
         lay.setSpacing(4)
         lay.addWidget(self.profile_combo)
         lay.addWidget(self.manage_button)
-        lay.addSpacing(8)
+        lay.addSpacing(4)
         for w in (self.target_edit, self.endpoints_button):
             lay.addWidget(w)
-        lay.addSpacing(8)
+        lay.addSpacing(4)
         for w in (self.auth_label, self.auth_edit, self.eye_button):
             lay.addWidget(w)
-        lay.addSpacing(8)
+        lay.addSpacing(4)
         lay.addWidget(self.pacing_label)
         lay.addWidget(self.pacing_spin)
-        lay.addSpacing(8)
+        lay.addSpacing(4)
         lay.addWidget(self.adapter_combo)
-        lay.addSpacing(10)
+        lay.addSpacing(4)
         lay.addWidget(self.status_light)
         lay.addWidget(self.status_text)
         lay.addWidget(self.doctor_button)
-        lay.addSpacing(6)
+        lay.addSpacing(4)
         lay.addWidget(self.arm_button)
 
         store.profiles_changed.connect(self.refresh)
@@ -312,12 +312,7 @@ class ConnectionBar(QWidget):
         text, uniform = endpoints_summary(p)
         if sim and not store.simulator_running:
             text = self.tr("simulator stopped")
-        self.target_edit.setText(text)
-        self.target_edit.setCursorPosition(0)
-        fm = self.target_edit.fontMetrics()
-        self.target_edit.preferred_width = max(140, min(260, fm.horizontalAdvance(text) + 18))
-        self.target_edit.setMaximumWidth(self.target_edit.preferred_width)
-        self.target_edit.updateGeometry()
+        self.target_edit.show_whole(text)
         self.target_edit.setReadOnly(sim or not uniform)
         self.target_edit.setToolTip(
             self.tr("Target: the built-in simulator's ports") if sim else
@@ -438,7 +433,8 @@ class ConnectionBar(QWidget):
         try:
             code = parse_auth(self.auth_edit.text())
         except LocalProtocolError as exc:
-            self.message.emit(self.tr("Auth code not applied: {why}").format(why=exc))
+            self.message.emit(Msg("ConnectionBar", QT_TRANSLATE_NOOP("ConnectionBar", "Auth code not applied: {why}"),
+                why=exc))
             return
         if code != self.store.current().auth_code:
             self._update(auth_code=code)
@@ -499,15 +495,36 @@ class ConnectionBar(QWidget):
 
 
 class _FitLineEdit(QLineEdit):
-    """A line edit that asks for `preferred_width` (its text's width) and shrinks to its minimum
-    when the toolbar is short of room, so STOP never moves into the toolbar's overflow menu."""
+    """A line edit that asks for `preferred_width` (its text's width) and never shrinks below the
+    width that shows its whole text (up to `MOST` px): the other fields of the bar give way
+    first, and STOP never moves into the toolbar's overflow menu (issue 13 §4, the endpoint was
+    cut at 1280×720)."""
 
     preferred_width = 160
+    MOST = 260
 
     def sizeHint(self):  # noqa: N802 - Qt override
         hint = super().sizeHint()
         hint.setWidth(self.preferred_width)
         return hint
+
+    def show_whole(self, text: str) -> None:
+        """Show `text` from its start, the field wide enough for all of it."""
+        self.setText(text)
+        self.setCursorPosition(0)
+        need = min(self.MOST, self.fontMetrics().horizontalAdvance(text) + self.chrome())
+        self.preferred_width = max(140, need)
+        self.setMinimumWidth(need)
+        self.setMaximumWidth(self.preferred_width)
+        self.updateGeometry()
+
+    def chrome(self) -> int:
+        """Pixels of the field that are not text: frame, text margins, the cursor's margin."""
+        opt = QStyleOptionFrame()
+        self.initStyleOption(opt)
+        inner = self.style().subElementRect(QStyle.SubElement.SE_LineEditContents, opt, self)
+        m = self.textMargins()
+        return self.width() - inner.width() + m.left() + m.right() + 2 * 2 + 1  # Qt keeps 2 px each side
 
 
 def _split_site(text: str) -> tuple[str, str]:

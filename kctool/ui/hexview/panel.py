@@ -60,6 +60,9 @@ class HexPanel(QWidget):
         self.title.setObjectName("panelTitle")
         self.size_label = QLabel()
         self.size_label.setObjectName("dimLabel")
+        # a narrow pane (the task editor at 1280×720) wraps the size line instead of widening
+        self.size_label.setWordWrap(True)
+        self.size_label.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         self.copy_button = QToolButton()
         self.copy_button.setAutoRaise(True)
         self.copy_button.clicked.connect(self.on_copy_clicked)

@@ -120,8 +120,11 @@ class HexView(QAbstractScrollArea):
         return QSize(self.content_width() + self.verticalScrollBar().sizeHint().width() + 4,
                      self.row_h * 10 + self.row_h + 8)
 
+    #: rows the view keeps at least (a pane short of height, the task editor's, sets fewer)
+    min_rows = 4
+
     def minimumSizeHint(self) -> QSize:
-        return QSize(self.content_width() // 2, self.row_h * 4)
+        return QSize(self.content_width() // 2, self.row_h * self.min_rows)
 
     def _update_scrollbars(self) -> None:
         vis_rows = max(1, self.viewport().height() // self.row_h)

@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from PySide6.QtCore import QObject
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject
 from PySide6.QtWidgets import QInputDialog, QMenu
 
 from kctool.live.fields import plottable_paths
@@ -15,6 +15,7 @@ from kctool.live.series import DEFAULT_RATE_HZ
 from kctool.live.setup import XY_SOURCES, PlotSetup
 from kctool.protocol import REGISTRY
 from kctool.ui import i18n
+from kctool.ui.live_text import Msg
 from kctool.ui.save_dialog import save_with_dialog
 
 
@@ -105,14 +106,15 @@ class PlotActions(QObject):
                                 d.export_csv, failed_title=self.tr("Export failed"))
         if done:
             path, n = done
-            d.message.emit(self.tr("{n} row(s) written to {path}").format(n=n, path=path))
+            d.message.emit(Msg("PlotActions", QT_TRANSLATE_NOOP("PlotActions", "{n} row(s) written to {path}"),
+                n=n, path=path))
 
     def export_png_dialog(self) -> None:
         d = self.dock
         done = save_with_dialog(d, self.tr("Export the plot"), "plot.png", self.tr("PNG (*.png)"), d.export_png,
                                 failed_title=self.tr("Export failed"))
         if done:
-            d.message.emit(self.tr("Plot written to {path}").format(path=done[0]))
+            d.message.emit(Msg("PlotActions", QT_TRANSLATE_NOOP("PlotActions", "Plot written to {path}"), path=done[0]))
 
     def save_preset_dialog(self) -> None:
         name, ok = QInputDialog.getText(self.dock, self.tr("Save plot preset"), self.tr("Name"))

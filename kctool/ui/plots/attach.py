@@ -58,7 +58,7 @@ def attach_live(window: Any, controller: Any, settings: Any, traffic_log: Any = 
     strip.plot_requested.connect(plots.plot_field)
     if traffic_log is not None:
         traffic_log.detail.plot_requested.connect(plots.plot_field)
-    plots.message.connect(lambda text: window.statusBar().showMessage(text, 8000))
+    plots.message.connect(lambda text: window.show_status(text, 8000))  # a Msg follows a language switch
     controller.profile_changed.connect(live.forget_vehicle)
     controller.on_shutdown(live.detach)
     return LiveParts(live, plots, events, strip, bar)

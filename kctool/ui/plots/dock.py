@@ -15,7 +15,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QBuffer, QIODevice, Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QBuffer, QIODevice, Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QComboBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem, QMenu, QSizePolicy, QSplitter, QStackedWidget, QStyle,
     QToolButton, QVBoxLayout, QWidget,
@@ -25,6 +25,7 @@ from kctool.errors import KctoolError
 from kctool.live.export import window_csv, write_atomic
 from kctool.live.setup import WINDOWS_S, XY_SOURCES, PlotSetup
 from kctool.ui import i18n
+from kctool.ui.live_text import Msg
 from kctool.ui.plots.actions import PlotActions, PlotPresets
 from kctool.ui.plots.canvas import PALETTE, PlotCanvas
 from kctool.ui.plots.live import LiveValues
@@ -40,9 +41,9 @@ MIN_HEIGHT = 260
 
 class PlotDock(QWidget):
     """Signals:
-        message(str): one line for the status bar (exported, preset saved, …)."""
+        message(object): one line for the status bar (exported, preset saved, …), a Msg or plain text."""
 
-    message = Signal(str)
+    message = Signal(object)  # a live_text.Msg (shown again in a new language) or plain text
 
     def __init__(self, live: LiveValues, settings: Any = None, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -300,7 +301,8 @@ class PlotDock(QWidget):
 
     def save_preset(self, name: str) -> None:
         if self.presets.save(name, self.setup):
-            self.message.emit(self.tr("Plot preset “{name}” saved").format(name=name.strip()))
+            self.message.emit(Msg("PlotDock", QT_TRANSLATE_NOOP("PlotDock", "Plot preset “{name}” saved"),
+                name=name.strip()))
 
     def load_preset(self, name: str) -> bool:
         setup = self.presets.load(name)

@@ -11,7 +11,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+from PySide6.QtCore import QT_TRANSLATE_NOOP
+
 from kctool.presets import Preset
+from kctool.ui.live_text import Msg
 from kctool.ui.presets.dock import PresetsPanel
 
 ORDER_FORMAT = "kctool-order"
@@ -47,12 +50,14 @@ def open_task_preset(window: Any, panel: PresetsPanel, task_dock: Any, editors: 
     task = preset.task or {}
     editor = editor_for(task, editors)
     if editor is None:
-        panel.message.emit(panel.tr("No task editor takes the preset “{name}”").format(name=preset.name))
+        panel.message.emit(Msg("PresetsPanel", QT_TRANSLATE_NOOP("PresetsPanel", "No task editor takes the preset “{name}”"),
+            name=preset.name))
         return False
     show_editor(window, task_dock, editor)
     if not editor.load_task_dict(task, source=f"preset “{preset.name}”"):
         return False
-    panel.message.emit(panel.tr("Loaded task preset “{name}”").format(name=preset.name))
+    panel.message.emit(Msg("PresetsPanel", QT_TRANSLATE_NOOP("PresetsPanel", "Loaded task preset “{name}”"),
+        name=preset.name))
     return True
 
 

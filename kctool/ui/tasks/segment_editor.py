@@ -25,7 +25,7 @@ from typing import Any
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtWidgets import (
-    QComboBox, QFileDialog, QFormLayout, QGroupBox, QHBoxLayout, QLabel, QListWidget, QListWidgetItem,
+    QComboBox, QFileDialog, QHBoxLayout, QLabel, QListWidget, QListWidgetItem,
     QMessageBox, QPlainTextEdit, QProgressBar, QPushButton, QSplitter, QStyle, QVBoxLayout, QWidget,
 )
 
@@ -39,11 +39,10 @@ from kctool.tasks import (
     packet_ranges, save_task, segments_from_map, split_task, task_from_dict, task_to_dict,
 )
 from kctool.ui import i18n
-from kctool.ui.forms import editors as E
-from kctool.ui.forms.form import field_tooltip
 from kctool.ui.hexview.panel import HexPanel
-from kctool.ui.live_text import Msg, concat, render
+from kctool.ui.live_text import Msg, Text, concat, render, text_of
 from kctool.ui.tasks.segment_list import SegmentListEditor
+from kctool.ui.tasks.task_params import TaskParamsRow
 from kctool.ui.tasks.texts import CONTEXT, tr
 from kctool.ui.tasks.task_sender import TaskSender
 from kctool.ui.tasks.upload_bridge import BridgeUpload
@@ -77,8 +76,7 @@ class TaskEditor(QWidget):
         lay = QVBoxLayout(self)
         self.top = QHBoxLayout()
         lay.addLayout(self.top)
-        self.params_box = QGroupBox()
-        self.params_form = QFormLayout(self.params_box)
+        self.params_box = TaskParamsRow()  # the task's few parameters, on one line
         self.top.addWidget(self.params_box)
         self.top.addStretch(1)
         self.lists: dict[str, SegmentListEditor] = {}
@@ -89,21 +87,28 @@ class TaskEditor(QWidget):
             ed.changed.connect(self.on_list_changed)
             ed.problem.connect(self.show_problem)
             ed.row_selected.connect(self.on_list_row_selected)
-        # the packet that carries the selected segment, as it will go on the wire
+        # the packet that carries the selected segment, as it will go on the wire; where it sits
+        # is the editor's choice (`_place_packet_view`): never beside the lists, which made the
+        # editor wider than the Tasks dock at 1280×720 (scrolled sideways, the packet cut off)
         self.packet_view = HexPanel(self)
         self.packet_view.setObjectName("task_packet_view")
-        self.lists_area.addWidget(self.packet_view)
-        self.lists_area.setStretchFactor(0, 3)
-        self.lists_area.setStretchFactor(self.lists_area.count() - 1, 2)
+        self.packet_view.hex.min_rows = 2  # the segment table above it keeps a few rows at 1280×720
+        self._place_packet_view()
         self._packet_row = 0
         self.totals_label = QLabel()
         self.totals_label.setObjectName("task_totals")
         lay.addWidget(self.totals_label)
+        # the findings beside the log: one band under the lists, not two (height at 1280×720)
+        self.bottom_area = QSplitter(Qt.Orientation.Horizontal)
+        self.bottom_area.setObjectName("task_findings_and_log")
+        self.bottom_area.setChildrenCollapsible(False)
+        lay.addWidget(self.bottom_area)
         self.findings_view = QListWidget()
         self.findings_view.setMaximumHeight(110)
+        self.findings_view.setMinimumHeight(48)  # three lines; the band grows where there is room
         self.findings_view.itemDoubleClicked.connect(self.on_findings_itemDoubleClicked)
-        lay.addWidget(self.findings_view)
-        send = QHBoxLayout()
+        self.bottom_area.addWidget(self.findings_view)
+        send = self.send_row = QHBoxLayout()
         self.send_button = QPushButton()
         self.send_button.clicked.connect(self.on_send_clicked)
         self.cancel_button = QPushButton()
@@ -139,7 +144,8 @@ class TaskEditor(QWidget):
         self.log.setMaximumBlockCount(500)
         self._log_records: deque[Msg | str] = deque(maxlen=500)  # what the log shows, as records
         self.log.setMaximumHeight(90)
-        lay.addWidget(self.log)
+        self.log.setMinimumHeight(48)
+        self.bottom_area.addWidget(self.log)
         self._build_params()
         i18n.language().changed.connect(self.retranslate)
         self.retranslate()
@@ -153,10 +159,14 @@ class TaskEditor(QWidget):
         """Point the list editors at the current task's lists."""
         raise NotImplementedError
 
+    def _place_packet_view(self) -> None:
+        """Put `packet_view` in the layout (below the lists' tables by default)."""
+        self.lists_area.addWidget(self.packet_view)
+
     # language ---------------------------------------------------------------------------------
     def retranslate(self, *_args) -> None:
         self._retranslate_status()
-        self.params_box.setTitle(tr("Task parameters"))
+        self.params_box.retranslate()
         self.send_button.setText(tr("Send task"))
         self.start_button.setText(tr("Start"))
         self.cancel_button.setText(tr("Cancel"))
@@ -184,21 +194,7 @@ class TaskEditor(QWidget):
         self.changed.emit()
 
     def _build_params(self) -> None:
-        while self.params_form.rowCount():
-            self.params_form.removeRow(0)
-        self.param_editors = {}
-        spec = self.task.spec
-        lang = i18n.lang()
-        header = self.task.header()
-        for f in spec.header_schema.fields:
-            if f.name not in spec.params or not f.settable:
-                continue
-            ed = E.make_editor(f, lambda n=f.name: n)
-            ed.set_base_tooltip(field_tooltip(f, f.name))
-            ed.set_value(header.get(f.name, spec.defaults.get(f.name)))
-            ed.changed.connect(lambda n=f.name: self.on_param_changed(n))
-            self.params_form.addRow(f.meta.label(lang) or f.name, ed)
-            self.param_editors[f.name] = ed
+        self.param_editors = self.params_box.build(self.task, self.on_param_changed)
 
     def on_param_changed(self, name: str) -> None:
         ed = self.param_editors[name]
@@ -259,7 +255,7 @@ class TaskEditor(QWidget):
             text = tr("{segments} segment(s) · {packets} packet(s) · bytes per packet: {sizes}").format(
                 segments=t.segments, packets=t.packets, sizes=sizes)
         except KctoolError as e:
-            text = str(e)
+            text = render(text_of(e))
         if self.task.tagmarks is not None:
             text = f"{len(self.task.tagmarks)} tagmark(s) · " + text
         self.totals_label.setText(text)
@@ -268,11 +264,12 @@ class TaskEditor(QWidget):
         style = self.style()
         errors: dict[str, dict[int, str]] = {name: {} for name in self.lists}
         for f in self.findings:
-            item = QListWidgetItem(style.standardIcon(_ICONS.get(f.severity, _ICONS[Severity.INFO])), str(f))
+            item = QListWidgetItem(style.standardIcon(_ICONS.get(f.severity, _ICONS[Severity.INFO])),
+                                   render(f.describe()))
             item.setData(Qt.ItemDataRole.UserRole, (f.table, f.index))
             self.findings_view.addItem(item)
             if f.index is not None and f.severity >= Severity.ERROR:
-                errors.setdefault(self._table_for(f.table), {}).setdefault(f.index, f.message)
+                errors.setdefault(self._table_for(f.table), {}).setdefault(f.index, render(f.text))
         for name, ed in self.lists.items():
             ed.set_row_errors(errors.get(name, {}))
         busy = self.task_sender.busy
@@ -365,7 +362,7 @@ class TaskEditor(QWidget):
         try:
             save_task(self.task, path)
         except (KctoolError, OSError) as e:
-            self.show_problem(Msg(CONTEXT, "Save…"), f"{path}: {e}")
+            self.show_problem(Msg(CONTEXT, "Save…"), Text(None, "{path}: {error}", path=str(path), error=text_of(e)))
             return False
         self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "saved {path}"), path=str(path)))
         return True
@@ -375,10 +372,10 @@ class TaskEditor(QWidget):
         try:
             task = load_task(path)
         except TaskFileError as e:
-            self.show_problem(Msg(CONTEXT, "Load…"), e.report())
+            self.show_problem(Msg(CONTEXT, "Load…"), e.report_text())
             return False
         except (KctoolError, OSError) as e:
-            self.show_problem(Msg(CONTEXT, "Load…"), f"{path}: {e}")
+            self.show_problem(Msg(CONTEXT, "Load…"), Text(None, "{path}: {error}", path=str(path), error=text_of(e)))
             return False
         if task.kind not in self.kinds:
             kind = task.kind
@@ -412,10 +409,10 @@ class TaskEditor(QWidget):
         try:
             task = task_from_dict(doc, path=source)
         except TaskFileError as e:
-            self.show_problem(Msg(CONTEXT, "Load…"), e.report())
+            self.show_problem(Msg(CONTEXT, "Load…"), e.report_text())
             return False
         except KctoolError as e:
-            self.show_problem(Msg(CONTEXT, "Load…"), f"{source}: {e}")
+            self.show_problem(Msg(CONTEXT, "Load…"), Text(None, "{path}: {error}", path=source, error=text_of(e)))
             return False
         if task.kind not in self.kinds:
             kind = task.kind
@@ -461,7 +458,8 @@ class QrTaskEditor(TaskEditor):
         self.top.insertWidget(0, self.kind_combo, 0, Qt.AlignmentFlag.AlignTop)
         self.map_button = QPushButton()
         self.map_button.clicked.connect(self.on_map_button_clicked)
-        self.top.addWidget(self.map_button, 0, Qt.AlignmentFlag.AlignTop)
+        # with the file buttons: the kind and the parameters keep the second line to themselves
+        self.send_row.insertWidget(self.send_row.indexOf(self.save_button), self.map_button)
         if map_view is not None:
             self.attach_map(map_view)
         self.retranslate()
@@ -473,6 +471,11 @@ class QrTaskEditor(TaskEditor):
     def _build_lists(self) -> None:
         self.lists["segments"] = SegmentListEditor(self.task.segments, "Segments")
         self.lists_area.addWidget(self.lists["segments"])
+
+    def _place_packet_view(self) -> None:
+        # under the segment table, beside the form: the packet of the selected row next to it,
+        # and no height added below the fold
+        self.segment_list.attach_below_table(self.packet_view)
 
     def _attach_lists(self) -> None:
         self.lists["segments"].set_segments(self.task.segments)
@@ -541,7 +544,7 @@ class QrTaskEditor(TaskEditor):
             segs = segments_from_map(site, ids, self.kind)
             self.task.segments.replace_all(segs)
         except KctoolError as e:
-            self.show_problem(Msg(CONTEXT, "Build from map"), str(e))
+            self.show_problem(Msg(CONTEXT, "Build from map"), text_of(e))
             return False
         self.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "built {n} segment(s) from map points {ids}"),
                           n=len(segs), ids=ids))

@@ -9,8 +9,8 @@ list's change listener. Selecting a row loads it into the form; Update writes th
 Signals:
     changed(): the list changed (any edit, import, replace).
     row_selected(int): a row became current (-1: none).
-    problem(str, str): a title and a message for the user (a value the codec refuses, a bad
-        file); the task editor shows them.
+    problem(object, object): a title and a message for the user (a value the codec refuses, a bad
+        file), each a str or a Msg/Text record; the task editor shows them.
 """
 
 from __future__ import annotations
@@ -19,14 +19,15 @@ from pathlib import Path
 
 from PySide6.QtCore import QItemSelectionModel, Qt, Signal
 from PySide6.QtWidgets import (
-    QAbstractItemView, QFileDialog, QGroupBox, QHBoxLayout, QHeaderView, QPushButton, QTableView, QVBoxLayout,
-    QWidget,
+    QAbstractItemView, QFileDialog, QFrame, QGroupBox, QHBoxLayout, QHeaderView, QPushButton, QScrollArea,
+    QSizePolicy, QSplitter, QTableView, QVBoxLayout, QWidget,
 )
 
 from kctool.errors import KctoolError
 from kctool.tasks import SegmentList, TaskFileError, read_segments_csv, write_segments_csv
 from kctool.ui.forms.form import FormContext, StructForm
 from kctool.ui.forms.rows_model import RowsModel
+from kctool.ui.live_text import render, text_of
 from kctool.ui.tasks.texts import tr
 
 
@@ -42,7 +43,7 @@ class SegmentRowsModel(RowsModel):
 class SegmentListEditor(QGroupBox):
     changed = Signal()
     row_selected = Signal(int)
-    problem = Signal(str, str)
+    problem = Signal(object, object)  # (title, text): str, or Msg/Text records
 
     def __init__(self, segments: SegmentList, title: str = "Segments", parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -54,13 +55,24 @@ class SegmentListEditor(QGroupBox):
         # the form (one segment) on the left, the list on the right: a bottom dock is wide, not tall
         lay = QHBoxLayout(self)
         left = QVBoxLayout()
-        self._form_box = QVBoxLayout()
-        left.addLayout(self._form_box)
+        # the fields scroll on their own where a segment has many (0xF6/0xF7 actions): Store
+        # segment stays on screen below them at 1280×720
+        self.form_scroll = QScrollArea()
+        self.form_scroll.setObjectName("segment_form_scroll")
+        self.form_scroll.setFrameShape(QFrame.Shape.NoFrame)
+        self.form_scroll.setWidgetResizable(True)
+        self.form_scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+        self.form_scroll.setMinimumHeight(96)
+        holder = QWidget()
+        self._form_box = QVBoxLayout(holder)
+        self._form_box.setContentsMargins(0, 0, 0, 0)
+        self._form_box.addStretch(1)
+        self.form_scroll.setWidget(holder)
+        left.addWidget(self.form_scroll, 1)
         self.store_button = QPushButton()
         self.store_button.setObjectName("store_segment")
         self.store_button.clicked.connect(self.on_store_clicked)
         left.addWidget(self.store_button)
-        left.addStretch(1)
         lay.addLayout(left)
         right = QVBoxLayout()
         row = QHBoxLayout()
@@ -68,9 +80,9 @@ class SegmentListEditor(QGroupBox):
         self.delete_button = self._button(row, self.on_delete_clicked)
         self.up_button = self._button(row, self.on_up_clicked)
         self.down_button = self._button(row, self.on_down_clicked)
-        self.duplicate_button = self._button(row, self.on_duplicate_clicked)
         row.addStretch(1)
         files = QHBoxLayout()  # a second row: the row buttons stay on screen in a narrow pane
+        self.duplicate_button = self._button(files, self.on_duplicate_clicked)
         self.import_button = self._button(files, self.on_import_clicked)
         self.export_button = self._button(files, self.on_export_clicked)
         files.addStretch(1)
@@ -86,10 +98,22 @@ class SegmentListEditor(QGroupBox):
         self.view.selectionModel().currentRowChanged.connect(self.on_view_currentRowChanged)
         # a mouse click moves the current row *before* it selects it: the buttons follow both
         self.view.selectionModel().selectionChanged.connect(self.on_view_selectionChanged)
-        right.addWidget(self.view, 1)
+        # the table, and below it what the editor attaches (the packet view), the user sets the split
+        self.table_area = QSplitter(Qt.Orientation.Vertical)
+        self.table_area.setChildrenCollapsible(False)
+        self.table_area.addWidget(self.view)
+        right.addWidget(self.table_area, 1)
         lay.addLayout(right, 1)
         self.set_segments(segments)
         self.retranslate()
+
+    def attach_below_table(self, widget: QWidget) -> None:
+        """Show `widget` under the table (the task editor's packet view)."""
+        # the split follows the stretch, not the widget's wish for ten rows of its own
+        widget.setSizePolicy(widget.sizePolicy().horizontalPolicy(), QSizePolicy.Policy.Ignored)
+        self.table_area.addWidget(widget)
+        self.table_area.setStretchFactor(0, 3)  # room to spare goes to the rows first
+        self.table_area.setStretchFactor(1, 2)
 
     def _button(self, row: QHBoxLayout, slot) -> QPushButton:
         b = QPushButton()
@@ -132,7 +156,10 @@ class SegmentListEditor(QGroupBox):
         info = self.segments.spec.tag_schema if self.segments.tags else self.segments.spec.segment_schema
         self.form = StructForm(info, lambda: "", lambda: None, self._ctx)
         self.form.set_value(self.segments.new())
-        self._form_box.addWidget(self.form)
+        self._form_box.insertWidget(0, self.form)
+        # as wide as the fields need, and the scroll bar beside them when they do scroll
+        self.form_scroll.setMinimumWidth(self.form.minimumSizeHint().width()
+                                         + self.form_scroll.verticalScrollBar().sizeHint().width())
 
     def refresh(self) -> None:
         self.model.set_items(self.segments.to_list())
@@ -208,8 +235,8 @@ class SegmentListEditor(QGroupBox):
             if getattr(e, "field", None) and self.form is not None:
                 ed = self.form.editors.get(str(e.field).split(".")[0].split("[")[0])
                 if ed is not None and hasattr(ed, "set_invalid"):
-                    ed.set_invalid(str(e))
-            self.problem.emit(self.title(), str(e))
+                    ed.set_invalid(render(text_of(e)))
+            self.problem.emit(self.title(), text_of(e))
             return False
         for ed in self.form.leaf_editors():
             ed.set_invalid(None)
@@ -280,7 +307,7 @@ class SegmentListEditor(QGroupBox):
             rows = read_segments_csv(self.segments.kind, path, tags=self.segments.tags)
             self.segments.replace_all(rows)
         except TaskFileError as e:
-            self.problem.emit(tr("Import CSV…"), e.report())
+            self.problem.emit(tr("Import CSV…"), e.report_text())
             return False
         except (KctoolError, OSError) as e:
             self.problem.emit(tr("Import CSV…"), f"{path}: {e}")

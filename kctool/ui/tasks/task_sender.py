@@ -10,14 +10,14 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject
 
 from kctool.errors import KctoolError
 from kctool.protocol import labels
 from kctool.protocol.diagnostics import Severity
 from kctool.tasks import UploadFinished, UploadState, split_task
 from kctool.ui import i18n
-from kctool.ui.live_text import Msg
+from kctool.ui.live_text import Msg, Text, render, text_of
 from kctool.ui.tasks.texts import CONTEXT, tr
 from kctool.ui.tasks.upload_bridge import BridgeUpload
 
@@ -47,7 +47,7 @@ class TaskSender(QObject):
             return False
         bad = [f for f in ed.findings if f.severity >= Severity.ERROR]
         if bad:
-            ed.show_problem(Msg(CONTEXT, "Send task"), "\n".join(str(f) for f in bad[:10]))
+            ed.show_problem(Msg(CONTEXT, "Send task"), Text.join("\n", [f.describe() for f in bad[:10]]))
             return False
         try:
             packets = split_task(None, ed.task)
@@ -58,7 +58,7 @@ class TaskSender(QObject):
             self.upload = BridgeUpload(ed.bridge, packets, kind=ed.kind, faults=faults,
                                        timeout_ms=timeout_ms, parent=self)
         except KctoolError as e:
-            ed.show_problem(Msg(CONTEXT, "Send task"), str(e))
+            ed.show_problem(Msg(CONTEXT, "Send task"), text_of(e))
             return False
         up = self.upload
         up.packet_sent.connect(self.on_upload_packet_sent)
@@ -82,8 +82,7 @@ class TaskSender(QObject):
 
     def _packet_args(self, index: int) -> dict[str, Any]:
         st = self.upload.status[index]
-        return dict(n=index + 1, total=len(self.upload.status), at=f" ({st.position})" if st.position else "",
-                    segments=st.segments)
+        return dict(n=index + 1, total=len(self.upload.status), at=st.at, segments=st.segments)
 
     def on_upload_packet_sent(self, index: int) -> None:
         self.editor.log_line(Msg(CONTEXT, QT_TRANSLATE_NOOP(
@@ -110,12 +109,7 @@ class TaskSender(QObject):
     @staticmethod
     def result_text(result: UploadFinished) -> str:
         """The upload's outcome in the user's language (again after a language change)."""
-        pr = result.progress
-        if result.state is UploadState.DONE:
-            text = QCoreApplication.translate("TaskEditor", "{packets} packet(s), {segments} segment(s) acknowledged") \
-                .format(packets=pr.packets_total, segments=pr.segments_done)
-        else:
-            text = result.message
+        text = render(result.text)  # the uploader's own sentence, in the current language
         if result.exec_code is not None:
             meaning = labels.text(result.meaning_zh, result.meaning_en, i18n.lang())
             text = f"0x{result.exec_code:02X} {meaning} — {text}"
@@ -131,7 +125,7 @@ class TaskSender(QObject):
         try:
             ex = ed.bridge.request(code, body, tag=("task", "start"))
         except KctoolError as e:
-            ed.show_problem(Msg(CONTEXT, "Start"), str(e))
+            ed.show_problem(Msg(CONTEXT, "Start"), text_of(e))
             return None
         self.start_exchange = ex
         ed.bridge.reply_received.connect(self._on_start_reply)

@@ -12,6 +12,7 @@ import pytest
 from kctool import protocol as p
 from kctool.live.export import read_csv
 from kctool.ui import i18n
+from kctool.ui.live_text import render
 from kctool.ui.plots.dock import PlotDock
 from kctool.ui.plots.live import LiveValues
 
@@ -122,7 +123,7 @@ def test_setup_comes_back_and_presets(qtbot, live, settings):
     settings.set("plots/setup", json.dumps({"series": [{"command": "0x17", "path": "nope"}], "window_s": 60}))
     messages = []
     third = PlotDock(LiveValues(1000), None)
-    third.message.connect(messages.append)
+    third.message.connect(lambda m: messages.append(render(m)))
     qtbot.addWidget(third)
     third.settings = settings
     third._restore()
