@@ -7,13 +7,15 @@ The floor is what any loader must pay: lxml's iterparse over the same bytes, wit
 hardened parser options, reading every attribute of every element (``el.items()``) and freeing
 each top-level element once read. Floor and `load_map` alternate, round after round, in the same
 process, timed in process CPU time; the table shows the minimum (and median) of each and the
-ratio of the minima. Peak
-memory is measured in a fresh child process (RSS high-water mark above the state after imports).
+ratio of the minima (and of the medians). Peak memory is measured in a fresh child process (RSS
+high-water mark above the state after imports). `reader` says which of load_map's readers read
+the map: "fast" (kctool/maps/fastparse.py, no tree) or "tree" (the fallback).
 
-Goals (issue 18 §2): the 50k map ≤ 1.5x the floor, ≤ 1.5 s on a quiet machine, ≤ 400 MB;
-the 600-point field-like map ≤ 0.15 s. Each goal line prints PASS or MISS; a MISS line is
-followed by where the time goes: a measured breakdown (our XML stream alone, then reading the
-attributes the model needs, against the floor) and cProfile's top entries of one load.
+Goals (issue 18 §2): the 50k map ≤ 1.5x the floor (ratio of the minima), ≤ 1.5 s on a quiet
+machine, ≤ 400 MB; the 600-point field-like map ≤ 0.15 s. Each goal line prints PASS or MISS; a
+MISS line is followed by where the time goes: a measured breakdown (libxml2 alone, lxml's
+per-element callbacks, the byte scan, the fast reader, the tree reader, against the floor) and
+cProfile's top entries of one load.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ sys.path.insert(0, str(REPO))
 
 from kctool.maps.demo_site import synthetic_site  # noqa: E402
 from kctool.maps.parser import load_map  # noqa: E402
-from kctool.maps.safexml import _HARDENED  # noqa: E402
+from kctool.maps.safexml import _HARDENED  # noqa: E402  (the floor parses with the loader's options)
 from kctool.maps.writer import save_map  # noqa: E402
 from kctool.resources import resource_path  # noqa: E402
 
@@ -61,26 +63,54 @@ def floor(data: bytes) -> int:
     return n
 
 
-def _stream(data: bytes) -> None:
-    """Our hardened XML stream alone (lxml parse, each top-level element freed once read)."""
-    from kctool.maps.safexml import iter_top_level
+def _sax_alone(data: bytes) -> None:
+    """libxml2's parse with the loader's options and nothing called back (no tree either)."""
+    from kctool.maps.safexml import target_parser
 
-    for _ in iter_top_level(data, max_bytes=1 << 31):
-        pass
+    class Nothing:
+        def close(self) -> None:
+            return None
+
+    etree_fromstring(data, target_parser(Nothing()))
 
 
-def _walk(data: bytes) -> None:
-    """The stream plus reading every attribute the model needs (names, values, children's
-    coordinates and ids): what lxml charges before any model object exists."""
-    from kctool.maps.safexml import iter_top_level
+def _sax_start(data: bytes) -> None:
+    """+ what the fast reader cannot avoid: a Python ``start`` per element, lxml building each
+    element's tag and attribute dict (a str per name and per value)."""
+    from kctool.maps.safexml import target_parser
 
-    for _, _, el in iter_top_level(data, max_bytes=1 << 31):
-        el.keys()
-        el.values()
-        for child in el:
-            child.get("x"), child.get("y"), child.get("id")
-            for grandchild in child:
-                grandchild.get("x"), grandchild.get("y")
+    class Starts:
+        def start(self, tag, attrib) -> None:  # noqa: ANN001
+            return None
+
+        def close(self) -> None:
+            return None
+
+    etree_fromstring(data, target_parser(Starts()))
+
+
+def _scan(data: bytes) -> None:
+    """The byte scan (depth of each start tag, line of each top-level element)."""
+    from kctool.maps.markup import structure
+
+    structure(data)
+
+
+def etree_fromstring(data: bytes, parser) -> None:  # noqa: ANN001
+    from lxml import etree
+
+    etree.fromstring(data, parser)
+
+
+def _reader_of(data: bytes) -> str:
+    """Which of load_map's readers reads this map: "fast", or "tree" (and why)."""
+    from kctool.maps.fastparse import Fallback, fast_parse
+
+    try:
+        fast_parse(data)
+    except Fallback as exc:
+        return f"tree ({exc})"
+    return "fast"
 
 
 def _breakdown(data: bytes, path: Path, floor_s: float, load_s: float) -> list[str]:
@@ -88,31 +118,23 @@ def _breakdown(data: bytes, path: Path, floor_s: float, load_s: float) -> list[s
     import cProfile
     import pstats
 
-    from kctool.maps import parser
-    from kctool.maps.model import CurveEnd
+    from kctool.maps.parser import parse_map_tree
 
-    stream = min(_best(lambda: _stream(data), 1) for _ in range(2))
-    walk = min(_best(lambda: _walk(data), 1) for _ in range(2))
+    def best(fn) -> float:  # noqa: ANN001
+        return min(_best(fn, 1) for _ in range(3))
 
-    def end_without_copy(reader, el):  # noqa: ANN001, ANN202 - what skipping the copies would save
-        text = el.get("id")
-        point_id = reader.point_ids.get(text)
-        point_id = reader.curve_end_id(el, text) if point_id is None else point_id
-        return parser._new_tuple(CurveEnd, (point_id, None, None))  # noqa: SLF001
-
-    real = parser._Reader.curve_end  # noqa: SLF001
-    parser._Reader.curve_end = end_without_copy  # noqa: SLF001
-    try:
-        no_copy = min(_best(lambda: load_map(path, max_bytes=1 << 31), 1) for _ in range(2))
-    finally:
-        parser._Reader.curve_end = real  # noqa: SLF001
-    out = ["  where it goes (process CPU s, min of 2):",
-           f"    lxml floor (iterparse, every element's attributes)       {floor_s:6.3f}",
-           f"    our XML stream alone (parse + free each element)         {stream:6.3f}",
-           f"    + reading the attributes the model needs                 {walk:6.3f}  ({walk / floor_s:.2f}x floor)",
-           f"    load_map: + typed values, ~110k model objects, lists     {load_s:6.3f}  "
-           f"(+{load_s - walk:.3f} s Python over the reading)",
-           f"    load_map not reading curve ends' embedded copies (no stale check possible) {no_copy:6.3f}",
+    sax, start, scan = best(lambda: _sax_alone(data)), best(lambda: _sax_start(data)), best(lambda: _scan(data))
+    tree = best(lambda: parse_map_tree(data, max_bytes=1 << 31))
+    python = load_s - start - scan
+    out = ["  where it goes (process CPU s, min of 3):",
+           f"    lxml floor (iterparse, every element's attributes)            {floor_s:6.3f}",
+           f"    libxml2 alone (same options, no tree, nothing called back)     {sax:6.3f}",
+           f"    + a Python start() per element, lxml's attribute dicts         {start:6.3f}  ({start / floor_s:.2f}x floor)",
+           f"    + the byte scan (depths, top-level lines; numpy)               {scan:6.3f}",
+           f"    load_map (fast reader): + typed values, ~110k model objects    {load_s:6.3f}  "
+           f"(+{python:.3f} s of Python)",
+           f"    the tree reader, for comparison (parse_map_tree)               {tree:6.3f}",
+           f"  read by: {_reader_of(data)}",
            "  cProfile, one load, own time:"]
     prof = cProfile.Profile()
     prof.enable()
@@ -123,12 +145,10 @@ def _breakdown(data: bytes, path: Path, floor_s: float, load_s: float) -> list[s
     for (file, line, name), (_cc, nc, tt, _ct, _callers) in rows[:7]:
         where = name if file == "~" else f"{Path(file).name}:{line} {name}"
         out.append(f"    {tt / total:5.1%}  {nc:7d} calls  {where}")
-    out.append(f"  why: reading what the model needs through lxml is already {walk / floor_s:.2f}x the floor "
-               "(each attribute read makes a str, each child a proxy); the embedded copies' coordinate "
-               "texts are parsed once per distinct text (a dict hit), so resolving ends by id saves only "
-               f"their reading, {load_s - no_copy:+.3f} s, and loses the stale-copy check; the rest is "
-               "one typed conversion and one frozen model object per element (110k), each a Python "
-               "step, generated per attribute layout and built without the dataclass __init__")
+    out.append(f"  why: lxml's part alone ({start:.3f} s) is {start / floor_s:.2f}x of the floor's whole; what "
+               f"is left, {python:.3f} s, is one Python step per element (a start() call: its depth, its "
+               "tag, the attributes the model needs) and one typed conversion and one frozen model object "
+               "per point or curve, generated per attribute layout and built without the dataclass __init__")
     return out
 
 
@@ -199,7 +219,7 @@ def main() -> int:
     print(f"python calibration: 1M-iteration loop {cal * 1000:.0f} ms (~35-50 ms on a current desktop); "
           f"load {os.getloadavg()[0]:.2f}, {'--quick' if QUICK else 'full'} run")
     head = (f"{'map':<20} {'MB':>6} {'points':>7} {'curves':>7} {'floor s min (med)':>18} "
-            f"{'load s min (med)':>17} {'ratio':>6} {'peak MB':>8}  goal")
+            f"{'load s min (med)':>17} {'ratio min (med)':>15} {'peak MB':>8} {'reader':>6}  goal")
     print(head)
     print("-" * len(head))
     verdicts = []
@@ -222,7 +242,8 @@ def main() -> int:
             verdicts.append(ok)
         print(f"{name:<20} {len(data) / 1e6:6.2f} {len(site.points):7d} {len(site.curves):7d} "
               f"{base:8.3f} ({statistics.median(base_t):6.3f}) {t:8.3f} ({statistics.median(load_t):6.3f}) "
-              f"{t / base:6.2f} {peak:8.1f}  {goal}")
+              f"{t / base:6.2f} ({statistics.median(load_t) / statistics.median(base_t):5.2f}) {peak:8.1f} "
+              f"{_reader_of(data).split()[0]:>6}  {goal}")
         if goal.endswith("MISS"):
             print("\n".join(_breakdown(data, path, base, t)))
     for p in tmp.iterdir():

@@ -140,7 +140,7 @@ def _extractor(label: str, present: list[tuple], missing: tuple) -> Callable[...
     """Straight-line code for one attribute layout (as dataclasses generates __init__): per
     typed attribute a local read, a truth test and one conversion; no loop, no unpacking of
     plan tuples. Conversions the fast parse refuses go to the codec's own (`parse_slow`)."""
-    ns: dict[str, Any] = {}
+    ns: dict[str, Any] = {"BOOLS": _BOOLS}
     src = ["def extract(el, values, out, reader):"]
     for k, (at, index, parse, f) in enumerate(present):
         ns[f"F{k}"] = f
@@ -148,6 +148,13 @@ def _extractor(label: str, present: list[tuple], missing: tuple) -> Callable[...
         src.append("    if t:")
         if parse is None:
             src.append(f"        out[{at}] = t")
+        elif parse is schema.FLOAT.parse:  # float() inline; NaN, infinity and refusals to the codec
+            src += ["        try:", "            v = float(t)", "        except ValueError:",
+                    f"            v = reader.parse_slow(el, F{k}, t)", "        if v - v:",
+                    f"            v = reader.parse_slow(el, F{k}, t)", f"        out[{at}] = v"]
+        elif parse is schema.BOOL.parse:  # the usual spellings from a dict, the rest to the codec
+            src += ["        v = BOOLS.get(t)", "        if v is None:", f"            v = reader.parse_slow(el, F{k}, t)",
+                    f"        out[{at}] = v"]
         else:
             ns[f"P{k}"] = parse
             src += ["        try:", f"            out[{at}] = P{k}(t)", "        except ValueError:",
@@ -162,6 +169,10 @@ def _extractor(label: str, present: list[tuple], missing: tuple) -> Callable[...
     linecache.cache[filename] = (len(text), None, text.splitlines(True), filename)
     exec(compile(text, filename, "exec"), ns)  # noqa: S102 - built above from the schema's own names
     return ns["extract"]
+
+
+#: flag texts as map files write them, read without a Python call (anything else: the codec)
+_BOOLS = {text: schema.BOOL.parse(text) for text in ("0", "1", "true", "false", "True", "False", "yes", "no")}
 
 
 def _fast_parse(codec: schema.Codec) -> Callable[[str], Any] | None:

@@ -41,8 +41,7 @@ def structure(data: bytes) -> tuple[list[int], list[int]] | None:
     if not data or 0 in data[:4]:
         return None
     arr = np.frombuffer(data, dtype=np.uint8)
-    lt = np.flatnonzero(arr == _LT)
-    gt = np.flatnonzero(arr == _GT)
+    lt, gt, newlines = (_positions(arr, byte) for byte in (_LT, _GT, _NL))
     if not len(lt) or len(lt) != len(gt) or lt[-1] + 1 >= len(arr):
         return None
     if not (np.all(lt < gt) and np.all(gt[:-1] < lt[1:])):
@@ -58,8 +57,20 @@ def structure(data: bytes) -> tuple[list[int], list[int]] | None:
     self_closing = start & (arr[gt - 1] == _SLASH)
     # +1 a start tag left open, -1 an end tag, 0 a self-closing tag or the declaration
     step = start.astype(np.int32) - end_tag - self_closing
-    depth = (np.cumsum(step, dtype=np.int64) - step)[start]
+    depth = (np.cumsum(step, dtype=np.int32) - step)[start]
     top = np.flatnonzero(depth == 1)
-    newlines = np.flatnonzero(arr == _NL)
     lines = np.searchsorted(newlines, gt[start][top]) + 1
     return depth.tolist(), lines.tolist()
+
+
+#: bytes compared at a time: the comparison's temporary stays small (not one bool per byte of
+#: a 30 MB file at once)
+_CHUNK = 1 << 20
+
+
+def _positions(arr: np.ndarray, byte: int) -> np.ndarray:
+    """Where `byte` occurs in `arr`, ascending (int32 offsets when they fit)."""
+    kind = np.int32 if len(arr) < 1 << 31 else np.int64
+    parts = [np.flatnonzero(arr[at:at + _CHUNK] == byte).astype(kind) + kind(at)
+             for at in range(0, len(arr), _CHUNK)]
+    return np.concatenate(parts) if parts else np.zeros(0, dtype=kind)
