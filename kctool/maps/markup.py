@@ -9,10 +9,11 @@ one — `structure` checks it and returns None otherwise:
   start (a processing instruction may hold any text);
 - as many ``>`` as ``<``, alternating: a raw ``>`` in text or in an attribute value (legal
   XML, written as ``&gt;`` by every tool we know) would be one more;
-- no NUL among the first bytes: UTF-16 and UTF-32 are the encodings libxml2 reads in which
-  a ``<`` byte need not be a ``<`` (UTF-8 and the legacy single- and double-byte code pages
-  of the field, GBK included, never use the bytes ``<``, ``>``, ``/``, ``?``, ``!``, newline
-  inside a multi-byte character).
+- an encoding in which those bytes mean only themselves: UTF-8 (also undeclared) and the
+  code pages of the field (GBK, GB18030, Big5, Shift_JIS, EUC, Latin-1, …) never use the bytes
+  ``<``, ``>``, ``/``, ``?``, ``!`` or newline inside a multi-byte character; UTF-16/32 (a NUL
+  among the first bytes) and stateful encodings such as ISO-2022-JP do, and any encoding not
+  on the list is left to the tree reader.
 
 Then, in document order, a ``<`` followed by ``/`` is an end tag, any other (but the
 declaration) a start tag, self-closing when its ``>`` follows a ``/``; a start tag's depth is
@@ -27,6 +28,8 @@ file is read the slow way (`fastparse` does).
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 __all__ = ["structure"]
@@ -38,7 +41,7 @@ def structure(data: bytes) -> tuple[list[int], list[int]] | None:
     """``(depths, top_lines)``: the depth of each start tag in document order (the root 0,
     its children 1, …) and the line of each depth-1 start tag; None when the bytes are not
     plain enough for this to be exact (see the module docstring)."""
-    if not data or 0 in data[:4]:
+    if not data or 0 in data[:4] or not _plain_encoding(data):
         return None
     arr = np.frombuffer(data, dtype=np.uint8)
     lt, gt, newlines = (_positions(arr, byte) for byte in (_LT, _GT, _NL))
@@ -61,6 +64,20 @@ def structure(data: bytes) -> tuple[list[int], list[int]] | None:
     top = np.flatnonzero(depth == 1)
     lines = np.searchsorted(newlines, gt[start][top]) + 1
     return depth.tolist(), lines.tolist()
+
+
+_DECLARED = re.compile(rb"^(?:\xef\xbb\xbf)?<\?xml[^>]*?encoding\s*=\s*[\"']([A-Za-z0-9._:-]+)[\"']")
+#: declared encodings whose multi-byte characters never contain a markup byte (lower case)
+_PLAIN_ENCODINGS = frozenset({
+    "utf-8", "utf8", "us-ascii", "ascii", "iso-8859-1", "latin-1", "latin1", "iso-8859-15", "windows-1252",
+    "cp1252", "gbk", "gb2312", "gb18030", "cp936", "big5", "big5-hkscs", "shift_jis", "shift-jis", "sjis",
+    "cp932", "windows-31j", "euc-jp", "euc-kr", "euc-cn", "cp949",
+})
+
+
+def _plain_encoding(data: bytes) -> bool:
+    found = _DECLARED.match(data[:200])
+    return found is None or found.group(1).decode("ascii").lower() in _PLAIN_ENCODINGS
 
 
 #: bytes compared at a time: the comparison's temporary stays small (not one bool per byte of

@@ -6,10 +6,13 @@ on curves, and full point copies inside ``start_pos``/``end_pos``. The parser re
 the model types and keeps every attribute as text beside it; the original bytes ride along
 in `SiteMap.source` for the writer.
 
-Speed matters (50k points / 60k curves in under 1.5 s): the work per element is one
-lookup of its attribute layout (cached per distinct attribute-name tuple), one conversion
-per typed field (coordinate and curve-end id texts remembered per parse), and one object
-built by `_builder`, bypassing the frozen dataclasses' slow generated ``__init__``.
+Two readers give one result. `parse_map` first tries the fast reader (fastparse.py: lxml's
+parser-target interface, no tree), which reads files as map editors write them and gives up
+on anything else; this module's tree reader (`_Reader` over `safexml.iter_top_level`, also
+`parse_map_tree`) then reads the file and is the one that reports every error, with its line.
+Both type attributes through the same per-layout forms (forms.py: one conversion per typed
+field, objects built without the frozen dataclasses' slow generated ``__init__``);
+tests/maps/test_map_fastparse.py holds them to the same result.
 """
 
 from __future__ import annotations

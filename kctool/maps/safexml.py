@@ -117,7 +117,7 @@ def precheck(data: bytes, source: str, max_bytes: int) -> None:
         raise MapFileError(
             f"map data is {_mb(len(data))}; more than {_mb(max_bytes)} is refused", path=source
         )
-    if not data.strip():
+    if not data or data.isspace():  # as `not data.strip()`, without copying the data
         raise MapFileError("file is empty", path=source)
     # Cheap early refusal for ASCII-compatible encodings; the docinfo check below covers the rest.
     at = data.find(_DOCTYPE, 0, 1 << 16)

@@ -388,3 +388,23 @@ def test_structure_refuses_what_it_cannot_scan_exactly(data: bytes) -> None:
     assert structure(data) is None
     with pytest.raises(Fallback):
         fast_parse(data)
+
+
+@pytest.mark.parametrize(("encoding", "name"), [
+    ("gbk", "仓库站点"), ("gb18030", "仓库站点𠀀"), ("big5", "倉庫"), ("shift_jis", "倉庫ソ"), ("ISO-8859-1", "Dépôt"),
+    ("utf-8", "站点"),
+])
+def test_declared_code_pages_are_read_fast(encoding: str, name: str) -> None:
+    text = (f'<?xml version="1.0" encoding="{encoding}"?>\n<MAP>\n<header name="{name}"/>\n'
+            f'<advanced_point id="1" instance_name="{name}"><pos x="1" y="2"/></advanced_point>\n</MAP>\n')
+    data = text.encode(encoding)
+    assert fast_parse(data).points[0].name == name
+    assert assert_same_reading(data).header.name == name
+
+
+def test_a_stateful_encoding_is_left_to_the_tree_reader() -> None:
+    """ISO-2022-JP writes kanji with bytes such as '<' and '>': the byte scan cannot trust them."""
+    data = ('<?xml version="1.0" encoding="ISO-2022-JP"?>\n<MAP><advanced_point id="1" instance_name="倉庫">'
+            '<pos x="1" y="2"/></advanced_point></MAP>').encode("iso2022_jp")
+    assert structure(data) is None
+    assert_same_reading(data)
