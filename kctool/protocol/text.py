@@ -10,7 +10,7 @@ language switch::
                                   path=path, value=v, range="0..65535"), field=path)
 
 One rendering rule, `Text.render(translate)`: look the source up (``translate(context, source)``),
-then ``str.format`` it with the arguments, each argument a plain value, another `Text` (rendered
+then ``str.format`` it with the arguments (named, or positional for ``{0}`` placeholders), each argument a plain value, another `Text` (rendered
 with the same `translate`), or a callable taking the language code (a command's name:
 ``kind.label``; one taking no argument is called bare). A translation whose placeholders do not match its source never loses the line:
 the English is shown instead.
@@ -44,10 +44,12 @@ class Text:
     and the `str.format` arguments it is rendered with. Immutable by convention; hashable and
     comparable by what it says in English."""
 
-    __slots__ = ("context", "source", "args")
+    __slots__ = ("context", "source", "args", "pos")
 
-    def __init__(self, context: str | None, source: str, /, **args: Any) -> None:
-        self.context, self.source, self.args = context, source, args
+    def __init__(self, context: str | None, source: str, /, *pos: Any, **args: Any) -> None:
+        """`pos`: arguments of ``{0}``, ``{1}`` placeholders (catalogue entries written so),
+        `args` those of named ones; either kind of value as described above."""
+        self.context, self.source, self.args, self.pos = context, source, args, pos
 
     @classmethod
     def plain(cls, text: Any) -> Text:
@@ -66,19 +68,21 @@ class Text:
         callable arguments are given."""
         tr = translate or _english
         text = self.source if self.context is None else tr(self.context, self.source)
-        if not self.args:
+        if not self.args and not self.pos:
             return text
         values = {k: _value(v, tr, lang) for k, v in self.args.items()}
+        pos = [_value(v, tr, lang) for v in self.pos]
         try:
-            return text.format(**values)
+            return text.format(*pos, **values)
         except (KeyError, IndexError, ValueError, AttributeError):  # a bad translation never loses the line
-            return self.source.format(**values)
+            return self.source.format(*pos, **values)
 
     def __str__(self) -> str:
         return self.render()
 
     def __repr__(self) -> str:
-        return f"{type(self).__name__}({self.context!r}, {self.source!r}, **{self.args!r})"
+        pos = "".join(f", {v!r}" for v in self.pos)
+        return f"{type(self).__name__}({self.context!r}, {self.source!r}{pos}, **{self.args!r})"
 
     def __eq__(self, other: object) -> bool:
         if isinstance(other, Text):

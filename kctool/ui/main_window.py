@@ -80,6 +80,7 @@ class MainWindow(QMainWindow):
         self.workbench = Workbench()
         self.workbench.send_requested.connect(self.send_requested)
         self.workbench.repeat_changed.connect(self.repeat_changed)
+        self.workbench.command_picked.connect(self.select_command)  # Drive's picker
         self.workbench.interval_spin.setValue(self.settings.get("send/repeat_interval_ms"))
         self.setCentralWidget(self.workbench)
 
@@ -314,16 +315,14 @@ class MainWindow(QMainWindow):
         self.resizeDocks([self.docks["commands"], self.docks["presets"]], [240, right], Qt.Orientation.Horizontal)
         if right > 210:  # the site map wants most of the right column; presets keep a strip
             self.resizeDocks([self.docks["presets"], self.docks["map"]], [170, 700], Qt.Orientation.Vertical)
-        w = max(self.workbench.width(), 800)
-        self.workbench.main_splitter.setSizes([int(w * 0.42), int(w * 0.58)])
-        h = max(self.workbench.height(), 500)
-        self.workbench.right_splitter.setSizes([int(h * 0.33), int(h * 0.67)])
+        self.workbench.default_sizes()
 
     def save_layout(self) -> None:
         self.settings.set("window/geometry", self.saveGeometry())
         self.workspaces.save()
-        self.settings.set("workbench/splitter_main", self.workbench.main_splitter.saveState())
-        self.settings.set("workbench/splitter_right", self.workbench.right_splitter.saveState())
+        main, right = self.workbench.splitter_states()
+        self.settings.set("workbench/splitter_main", main)
+        self.settings.set("workbench/splitter_right", right)
         cmd = self.current_command()
         if cmd is not None:
             self.settings.set("workbench/last_command", cmd.key)
@@ -333,10 +332,7 @@ class MainWindow(QMainWindow):
     def reset_layout(self) -> None:
         """View → Reset layout: the current workspace as on first start — every dock of it shown."""
         self.workspaces.reset()
-        w = max(self.workbench.width(), 800)
-        self.workbench.main_splitter.setSizes([int(w * 0.42), int(w * 0.58)])
-        h = max(self.workbench.height(), 500)
-        self.workbench.right_splitter.setSizes([int(h * 0.33), int(h * 0.67)])  # the reply tree: ≥ 15 rows
+        self.workbench.default_sizes()  # side by side, the reply tree ≥ 15 rows; stacked in Drive
 
     def closeEvent(self, event: QCloseEvent) -> None:
         self.save_layout()

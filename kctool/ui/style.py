@@ -43,6 +43,7 @@ QGroupBox::title { subcontrol-origin: margin; left: 8px; padding: 0 4px; }
 QGroupBox QLabel, QGroupBox QCheckBox, QGroupBox QTableView, QGroupBox QToolButton, QGroupBox QComboBox,
 QGroupBox QLineEdit, QGroupBox QAbstractSpinBox { font-weight: normal; }
 QGroupBox#detailBox { background: #fafbfc; }
+QGroupBox[untitled="true"] { border: none; margin-top: 0; padding-top: 0; }
 QToolBar#top_toolbar { spacing: 6px; padding: 2px 4px; border-bottom: 1px solid #d9dee5; }
 QDockWidget::title { padding: 4px 6px; background: #eef1f5; }
 """

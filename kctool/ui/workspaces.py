@@ -33,15 +33,18 @@ class Layout:
     areas: tuple[tuple[Qt.DockWidgetArea, tuple[str, ...]], ...]
     widths: dict[str, float] = field(default_factory=dict)  # share of the window width
     heights: dict[str, float] = field(default_factory=dict)  # share of the window height
+    # the workbench stacked (form and Send over the reply, the request bytes a tab beside it)
+    compact: bool = False
 
 
 WORKSPACES = ("commands", "drive", "tasks", "traffic", "checklists")
 DEFAULTS: dict[str, Layout] = {
     "commands": Layout(QT_TRANSLATE_NOOP("Workspaces", "Commands"), True,
                        ((L, ("commands", "presets")),), widths={"commands": 0.2}),
+    # the map large beside the drive form and its reply; the events and plots tabbed behind the
+    # map (one click), not under the workbench, where they took the reply's height at 1280×720
     "drive": Layout(QT_TRANSLATE_NOOP("Workspaces", "Drive"), True,
-                    ((R, ("map",)), (B, ("events", "plots"))),
-                    widths={"map": 0.62}, heights={"events": 0.24}),
+                    ((R, ("map", "events", "plots")),), widths={"map": 0.55}, compact=True),
     "tasks": Layout(QT_TRANSLATE_NOOP("Workspaces", "Tasks"), False,
                     ((L, ("tasks", "checklists")), (R, ("map",))), widths={"tasks": 0.64}),
     "traffic": Layout(QT_TRANSLATE_NOOP("Workspaces", "Traffic"), False,
@@ -134,10 +137,16 @@ class Workspaces:
             self.current = name
         self.apply()
 
+    def _workbench_mode(self) -> None:
+        bench = getattr(self.window, "workbench", None)
+        if bench is not None and hasattr(bench, "set_compact"):
+            bench.set_compact(DEFAULTS[self.current].compact)
+
     def apply(self) -> None:
         """Show the current workspace: its saved layout, else its default."""
         state = self.settings.get(self._key(self.current))
         self._sync_controls()
+        self._workbench_mode()
         size = self.window.size()
         if state is None or not self._restore(state):
             self.reset()
@@ -166,6 +175,7 @@ class Workspaces:
         lay = DEFAULTS[self.current]
         members = self.members(self.current)
         size = w.size()
+        self._workbench_mode()
         self._applying = True
         try:
             for key, dock in w.docks.items():

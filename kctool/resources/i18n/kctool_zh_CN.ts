@@ -46,12 +46,24 @@
         <translation>数据包 %v/%m</translation>
     </message>
     <message>
+        <source>Log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
         <source>packet {n}/{total} · segments {first}–{last}</source>
         <translation>数据包 {n}/{total} · 任务段 {first}–{last}</translation>
     </message>
     <message>
         <source>{segments} segment(s) · {packets} packet(s) · bytes per packet: {sizes}</source>
         <translation>{segments} 个任务段 · {packets} 个数据包 · 每包字节数：{sizes}</translation>
+    </message>
+    <message>
+        <source>Findings ({n})</source>
+        <translation>检查结果（{n}）</translation>
+    </message>
+    <message>
+        <source>Findings</source>
+        <translation>检查结果</translation>
     </message>
     <message>
         <source>Build from map</source>
@@ -846,6 +858,13 @@ Help ▸ Create support bundle… collects it for support.</source>
     </message>
 </context>
 <context>
+    <name>DrivePicker</name>
+    <message>
+        <source>The drive commands ({group}); every other command is in the Commands workspace (Ctrl+1)</source>
+        <translation>行驶命令（{group}）；其他命令在“命令”工作区（Ctrl+1）</translation>
+    </message>
+</context>
+<context>
     <name>EndpointsDialog</name>
     <message>
         <source>Endpoints — {name}</source>
@@ -1578,6 +1597,10 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>{0}: sent, waiting for the reply…</source>
         <translation>{0}：已下发，等待应答…</translation>
+    </message>
+    <message>
+        <source>{0}: exec 0x{1:02X} {2} · {3:.0f} ms</source>
+        <translation>{0}：执行码 0x{1:02X} {2} · {3:.0f} ms</translation>
     </message>
     <message>
         <source>Send order</source>
@@ -3212,6 +3235,18 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>Request</source>
         <translation>请求</translation>
+    </message>
+    <message>
+        <source>Reply</source>
+        <translation>应答</translation>
+    </message>
+    <message>
+        <source>Request bytes</source>
+        <translation>请求字节</translation>
+    </message>
+    <message>
+        <source>The request as it will go on the wire: 16 bytes a row, or 8 where the pane is narrow</source>
+        <translation>将要发出的请求报文：每行 16 字节，窗格较窄时每行 8 字节</translation>
     </message>
     <message>
         <source>No command selected</source>

@@ -38,7 +38,7 @@ def attach_live(window: Any, controller: Any, settings: Any, traffic_log: Any = 
     bottom = Qt.DockWidgetArea.BottomDockWidgetArea
     QCoreApplication.translate("MainWindow", "Plots")  # for lupdate: the titles below
     QCoreApplication.translate("MainWindow", "Events")
-    # placed by the window's workspaces (Drive: under the workbench, beside the map)
+    # placed by the window's workspaces (Drive: tabbed behind the map)
     window.add_dock("plots", _title("Plots"), plots, bottom)
     window.add_dock("events", _title("Events"), events, bottom)
 

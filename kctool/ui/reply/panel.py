@@ -284,8 +284,25 @@ class ReplyPanel(QWidget):
             self.tree.addTopLevelItem(d)
         self.tree.expandAll()
         header_root.setExpanded(False)
-        self.tree.resizeColumnToContents(0)
-        self.tree.setColumnWidth(0, min(max(self.tree.columnWidth(0), 140), 320))
+        self._fit_columns()
+
+    # the Value column keeps at least this share of the tree's width (the names give way first)
+    VALUE_SHARE = 0.42
+
+    def _fit_columns(self) -> None:
+        """Field as wide as its names (140…320 px) but never so wide that the values are cut in a
+        narrow pane: it gives way to keep `VALUE_SHARE` of the width for the Value column."""
+        tree = self.tree
+        if tree.topLevelItemCount() == 0:
+            return
+        want = max(tree.sizeHintForColumn(0), 140)
+        room = tree.viewport().width() - tree.header().sectionSize(2)
+        cap = max(120, room - int(tree.viewport().width() * self.VALUE_SHARE))
+        tree.setColumnWidth(0, min(want, 320, cap))
+
+    def resizeEvent(self, event) -> None:
+        super().resizeEvent(event)
+        self._fit_columns()
 
     def _fill_diagnostics(self, packet: Packet) -> None:
         icons = {Severity.ERROR: QStyle.StandardPixmap.SP_MessageBoxCritical,

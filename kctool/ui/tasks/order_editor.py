@@ -35,7 +35,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtWidgets import (
     QCheckBox, QFileDialog, QHBoxLayout, QLabel, QLineEdit, QPushButton, QSplitter, QVBoxLayout, QWidget,
 )
@@ -50,9 +50,11 @@ from kctool.tasks.order_progress import Progress, read_progress
 from kctool.tasks.orders import INSTANT_ACTION, ORDER, OrderBuilder, OrderKey
 from kctool.ui import i18n
 from kctool.ui.forms.form import StructForm
+from kctool.ui.live_text import Msg, concat, text_of
 from kctool.ui.tasks.order_link import AGV_STATUS, FOLLOW_DURATION_MS, FOLLOW_INTERVAL_MS, SUBSCRIBE, OrderLink
 from kctool.ui.tasks.order_progress_box import OrderProgressBox
 from kctool.ui.tasks.order_rows import ROLE_ROW, OrderRows
+from kctool.ui.tasks.result_line import ResultLine
 from kctool.ui.tasks.row_actions import ACTION_CHOICES, RowActionsBox, choice_label
 
 __all__ = ["ACTION_CHOICES", "AGV_STATUS", "FOLLOW_DURATION_MS", "FOLLOW_INTERVAL_MS", "ROLE_ROW", "SUBSCRIBE",
@@ -61,6 +63,11 @@ __all__ = ["ACTION_CHOICES", "AGV_STATUS", "FOLLOW_DURATION_MS", "FOLLOW_INTERVA
 #: parameters the tool fills for the active order (instant-action types used inside an order)
 ORDER_FIELDS = ("order_id", "task_key")
 _choice_label = choice_label  # the old name
+
+
+def _msg(source: str, *args: Any) -> Msg:
+    """A line of the result label, kept as its record (`ResultLine`)."""
+    return Msg("OrderEditor", source, *args)
 
 
 def describe_action(a: dict) -> str:
@@ -162,7 +169,10 @@ class OrderEditor(QWidget):
             add.addWidget(b)
         root.addLayout(add)
 
-        split = QSplitter(Qt.Orientation.Vertical)
+        # the rows | the selected row's actions | the progress: three columns, so that at 1280×720
+        # every button is on screen without scrolling (stacked, they were 780 px tall)
+        split = self.columns = QSplitter(Qt.Orientation.Horizontal)
+        split.setChildrenCollapsible(False)
         self.rows = OrderRows(describe_action)
         self.rows.currentItemChanged.connect(self._show_row_actions)
         self.rows.itemSelectionChanged.connect(self._show_row_actions)  # mouse and keys alike
@@ -172,6 +182,12 @@ class OrderEditor(QWidget):
         self.add_action_button, self.remove_action_button = box.add_action_button, box.remove_action_button
         split.addWidget(self.actions_box)
         root.addWidget(split, 1)
+        self.progress_box = pb = OrderProgressBox()
+        self.follow_check, self.state_value, self.last_value = pb.follow_check, pb.state_value, pb.last_value
+        self.togo_value, self.action_states, self.events_list = pb.togo_value, pb.action_states, pb.events_list
+        split.addWidget(self.progress_box)
+        for i, stretch in enumerate((3, 2, 2)):
+            split.setStretchFactor(i, stretch)
 
         send = QHBoxLayout()
         self.send_button = QPushButton(clicked=self.on_send_clicked, objectName="send_order")
@@ -184,15 +200,8 @@ class OrderEditor(QWidget):
                   self.cancel_button, self.stop_now_check):
             send.addWidget(w)
         root.addLayout(send)
-        self.result_label = QLabel(objectName="result")
-        self.result_label.setWordWrap(True)
-        self.result_label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.result_label = ResultLine()  # kept as its record: shown again in a new language
         root.addWidget(self.result_label)
-
-        self.progress_box = pb = OrderProgressBox()
-        self.follow_check, self.state_value, self.last_value = pb.follow_check, pb.state_value, pb.last_value
-        self.togo_value, self.action_states, self.events_list = pb.togo_value, pb.action_states, pb.events_list
-        root.addWidget(self.progress_box)
 
     def retranslate(self, *_: Any) -> None:
         self.order_id_label.setText(self.tr("Order id"))
@@ -253,7 +262,7 @@ class OrderEditor(QWidget):
             b.setEnabled(self.active)
         self.undo_button.setEnabled(bool(self.targets))
         if order.error:
-            self.result_label.setText(self.tr("Cannot build the order: {0}").format(order.error))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Cannot build the order: {0}"), order.error))
         self._apply_passed()
         self._show_row_actions()
 
@@ -287,7 +296,7 @@ class OrderEditor(QWidget):
         try:
             self.order.add_action(row[:2], action_type, params, exec_mode=mode)
         except KctoolError as e:
-            self.result_label.setText(self.tr("Action refused: {0}").format(e))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Action refused: {0}"), text_of(e)))
             return
         self._refresh()
 
@@ -303,7 +312,7 @@ class OrderEditor(QWidget):
         try:
             ids = parse_ids(self.point_edit.text())
         except ValueError:
-            self.result_label.setText(self.tr("Type point ids as numbers, e.g. 1, 5, 9"))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Type point ids as numbers, e.g. 1, 5, 9")))
             return
         self.point_edit.clear()
         self.add_points(ids)
@@ -336,14 +345,14 @@ class OrderEditor(QWidget):
     def save_to(self, path: Any) -> bool:
         key = self.draft_key()
         if key is None:
-            self.result_label.setText(self.tr("Nothing to save: add points first"))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Nothing to save: add points first")))
             return False
         try:
             save_order(key, path)
         except (KctoolError, OSError) as e:
-            self.result_label.setText(self.tr("Not saved: {0}").format(e))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Not saved: {0}"), text_of(e)))
             return False
-        self.result_label.setText(self.tr("Saved {0}").format(path))
+        self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Saved {0}"), str(path)))
         return True
 
     def load_from(self, path: Any) -> bool:
@@ -357,13 +366,14 @@ class OrderEditor(QWidget):
         try:
             key = read()
         except TaskFileError as e:
-            self.result_label.setText(self.tr("Not loaded: {0}").format(e.report()))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Not loaded: {0}"), e.report_text()))
             return False
         except errors as e:
-            self.result_label.setText(self.tr("Not loaded: {0}").format(f"{source}: {e}"))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Not loaded: {0}"),
+                                          concat(str(source), ": ", text_of(e))))
             return False
         self.set_draft(key)
-        self.result_label.setText(self.tr("Loaded {0}").format(source))
+        self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Loaded {0}"), str(source)))
         return True
 
     def load_task_dict(self, doc: dict, source: str = "preset") -> bool:  # same name as the task editors
@@ -395,7 +405,7 @@ class OrderEditor(QWidget):
     def on_preset_clicked(self) -> None:
         doc = self.order_dict()
         if doc is None:
-            self.result_label.setText(self.tr("Nothing to save: add points first"))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Nothing to save: add points first")))
         elif self.preset_saver is not None:
             self.preset_saver(doc, self.preset_name())
 
@@ -410,7 +420,7 @@ class OrderEditor(QWidget):
         try:
             built = self.order.build_send(extend=extend)
         except KctoolError as e:
-            self.result_label.setText(self.tr("Cannot build the order: {0}").format(e))
+            self.result_label.setText(_msg(QT_TRANSLATE_NOOP("OrderEditor", "Cannot build the order: {0}"), text_of(e)))
             return
         if built is None:
             return
@@ -433,7 +443,7 @@ class OrderEditor(QWidget):
         try:
             body = self.order.instant(what, stop_now=self.stop_now_check.isChecked())
         except KctoolError as e:
-            self.result_label.setText(str(e))
+            self.result_label.setText(text_of(e))
             return
         self.link.request(INSTANT_ACTION, body, what)
 

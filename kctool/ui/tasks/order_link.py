@@ -5,7 +5,8 @@ the 0xB1 subscription to 0xAF (`FOLLOW_INTERVAL_MS` / `FOLLOW_DURATION_MS`; the 
 All requests are tagged ``("order", n)`` so other panels can ignore them.
 
 Signals:
-    message(str): a line for the editor's result label (translated).
+    message(object): a line for the editor's result label, a `Msg` record (shown again in the
+        new language after a switch).
     answered(str, int): what was answered ("order", "extend", "pause", "resume", "cancel") and
         its exec code.
     status_received(object): a 0xAF packet, the reply to Follow's first query or a push.
@@ -16,19 +17,25 @@ from __future__ import annotations
 import itertools
 from typing import Any
 
-from PySide6.QtCore import QCoreApplication, QObject, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 
 from kctool.errors import KctoolError
-from kctool.ui import i18n
+from kctool.ui.live_text import Msg, render, text_of
 
 AGV_STATUS, SUBSCRIBE = 0xAF, 0xB1
 FOLLOW_INTERVAL_MS = 200
 FOLLOW_DURATION_MS = 10_000
-
+CTX = "OrderEditor"
+# what a request was, named as its button
+_WHAT = {"order": QT_TRANSLATE_NOOP("OrderEditor", "Send order"),
+         "extend": QT_TRANSLATE_NOOP("OrderEditor", "Extend order"),
+         "pause": QT_TRANSLATE_NOOP("OrderEditor", "Pause"),
+         "resume": QT_TRANSLATE_NOOP("OrderEditor", "Resume"),
+         "cancel": QT_TRANSLATE_NOOP("OrderEditor", "Cancel")}
 
 
 class OrderLink(QObject):
-    message = Signal(str)
+    message = Signal(object)
     answered = Signal(str, int)
     status_received = Signal(object)
 
@@ -44,19 +51,23 @@ class OrderLink(QObject):
         bridge.pushed.connect(self.on_bridge_pushed)
 
     @staticmethod
+    def what_msg(what: str) -> Msg:
+        return Msg(CTX, _WHAT[what]) if what in _WHAT else Msg.plain(what)
+
+    @staticmethod
     def what_text(what: str) -> str:
-        return {"order": QCoreApplication.translate("OrderEditor", "Send order"), "extend": QCoreApplication.translate("OrderEditor", "Extend order"), "pause": QCoreApplication.translate("OrderEditor", "Pause"),
-                "resume": QCoreApplication.translate("OrderEditor", "Resume"), "cancel": QCoreApplication.translate("OrderEditor", "Cancel")}.get(what, what)
+        return render(OrderLink.what_msg(what))
 
     def request(self, command: int, body: dict, what: str) -> bool:
         """Send `body`; False (the reason in `message`) when the bridge refused it."""
         try:
             ex = self.bridge.request(command, body, tag=("order", next(self._tags)))
         except KctoolError as e:
-            self.message.emit(QCoreApplication.translate("OrderEditor", "Not sent: {0}").format(e))
+            self.message.emit(Msg(CTX, QT_TRANSLATE_NOOP("OrderEditor", "Not sent: {0}"), text_of(e)))
             return False
         self._pending[ex.id] = what
-        self.message.emit(QCoreApplication.translate("OrderEditor", "{0}: sent, waiting for the reply…").format(self.what_text(what)))
+        self.message.emit(Msg(CTX, QT_TRANSLATE_NOOP("OrderEditor", "{0}: sent, waiting for the reply…"),
+                              self.what_msg(what)))
         return True
 
     # -- replies -------------------------------------------------------------------------------
@@ -65,8 +76,8 @@ class OrderLink(QObject):
         if what is not None:
             code = packet.exec_code
             self.last_exec_code = code
-            self.message.emit(f"{self.what_text(what)}: exec 0x{code:02X} {packet.exec_meaning(i18n.lang())}"
-                              f" · {rtt * 1000:.0f} ms")
+            self.message.emit(Msg(CTX, QT_TRANSLATE_NOOP("OrderEditor", "{0}: exec 0x{1:02X} {2} · {3:.0f} ms"),
+                                  self.what_msg(what), code, packet.exec_meaning, rtt * 1000))
             self.answered.emit(what, code)
             return
         tag = ex.tag
@@ -77,7 +88,8 @@ class OrderLink(QObject):
         what = self._pending.pop(ex.id, None)
         if what is not None:
             self.last_exec_code = None
-            self.message.emit(QCoreApplication.translate("OrderEditor", "{0}: no reply (timed out)").format(self.what_text(what)))
+            self.message.emit(Msg(CTX, QT_TRANSLATE_NOOP("OrderEditor", "{0}: no reply (timed out)"),
+                                  self.what_msg(what)))
 
     def on_bridge_pushed(self, sub: Any, packet: Any) -> None:
         if sub is self._sub or (self._sub is not None and getattr(sub, "id", None) == self._sub.id):
@@ -97,7 +109,7 @@ class OrderLink(QObject):
                 self._sub = self.bridge.subscribe([(AGV_STATUS, FOLLOW_INTERVAL_MS, FOLLOW_DURATION_MS)],
                                                   tag=("order", "follow"))
             except KctoolError as e:
-                self.message.emit(QCoreApplication.translate("OrderEditor", "Cannot follow: {0}").format(e))
+                self.message.emit(Msg(CTX, QT_TRANSLATE_NOOP("OrderEditor", "Cannot follow: {0}"), text_of(e)))
                 return False
             self.bridge.request(AGV_STATUS, tag=("order", "status"))  # at once, before the first push
         elif not on and self._sub is not None:

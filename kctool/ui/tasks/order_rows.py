@@ -7,7 +7,7 @@ from collections.abc import Callable
 
 from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtGui import QBrush, QColor
-from PySide6.QtWidgets import QAbstractItemView, QTreeWidget, QTreeWidgetItem, QWidget
+from PySide6.QtWidgets import QAbstractItemView, QHeaderView, QTreeWidget, QTreeWidgetItem, QWidget
 
 PASSED = QColor("#9e9e9e")
 ROLE_ROW = Qt.ItemDataRole.UserRole + 1
@@ -23,6 +23,13 @@ class OrderRows(QTreeWidget):
         self.describe = describe
         self.setRootIsDecorated(False)
         self.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
+        # a column of the editor: Seq, Kind and Id as wide as their text, the actions take the rest
+        self.setColumnCount(4)
+        head = self.header()
+        head.setStretchLastSection(True)
+        for i in range(3):
+            head.setSectionResizeMode(i, QHeaderView.ResizeMode.ResizeToContents)
+        self.setMinimumWidth(200)
 
     def retranslate(self) -> None:
         self.setHeaderLabels([QCoreApplication.translate("OrderEditor", "Seq"), QCoreApplication.translate("OrderEditor", "Kind"), QCoreApplication.translate("OrderEditor", "Id"), QCoreApplication.translate("OrderEditor", "Actions")])

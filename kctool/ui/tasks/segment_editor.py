@@ -24,9 +24,10 @@ from pathlib import Path
 from typing import Any
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
+from PySide6.QtGui import QIcon
 from PySide6.QtWidgets import (
     QComboBox, QFileDialog, QHBoxLayout, QLabel, QListWidget, QListWidgetItem,
-    QMessageBox, QPlainTextEdit, QProgressBar, QPushButton, QSplitter, QStyle, QVBoxLayout, QWidget,
+    QMessageBox, QPlainTextEdit, QProgressBar, QPushButton, QSplitter, QStyle, QTabWidget, QVBoxLayout, QWidget,
 )
 
 from kctool import protocol as p
@@ -92,22 +93,18 @@ class TaskEditor(QWidget):
         # editor wider than the Tasks dock at 1280×720 (scrolled sideways, the packet cut off)
         self.packet_view = HexPanel(self)
         self.packet_view.setObjectName("task_packet_view")
-        self.packet_view.hex.min_rows = 2  # the segment table above it keeps a few rows at 1280×720
+        self.packet_view.hex.min_rows = 3  # a few rows of bytes under the segment table at 1280×720
         self._place_packet_view()
         self._packet_row = 0
         self.totals_label = QLabel()
         self.totals_label.setObjectName("task_totals")
         lay.addWidget(self.totals_label)
-        # the findings beside the log: one band under the lists, not two (height at 1280×720)
-        self.bottom_area = QSplitter(Qt.Orientation.Horizontal)
-        self.bottom_area.setObjectName("task_findings_and_log")
-        self.bottom_area.setChildrenCollapsible(False)
-        lay.addWidget(self.bottom_area)
+        # the findings and the log are tabs beside the packet's bytes (one click), not a band
+        # under the lists: at 1280×720 that band took the rows of the table and of the bytes
         self.findings_view = QListWidget()
-        self.findings_view.setMaximumHeight(110)
-        self.findings_view.setMinimumHeight(48)  # three lines; the band grows where there is room
+        self.findings_view.setObjectName("task_findings")
         self.findings_view.itemDoubleClicked.connect(self.on_findings_itemDoubleClicked)
-        self.bottom_area.addWidget(self.findings_view)
+        self.packet_view.tabs.addTab(self.findings_view, "")
         send = self.send_row = QHBoxLayout()
         self.send_button = QPushButton()
         self.send_button.clicked.connect(self.on_send_clicked)
@@ -143,9 +140,8 @@ class TaskEditor(QWidget):
         self.log.setReadOnly(True)
         self.log.setMaximumBlockCount(500)
         self._log_records: deque[Msg | str] = deque(maxlen=500)  # what the log shows, as records
-        self.log.setMaximumHeight(90)
-        self.log.setMinimumHeight(48)
-        self.bottom_area.addWidget(self.log)
+        self.log.setObjectName("task_log")
+        self.packet_view.tabs.addTab(self.log, "")
         self._build_params()
         i18n.language().changed.connect(self.retranslate)
         self.retranslate()
@@ -174,6 +170,7 @@ class TaskEditor(QWidget):
         self.load_button.setText(tr("Load…"))
         self.preset_button.setText(tr("Save as preset…"))
         self.progress.setFormat(tr("packet %v/%m"))
+        self.packet_view.tabs.setTabText(self.packet_view.tabs.indexOf(self.log), tr("Log"))
         for ed in self.lists.values():
             ed.retranslate()
         self._build_params()
@@ -272,9 +269,19 @@ class TaskEditor(QWidget):
                 errors.setdefault(self._table_for(f.table), {}).setdefault(f.index, render(f.text))
         for name, ed in self.lists.items():
             ed.set_row_errors(errors.get(name, {}))
+        self._title_findings()
         busy = self.task_sender.busy
         self.send_button.setEnabled(not busy and self.bridge is not None and len(self.task.segments) > 0)
         self.start_button.setEnabled(not busy and self.bridge is not None and self.start_request is not None)
+
+    def _title_findings(self) -> None:
+        """The Findings tab names how many there are, with the icon of the worst."""
+        tabs, i = self.packet_view.tabs, self.packet_view.tabs.indexOf(self.findings_view)
+        n = len(self.findings)
+        tabs.setTabText(i, tr("Findings ({n})").format(n=n) if n else tr("Findings"))
+        worst = max((f.severity for f in self.findings), default=None)
+        tabs.setTabIcon(i, self.style().standardIcon(_ICONS[worst]) if worst is not None and worst >= Severity.WARNING
+                        else QIcon())
 
     def _table_for(self, table: str) -> str:
         return table if table in self.lists else next(iter(self.lists))
@@ -566,9 +573,29 @@ class MagneticTaskEditor(TaskEditor):
     def _build_lists(self) -> None:
         self.lists["landmarks"] = SegmentListEditor(self.task.segments, "Landmarks (segments)")
         self.lists["tagmarks"] = SegmentListEditor(self.task.tagmarks, "Tagmarks")
+        # the two lists as tabs, the packet (with the findings and the log) under them: one
+        # list at a time gets the height of the QR editor's, nothing scrolls at 1280×720
         self.lists_area.setOrientation(Qt.Orientation.Vertical)
+        self.lists_area.setChildrenCollapsible(False)
+        self.list_tabs = QTabWidget()
+        self.list_tabs.setObjectName("magnetic_lists")
+        self.list_tabs.setDocumentMode(True)
         for ed in self.lists.values():
-            self.lists_area.addWidget(ed)
+            ed.show_title = False  # the tab names it: no frame, no title line
+            ed.setProperty("untitled", True)
+            ed.layout().setContentsMargins(0, 6, 0, 0)
+            self.list_tabs.addTab(ed, "")
+        self.lists_area.addWidget(self.list_tabs)
+
+    def _place_packet_view(self) -> None:
+        self.lists_area.addWidget(self.packet_view)
+        self.lists_area.setStretchFactor(0, 3)
+        self.lists_area.setStretchFactor(1, 2)
+
+    def retranslate(self, *args) -> None:
+        super().retranslate(*args)
+        for i, (name, title) in enumerate((("landmarks", "Landmarks (segments)"), ("tagmarks", "Tagmarks"))):
+            self.list_tabs.setTabText(i, tr(title))
 
     def _attach_lists(self) -> None:
         self.lists["landmarks"].set_segments(self.task.segments)

@@ -95,6 +95,12 @@ class SegmentListEditor(QGroupBox):
         self.view.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
         self.view.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
         self.view.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
+        # rows as tall as a line of text (the style's default is half as tall again), and the
+        # table never shorter than `MIN_ROWS` of them: at 1280×720 the list is what is edited
+        rows = self.view.verticalHeader()
+        rows.setDefaultSectionSize(self.view.fontMetrics().height() + 8)
+        rows.setSectionResizeMode(QHeaderView.ResizeMode.Fixed)
+        self.view.setMinimumHeight(self.table_height(self.MIN_ROWS))
         self.view.selectionModel().currentRowChanged.connect(self.on_view_currentRowChanged)
         # a mouse click moves the current row *before* it selects it: the buttons follow both
         self.view.selectionModel().selectionChanged.connect(self.on_view_selectionChanged)
@@ -107,10 +113,23 @@ class SegmentListEditor(QGroupBox):
         self.set_segments(segments)
         self.retranslate()
 
+    # rows of the table always visible
+    MIN_ROWS = 5
+
+    def table_height(self, rows: int) -> int:
+        """Pixels the table needs to show `rows` rows whole (header, frame, sideways scroll bar)."""
+        v = self.view
+        return (v.horizontalHeader().sizeHint().height() + rows * v.verticalHeader().defaultSectionSize()
+                + v.horizontalScrollBar().sizeHint().height() + 2 * v.frameWidth())
+
+    def visible_rows(self) -> int:
+        """Whole rows the table's viewport shows now."""
+        return self.view.viewport().height() // self.view.verticalHeader().defaultSectionSize()
+
     def attach_below_table(self, widget: QWidget) -> None:
         """Show `widget` under the table (the task editor's packet view)."""
-        # the split follows the stretch, not the widget's wish for ten rows of its own
-        widget.setSizePolicy(widget.sizePolicy().horizontalPolicy(), QSizePolicy.Policy.Ignored)
+        # the split follows the stretch and the widget's minimum, not its wish for ten rows
+        widget.setSizePolicy(widget.sizePolicy().horizontalPolicy(), QSizePolicy.Policy.Preferred)
         self.table_area.addWidget(widget)
         self.table_area.setStretchFactor(0, 3)  # room to spare goes to the rows first
         self.table_area.setStretchFactor(1, 2)
@@ -121,8 +140,11 @@ class SegmentListEditor(QGroupBox):
         row.addWidget(b)
         return b
 
+    # the group box names its list (False where a tab names it: the magnetic editor's)
+    show_title = True
+
     def retranslate(self, *_args) -> None:
-        self.setTitle(tr(self._title))
+        self.setTitle(tr(self._title) if self.show_title else "")
         for b, text in ((self.store_button, "Store segment (存入任务段参数)"), (self.update_button, "Update"),
                         (self.delete_button, "Delete"), (self.up_button, "Up"), (self.down_button, "Down"),
                         (self.duplicate_button, "Duplicate"), (self.import_button, "Import CSV…"),
