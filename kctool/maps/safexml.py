@@ -1,10 +1,12 @@
-"""The one way kctool turns map bytes into an lxml tree, hardened against hostile files.
+"""The one way kctool hands map bytes to lxml (a tree, a stream of top-level elements, or a
+parser target's callbacks), hardened against hostile files.
 
 No DTD is loaded, no entity is expanded, nothing is fetched (network or local), libxml2's
 size and depth safety limits stay on (``huge_tree=False``), and a document that declares a
 DOCTYPE at all is refused: `.xmap` files never carry one, and refusing it closes XXE, external
 DTDs and entity-expansion bombs in one rule. Every failure is a MapFileError naming file and
-line.
+line. (A parser target is told of a DOCTYPE by its ``doctype`` callback, and the fast reader
+never sees one: its byte scan refuses any ``<!``, see kctool/maps/markup.py.)
 """
 
 from __future__ import annotations
