@@ -174,7 +174,10 @@ class MapGeometry:
     """Shapes and spatial queries for one map. Build with `geometry_of(site)` (cached)."""
 
     def __init__(self, site: SiteMap) -> None:
-        self.site = site
+        # the map's element tuples, not the map: the map caches its geometry, and a back reference
+        # would make every map a reference cycle that only a full garbage collection frees (a
+        # replaced 50k map, ~700k objects, would wait for one); this way reference counting does
+        self.points, self.curves, self.areas = site.points, site.curves, site.areas
         pts = site.points
         self.point_xy = np.array([(p.x, p.y) for p in pts], dtype=float).reshape(-1, 2)
         by_id = site.points_by_id
@@ -261,10 +264,10 @@ class MapGeometry:
     # -- per curve ------------------------------------------------------------------------
     def index_of(self, curve: Curve) -> int:
         """Position of `curve` (the same object, or an equal one) in ``site.curves``."""
-        for i, c in enumerate(self.site.curves):
+        for i, c in enumerate(self.curves):
             if c is curve:
                 return i
-        return self.site.curves.index(curve)
+        return self.curves.index(curve)
 
     def shape(self, curve: Curve | int) -> Shape:
         i = curve if isinstance(curve, int) else self.index_of(curve)
@@ -348,7 +351,7 @@ class MapGeometry:
             return None
         d2 = (self.point_xy[:, 0] - x) ** 2 + (self.point_xy[:, 1] - y) ** 2
         i = int(np.argmin(d2))
-        return self.site.points[i], math.sqrt(float(d2[i]))
+        return self.points[i], math.sqrt(float(d2[i]))
 
     def nearest_curve(
         self, x: float, y: float, step: float = 0.05
@@ -376,7 +379,7 @@ class MapGeometry:
         s_poly = float(seglen.sum() + math.sqrt(seg2[j]) * f[j]) if seg2.size else 0.0
         poly_len = float(np.sqrt(seg2[start:int(px.offsets[k + 1]) - 1]).sum())
         s = s_poly * (float(self.lengths[k]) / poly_len) if poly_len > 0 else 0.0
-        return self.site.curves[k], math.sqrt(float(d2[j])), s
+        return self.curves[k], math.sqrt(float(d2[j])), s
 
     def bounds(self, step: float = 0.1) -> Bounds | None:
         """Extent of points, sampled curves and area vertices (not the header's min/max_pos,
@@ -387,7 +390,7 @@ class MapGeometry:
             px = self.paths(step)
             xs.append(px.x)
             ys.append(px.y)
-        for area in self.site.areas:
+        for area in self.areas:
             if area.vertices:
                 v = np.asarray(area.vertices, dtype=float)
                 xs.append(v[:, 0])

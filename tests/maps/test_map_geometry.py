@@ -140,3 +140,25 @@ def test_empty_map_has_no_bounds() -> None:
     geo = geometry_of(site)
     assert geo.bounds() is None and geo.nearest_point(0, 0) is None
     assert geo.nearest_curve(0, 0) is None
+
+
+def test_a_map_and_its_geometry_are_freed_without_the_cyclic_collector():
+    """The geometry cached on a map holds its element tuples, not the map: a replaced map (700k
+    objects for 50k points) is freed by reference counting at once, not at some full collection."""
+    import gc
+    import weakref
+
+    from kctool.maps.demo_site import synthetic_site
+
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        site = synthetic_site(200, 240)
+        geo = geometry_of(site)
+        assert geo.curves is site.curves and geo.points is site.points
+        gone = weakref.ref(site)
+        del site, geo
+        assert gone() is None
+    finally:
+        if was:
+            gc.enable()

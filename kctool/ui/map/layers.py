@@ -238,10 +238,10 @@ class CurveLayer(MapLayer):
         """What `set_tiles` shows: the curves where `mask` is true grouped into spatial tiles,
         and the tiles (and the whole-map path) of `levels` tessellated now. No widget is
         touched: a worker thread builds it for a large map (QPainterPath is reentrant)."""
-        if geo is None or len(geo.site.curves) == 0:
+        if geo is None or len(geo.curves) == 0:
             return CurveTiles(geo, np.zeros(0, dtype=bool), [], [], QRectF())
         coarse = geo.paths(cls.LEVELS[0])
-        n = len(geo.site.curves)
+        n = len(geo.curves)
         mask = np.ones(n, dtype=bool) if mask is None else np.asarray(mask, dtype=bool).copy()
         finite = np.isfinite(coarse.x) & np.isfinite(coarse.y)
         bad = np.unique(coarse.curve_index[~finite])
@@ -419,7 +419,7 @@ class ArrowLayer(MapLayer):
     def prepare(geo: MapGeometry | None, forbidden: np.ndarray | None = None) -> ArrowData:
         """What `set_arrows` shows (~tens of ms for 60k curves: at load, in the loader's worker
         thread for a file, never in the first frame with arrows); touches no widget."""
-        if geo is None or not len(geo.site.curves):
+        if geo is None or not len(geo.curves):
             return ArrowData(geo, np.zeros(0), np.zeros(0, dtype=bool), None, None,
                              np.zeros(0, dtype=bool), np.zeros(0, dtype=bool), QRectF())
         lengths = np.nan_to_num(np.asarray(geo.lengths, dtype=float))
@@ -428,7 +428,7 @@ class ArrowLayer(MapLayer):
         coarse = geo.paths(CurveLayer.LEVELS[0])
         ok = np.isfinite(coarse.x) & np.isfinite(coarse.y)
         mid, d, drawable = _midpoints(geo)
-        return ArrowData(geo, lengths, forbidden, mid, d, drawable, _reversed_exists(geo.site.curves),
+        return ArrowData(geo, lengths, forbidden, mid, d, drawable, _reversed_exists(geo.curves),
                          _box(coarse.x[ok], coarse.y[ok], margin=1.0))
 
     def set_arrows(self, data: ArrowData) -> None:
