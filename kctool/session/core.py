@@ -35,7 +35,7 @@ from kctool.session.events import (
     LateReply, Pushed, ReplyReceived, Retrying, Subscription, SubscriptionChanged, TimedOut, UnmatchedReply,
 )
 from kctool.session.deferred_log import DeferredLog
-from kctool.session.profile import MIN_PACING_MS, ConnectionProfile, Endpoint
+from kctool.session.profile import MIN_PACING_MS, ConnectionProfile
 
 log = logging.getLogger("kctool.session")  # every exchange at DEBUG: the support log's record
 DEBUG = logging.DEBUG
@@ -52,6 +52,9 @@ AUTH_SIZE = len(p.SPEC_AUTH_CODE)
 #: where the header keeps the sequence number (U16, little-endian) and the command code
 SEQ_AT, COMMAND_AT = T.offset_of(Header, "sequence"), T.offset_of(Header, "command")
 _U16 = struct.Struct("<H")
+#: an exchange's named-tuple events made with every field given: straight from C, without the
+#: generated __new__ (the same object DatagramSent(...) makes)
+_new = tuple.__new__
 
 
 def auth_mismatch(got: bytes, sent: bytes) -> p.Diagnostic:
@@ -62,30 +65,19 @@ def auth_mismatch(got: bytes, sent: bytes) -> p.Diagnostic:
                         0x00, "header.auth_code")
 
 
-class _Findings:
-    """A reply's findings for its log line, named when the line is written (Packet names its
-    diagnostics on first read: after the reply has been handed on, with a deferred log)."""
-
-    __slots__ = ("packet",)
-
-    def __init__(self, packet: p.Packet) -> None:
-        self.packet = packet
-
-    def __str__(self) -> str:
-        diags = self.packet.diagnostics
-        return f"{len(diags)} diagnostic(s)" + (f" ({', '.join(d.code for d in diags)})" if diags else "")
+def _replied(ex: Exchange, packet: p.Packet, rtt: float) -> str:
+    """The reply line's text, made when the line is written: the reply's findings are named
+    then (Packet names its diagnostics on first read: after the reply has been handed on, with
+    a deferred log)."""
+    diags = packet.diagnostics
+    findings = f"{len(diags)} diagnostic(s)" + (f" ({', '.join(d.code for d in diags)})" if diags else "")
+    return (f"reply to {ex.command.hex} seq={ex.sequence} from {ex.endpoint}: exec 0x{packet.exec_code or 0:02X}, "
+            f"{findings}, rtt {rtt * 1000:.2f} ms: {packet.raw.hex(' ')}")
 
 
-class _Hex:
-    """Datagram bytes as spaced hex, made when the log line is written."""
-
-    __slots__ = ("data",)
-
-    def __init__(self, data: bytes) -> None:
-        self.data = data
-
-    def __str__(self) -> str:
-        return self.data.hex(" ")
+def _sent(ex: Exchange, attempt: int) -> str:
+    """The 'sent' line's text, made when the line is written (`attempt` as it was then)."""
+    return f"sent {ex.command.hex} seq={ex.sequence} to {ex.endpoint} attempt {attempt}: {ex.datagram.hex(' ')}"
 
 
 class _SubscriptionTag:
@@ -95,16 +87,37 @@ class _SubscriptionTag:
         self.sub, self.caller_tag = sub, caller_tag
 
 
+class _Prepared:
+    """What stays the same for every request of one command on one profile: the command, its
+    endpoint, its default retries, its hex for log lines, and for a query without data the
+    header's bytes before and after the sequence number."""
+
+    __slots__ = ("command", "endpoint", "addr", "retries", "hex", "head", "tail")
+
+    def __init__(self, cmd: Command, profile: ConnectionProfile) -> None:
+        self.command, self.endpoint, self.hex = cmd, profile.endpoint_for(cmd), cmd.hex
+        self.addr = self.endpoint.addr
+        self.retries = profile.read_retries if cmd.effect is Effect.READ else 0
+        self.head = self.tail = None
+        if cmd.request is None:
+            datagram = p.build_datagram(cmd.code, p.REQUEST, b"", sequence=0, auth_code=profile.auth_code)
+            self.head, self.tail = datagram[:SEQ_AT], datagram[SEQ_AT + 2:]
+
+
 class Session:
     def __init__(self, profile: ConnectionProfile, *, first_sequence: int = 1) -> None:
         self.profile = profile
         self._seq = (first_sequence - 1) & 0xFFFF
         self._ids = itertools.count(1)
-        self._queues: dict[Endpoint, deque[Exchange]] = {}
-        self._next_slot: dict[Endpoint, float] = {}
+        #: lanes, pacing slots and send times by the endpoint's (host, port) tuple
+        self._queues: dict[tuple, deque[Exchange]] = {}
+        self._next_slot: dict[tuple, float] = {}
         #: the priority lane (STOP): FIFO, served before the queue at the controller's minimum interval
-        self._urgent: dict[Endpoint, deque[Exchange]] = {}
-        self._last_sent: dict[Endpoint, float] = {}
+        self._urgent: dict[tuple, deque[Exchange]] = {}
+        self._last_sent: dict[tuple, float] = {}
+        self._queued = 0  # exchanges in all lanes
+        self._prepared: dict[int, _Prepared] = {}
+        self._pacing = profile.pacing_ms / 1000.0
         self._in_flight: dict[tuple, Exchange] = {}
         self._deadlines: dict[int, float] = {}
         self._recent: dict[tuple, tuple[Exchange, float]] = {}
@@ -135,36 +148,58 @@ class Session:
         (STOP): urgent exchanges leave in the order asked, ahead of everything queued, back to back at
         the controller's minimum interval (50 ms after the previous datagram) instead of the
         profile's pacing; the queue waits until the lane is empty."""
-        cmd = p.resolve_command(command)
+        prep = self._prepared.get(command) if type(command) is int else None
+        if prep is None:
+            prep = self._prepare(command)
+        cmd = prep.command
         if retries is None:
-            retries = self.profile.read_retries if cmd.effect is Effect.READ else 0
+            retries = prep.retries
         if retries < 0:
             raise LocalProtocolError(f"retries must be 0 or more, got {retries}")
-        body = dict(body or {})
-        seq = self.next_sequence()
-        if cmd.request is None and not body and not overrides:  # a query without data (0x17 …): the header
-            datagram = p.build_datagram(cmd.code, p.REQUEST, b"", sequence=seq, auth_code=self.profile.auth_code)
+        body = dict(body) if body else {}
+        self._seq = seq = (self._seq + 1) & 0xFFFF
+        if prep.head is not None and not body and not overrides:  # a query without data (0x17 …): the header
+            datagram = prep.head + _U16.pack(seq) + prep.tail
         else:
             datagram = p.encode_request(cmd, body, sequence=seq, auth_code=self.profile.auth_code,
                                         keep_counts=keep_counts, unchecked=unchecked, overrides=overrides)
-        ex = Exchange(next(self._ids), cmd, body, self.profile.endpoint_for(cmd), seq, datagram, now,
+        ex = Exchange(next(self._ids), cmd, body, prep.endpoint, seq, datagram, now,
                       (timeout_ms or self.profile.timeout_ms) / 1000.0, retries, tag)
+        addr = prep.addr
+        if not urgent and not self._queued and now >= self._next_slot.get(addr, now):
+            self._transmit(ex, now)  # nothing waits and the slot is open: out at once, as _pump would
+            self._last_sent[addr] = now
+            self._next_slot[addr] = now + self._pacing
+            return ex
         lane = self._urgent if urgent else self._queues
-        q = lane.get(ex.endpoint)
+        q = lane.get(addr)
         if q is None:
-            q = lane[ex.endpoint] = deque()
+            q = lane[addr] = deque()
         q.append(ex)
+        self._queued += 1
         self._pump(now)
         return ex
+
+    def _prepare(self, command: Command | int | str) -> _Prepared:
+        """The constants of `command` (resolved: an unknown one raises LocalProtocolError); kept
+        for commands given by code."""
+        cmd = p.resolve_command(command)
+        prep = self._prepared.get(cmd.code)
+        if prep is None or prep.command is not cmd:
+            prep = _Prepared(cmd, self.profile)
+            if type(command) is int and p.REGISTRY.get(command) is cmd:
+                self._prepared[command] = prep
+        return prep
 
     def cancel(self, exchange: Exchange, now: float) -> None:
         """Stop waiting for an exchange; a reply that still comes is reported as late."""
         if exchange.done:
             return
         for lane in (self._queues, self._urgent):
-            q = lane.get(exchange.endpoint)
+            q = lane.get(exchange.endpoint.addr)
             if q is not None and exchange in q:
                 q.remove(exchange)
+                self._queued -= 1
         if self._in_flight.get(exchange.key) is exchange:
             del self._in_flight[exchange.key]
             self._deadlines.pop(exchange.id, None)
@@ -187,8 +222,7 @@ class Session:
     @property
     def pending(self) -> int:
         """Exchanges queued or in flight."""
-        queued = sum(len(q) for q in self._queues.values()) + sum(len(q) for q in self._urgent.values())
-        return queued + len(self._in_flight)
+        return self._queued + len(self._in_flight)
 
     # ---------------------------------------------------------------------------------------
     # subscriptions
@@ -237,17 +271,23 @@ class Session:
     # I/O boundary
 
     def datagrams_to_send(self, now: float) -> list[tuple[bytes, tuple[str, int]]]:
-        self._pump(now)
-        out, self._outbox = self._outbox, []
+        if self._queued:
+            self._pump(now)
+        out = self._outbox
+        if not out:
+            return []
+        self._outbox = []
         return out
 
     def get_timer(self) -> float | None:
         """The next time `handle_timer` has work to do, or None."""
-        times = [self._urgent_slot(ep) for ep, q in self._urgent.items() if q]
-        times.extend(self._next_slot[ep] for ep, q in self._queues.items()
-                     if q and not self._urgent.get(ep) and ep in self._next_slot)
-        times.extend(self._deadlines.values())
-        times.extend(s.renew_at for s in self._subs.values() if s.active)
+        times = list(self._deadlines.values())
+        if self._queued:
+            times.extend(self._urgent_slot(ep) for ep, q in self._urgent.items() if q)
+            times.extend(self._next_slot[ep] for ep, q in self._queues.items()
+                         if q and not self._urgent.get(ep) and ep in self._next_slot)
+        if self._subs:
+            times.extend(s.renew_at for s in self._subs.values() if s.active)
         return min(times) if times else None
 
     def handle_timer(self, now: float) -> None:
@@ -279,7 +319,7 @@ class Session:
         header = packet.header if key is not None else None
         if sent is not None and header["auth_code"] != sent.datagram[:AUTH_SIZE]:
             packet.diagnostics.append(auth_mismatch(header["auth_code"], sent.datagram[:AUTH_SIZE]))
-        self._events.append(DatagramReceived(data, addr, now, packet, sent))
+        self._events.append(_new(DatagramReceived, (data, addr, now, packet, sent)))
         if header is None:
             self._events.append(BadDatagram(data, addr, packet, f"{len(data)} bytes: shorter than a header"))
             return
@@ -318,21 +358,23 @@ class Session:
     # ---------------------------------------------------------------------------------------
     # internals
 
-    def _urgent_slot(self, ep: Endpoint) -> float:
+    def _urgent_slot(self, ep: tuple) -> float:
         last = self._last_sent.get(ep)
         return -float("inf") if last is None else last + MIN_PACING_MS / 1000.0
 
     def _pump(self, now: float) -> None:
-        if not (any(self._queues.values()) or any(self._urgent.values())):
+        if not self._queued:
             return  # nothing queued (the usual case after a request has gone): no per-endpoint walk
-        pacing = self.profile.pacing_ms / 1000.0
+        pacing = self._pacing
         for ep, q in self._urgent.items():
             if q and now >= self._urgent_slot(ep):
+                self._queued -= 1
                 self._transmit(q.popleft(), now)
                 self._last_sent[ep] = now
                 self._next_slot[ep] = now + pacing
         for ep, q in self._queues.items():
             if q and not self._urgent.get(ep) and now >= self._next_slot.get(ep, now):
+                self._queued -= 1
                 self._transmit(q.popleft(), now)
                 self._last_sent[ep] = now
                 self._next_slot[ep] = now + pacing
@@ -347,9 +389,8 @@ class Session:
         self._in_flight[key] = ex
         self._deadlines[ex.id] = now + ex.timeout
         self._outbox.append((ex.datagram, key[0]))
-        self._events.append(DatagramSent(ex.datagram, key[0], now, ex, ex.attempts))
-        self.lines.log(DEBUG, "sent %s seq=%d to %s attempt %d: %s", ex.command.hex, ex.sequence, ex.endpoint,
-                       ex.attempts, _Hex(ex.datagram))
+        self._events.append(_new(DatagramSent, (ex.datagram, key[0], now, ex, ex.attempts)))
+        self.lines.lazy(DEBUG, _sent, ex, ex.attempts)
 
     def _expire(self, ex_id: int, now: float) -> None:
         del self._deadlines[ex_id]
@@ -361,7 +402,11 @@ class Session:
             ex.retries -= 1
             ex.state = ExchangeState.QUEUED
             self._events.append(Retrying(ex, ex.attempts + 1))
-            self._queues[ex.endpoint].appendleft(ex)
+            q = self._queues.get(ex.key[0])
+            if q is None:
+                q = self._queues[ex.key[0]] = deque()
+            q.appendleft(ex)
+            self._queued += 1
             # a reply to the earlier attempt still matches: it carries the same sequence number
             return
         ex.state = ExchangeState.TIMED_OUT
@@ -378,11 +423,11 @@ class Session:
         ex.state = ExchangeState.ANSWERED
         ex.reply = packet
         ex.rtt = now - (ex.last_sent if ex.last_sent is not None else now)
-        self._remember(ex, now)
-        self._events.append(ReplyReceived(ex, packet, ex.rtt))
-        self.lines.log(DEBUG, "reply to %s seq=%d from %s: exec 0x%02X, %s, rtt %.2f ms: %s", ex.command.hex,
-                       ex.sequence, ex.endpoint, packet.exec_code or 0, _Findings(packet), ex.rtt * 1000,
-                       _Hex(packet.raw))
+        recent = self._recent  # _remember, inline: every answered exchange passes here
+        recent.pop(ex.key, None)
+        recent[ex.key] = (ex, now + HISTORY_S)
+        self._events.append(_new(ReplyReceived, (ex, packet, ex.rtt)))
+        self.lines.lazy(DEBUG, _replied, ex, packet, ex.rtt)
         if isinstance(ex.tag, _SubscriptionTag) and ex.tag.sub.active:
             sub = ex.tag.sub
             ok = packet.exec_code == p.ExecCode.OK and packet.body.get("errcode", 0) == SubscribeResult.OK

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import enum
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
 from kctool.protocol import Packet
 from kctool.protocol.registry import Command
@@ -51,8 +51,11 @@ class Exchange:
         return self.state in (ExchangeState.ANSWERED, ExchangeState.TIMED_OUT, ExchangeState.CANCELLED)
 
 
-@dataclass(frozen=True)
-class DatagramSent:
+# The three events of every exchange are named tuples: immutable like the frozen dataclasses
+# below, and made in one C call instead of a field-by-field __init__ (bench/roundtrip.py: the
+# session's Python per exchange runs cold after the 50 ms pacing gap).
+
+class DatagramSent(NamedTuple):
     """A datagram left (traffic log)."""
 
     data: bytes
@@ -62,8 +65,7 @@ class DatagramSent:
     attempt: int = 1
 
 
-@dataclass(frozen=True)
-class DatagramReceived:
+class DatagramReceived(NamedTuple):
     """A datagram arrived, whatever it was (traffic log); `packet` is its decoding."""
 
     data: bytes
@@ -73,8 +75,7 @@ class DatagramReceived:
     exchange: Exchange | None
 
 
-@dataclass(frozen=True)
-class ReplyReceived:
+class ReplyReceived(NamedTuple):
     exchange: Exchange
     packet: Packet
     rtt: float

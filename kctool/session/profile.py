@@ -31,16 +31,13 @@ class Endpoint:
             raise LocalProtocolError(f"port {self.port} is out of range 1..65535")
         if not self.host:
             raise LocalProtocolError("empty host name")
-        # built once: the session keys its queues and pacing slots by endpoint on every exchange
-        object.__setattr__(self, "_addr", (self.host, self.port))
-        object.__setattr__(self, "_hash", hash(self._addr))
+        #: (host, port), built once: the session keys its lanes, pacing slots and exchanges by it
+        #: (a plain attribute, not a property: read on every exchange)
+        object.__setattr__(self, "addr", (self.host, self.port))
+        object.__setattr__(self, "_hash", hash(self.addr))
 
     def __hash__(self) -> int:
         return self._hash
-
-    @property
-    def addr(self) -> tuple[str, int]:
-        return self._addr
 
     def __str__(self) -> str:
         return f"{self.host}:{self.port}"

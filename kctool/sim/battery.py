@@ -9,13 +9,14 @@ DRAIN_DRIVING = 0.0005  # 3 % a minute while driving
 DRAIN_IDLE = 0.00002
 CHARGE_RATE = 0.002  # 12 % a minute on a charge point
 NOMINAL_VOLTAGE = 48.0
+IDLE_CURRENT = -2.0  # A, standing, not charging
 
 
 @dataclass
 class Battery:
     level: float = 0.9
     charging: bool = False
-    current: float = -2.0
+    current: float = IDLE_CURRENT
 
     def update(self, dt: float, *, driving: bool, on_charger: bool) -> None:
         self.charging = on_charger and not driving and self.level < 1.0
@@ -27,7 +28,17 @@ class Battery:
             self.current = -15.0
         else:
             self.level = max(0.0, self.level - DRAIN_IDLE * dt)
-            self.current = -2.0
+            self.current = IDLE_CURRENT
+
+    def stand(self, dt: float, *, on_charger: bool) -> bool:
+        """`update` for a vehicle standing still; True if more than the level changed
+        (charging started or stopped, the current changed)."""
+        if on_charger or self.charging or self.current != IDLE_CURRENT:
+            before = (self.charging, self.current)
+            self.update(dt, driving=False, on_charger=on_charger)
+            return (self.charging, self.current) != before
+        self.level = max(0.0, self.level - DRAIN_IDLE * dt)
+        return False
 
     @property
     def full(self) -> bool:

@@ -23,9 +23,10 @@ from kctool.protocol.header import ExecCode
 from kctool.session.deferred_log import DeferredLog
 from kctool.sim.config import SimConfig
 from kctool.sim.faults import FaultConfig, FaultInjector
-from kctool.sim.handlers import HANDLERS, Controller, Request
-from kctool.sim.guard import changes_state, report_problem, request_problem, restore, snapshot
-from kctool.sim.header_check import BAD_LENGTH, WRONG_AUTH, check_header
+from kctool.sim import replies
+from kctool.sim.handlers import HANDLERS, LIVE, Controller, Request
+from kctool.sim.guard import REPORTS, changes_state, report_problem, request_problem, restore, snapshot
+from kctool.sim.header_check import BAD_LENGTH, WRONG_AUTH, check_header, clean_queries
 from kctool.sim.outgoing import Outgoing
 from kctool.sim.sitemap import SiteView
 from kctool.sim.variables import VariableTable
@@ -42,6 +43,11 @@ IDLE_STEP = 0.001
 AUTH_KEPT = 16
 #: at most this much simulated time per update (a paused debugger must not run a marathon)
 MAX_SIM_STEP = 3600.0
+INFO = logging.INFO
+#: the reports whose handlers only read (kctool.sim.guard): they leave the state version alone
+PURE_REPORTS = frozenset(REPORTS)
+AUTH_SIZE, SEQ_AT = replies.AUTH_SIZE, replies.SEQ_AT
+_new = tuple.__new__  # Outgoing(reply, addr, via) straight from C (all fields given)
 
 
 class Simulator:
@@ -50,6 +56,7 @@ class Simulator:
     def __init__(self, config: SimConfig | None = None, *, site: SiteView | None = None,
                  variables: VariableTable | None = None) -> None:
         self.config = config or SimConfig()
+        self._version = 0  # goes up with every change a status report could show
         self.site = site or SiteView.load(self.config.map_path)
         table = variables or VariableTable.load(self.config.variables_path)
         start = self._start_pose(self.config.start_point)
@@ -71,6 +78,14 @@ class Simulator:
         #: the per-datagram log lines; the server turns `lines.defer` on and writes them after
         #: sending the reply (kctool.session.deferred_log: a line costs more than the answer)
         self.lines = DeferredLog(log)
+        #: answer status reports from the bytes made for the current state (kctool/sim/replies.py);
+        #: the server turns it on: every outside change there goes through `SimServer.locked()`
+        self.reuse_replies = False
+        self._plans = replies.plans(LIVE, REPORTS)
+        self._reused: dict[int, replies.ReusedReply] = {}
+        #: header bytes after the sequence number of a clean request without data -> its command;
+        #: the bytes before it: the authorisation code, then version and message type
+        self._queries, self._version_type = clean_queries()
 
     def _start_pose(self, point_id: int | None) -> Pose:
         if point_id is not None:
@@ -83,15 +98,22 @@ class Simulator:
         return Pose(0.0, 0.0, 0.0)
 
     # -- time ---------------------------------------------------------------------------------
-    def _advance(self, now: float) -> None:
-        if self._last is None:
-            self._last = now
-            return
-        dt = now - self._last
-        if dt <= 0 or (dt < IDLE_STEP and not self._needs_ticks()):
-            return  # standing still: let short moments add up (the server calls this per datagram)
+    def _advance(self, now: float) -> bool:
+        """Bring the vehicle up to `now`. True when it stands quiet: nothing runs, moves or
+        relocates, so only its clock (and battery) went on — the state a reused status reply
+        may show (kctool/sim/replies.py)."""
+        last = self._last
+        if last is None or now - last <= 0:
+            self._last = now if last is None else last
+            return not self._needs_ticks()
+        dt = now - last
+        if dt < IDLE_STEP and not self._needs_ticks():
+            return True  # standing still: let short moments add up (the server calls this per datagram)
         self._last = now
-        self.vehicle.advance(min(dt * self.config.time_scale, MAX_SIM_STEP))
+        if self.vehicle.advance(min(dt * self.config.time_scale, MAX_SIM_STEP)):
+            self._version += 1  # more than an idle clock ran
+            return not self._needs_ticks()
+        return True
 
     def next_timer(self) -> float | None:
         """When `handle_timer` should next run (monotonic seconds), or None if nothing waits."""
@@ -111,6 +133,7 @@ class Simulator:
             self._advance(now)
         except Exception:  # noqa: BLE001 - the loop must survive anything
             self._last = now  # do not retry the same step forever
+            self._version += 1  # whatever the step got to, reused replies are made again
             self._log_once("advance", "simulator: the vehicle update failed")
         pushes = []
         for sub in self.controller.subscriptions.due(now):
@@ -137,17 +160,35 @@ class Simulator:
     # -- datagrams ----------------------------------------------------------------------------
     def receive_datagram(self, data: bytes, addr: Any, now: float, via: Any = None) -> list[Outgoing]:
         """Handle one datagram from `addr` (arrived on local endpoint `via`); returns what to
-        send now (delayed fault output comes from later `handle_timer` calls)."""
+        send now (delayed fault output comes from later `handle_timer` calls).
+
+        A clean status query without data (its header one byte comparison away from the one
+        the simulator expects, its code already counted) goes the short way: `_report`."""
         self.received += 1
-        data = bytes(data)
+        if type(data) is not bytes:
+            data = bytes(data)
         try:
-            self._advance(now)
+            quiet = self._advance(now)
         except Exception:  # noqa: BLE001
-            self._last = now
+            self._last, quiet = now, False
+            self._version += 1
             self._log_once("advance", "simulator: the vehicle update failed")
+        cmd = self._queries.get(data[SEQ_AT + 2:])
+        if cmd is not None and data[AUTH_SIZE:SEQ_AT] == self._version_type:
+            cfg = self.config
+            auth = data[:AUTH_SIZE]
+            n = self.auth_seen.get(auth)
+            if n is not None and auth == cfg.auth_code and not cfg.accept_any_auth:
+                reply = self._report(cmd, auth, data[SEQ_AT] | data[SEQ_AT + 1] << 8, addr, via, now, quiet)
+                if reply is not None:
+                    self.auth_seen[auth] = n + 1
+                    self.last_auth = auth
+                    self.answered += 1
+                    return self.faults.process([_new(Outgoing, (reply, addr, via))], now)
         try:
             reply = self._answer(data, addr, via, now)
         except Exception:  # noqa: BLE001 - the loop must survive anything
+            self._version += 1
             log.exception("simulator: unexpected error on a %d-byte datagram from %s", len(data), addr)
             reply = None
             h = p.decode_header(data)
@@ -158,6 +199,40 @@ class Simulator:
             return self.faults.due(now)
         self.answered += 1
         return self.faults.process([Outgoing(reply, addr, via)], now)
+
+    def _report(self, cmd: p.Command, auth: bytes, seq: int, addr: Any, via: Any, now: float,
+                quiet: bool) -> bytes | None:
+        """A status query's reply (the handler only reads): with replies reused and the vehicle
+        `quiet`, the bytes made for the current state, else made now. None when anything fails
+        (the full path then answers, and logs why)."""
+        code = cmd.code
+        quiet = quiet and self.reuse_replies and not self.faults.config.big_endian_length
+        reused = self._reused.get(code) if quiet else None
+        out = None
+        if reused is not None and reused.version == self._version:
+            out = reused.render(auth, seq, self.vehicle)
+            if replies.VERIFY and out is not None:
+                out = replies.verified(out, self._fresh(cmd, seq, addr, via, now), code)
+        if out is None:
+            try:
+                out = self._fresh(cmd, seq, addr, via, now)
+            except Exception:  # noqa: BLE001 - the full path answers it and says why
+                return None
+            plan = self._plans.get(code) if quiet else None
+            if plan is not None:
+                kept = plan.reuse(self._version, out, self.vehicle)
+                if kept is None:
+                    del self._plans[code]  # its live fields do not match its handler: made afresh
+                else:
+                    self._reused[code] = kept
+        self.lines.log(INFO, "0x%02X seq=%d from %s: accepted, reply exec 0x%02X", code, seq, addr, 0)
+        return out
+
+    def _fresh(self, cmd: p.Command, seq: int, addr: Any, via: Any, now: float) -> bytes:
+        code, body = HANDLERS[cmd.code](Request(self.controller, addr, via, now, seq), {})
+        if code:
+            raise KctoolError(f"{cmd.hex}: the handler answered exec 0x{code:02X}")
+        return self._encode(cmd.code, seq, 0, body)
 
     def _see_auth(self, h: dict, addr: Any) -> None:
         """Count the authorisation codes requests carry; each new one is logged (at most
@@ -221,6 +296,8 @@ class Simulator:
     def _run(self, cmd: p.Command, h: dict, body: dict, addr: Any, via: Any, now: float) -> tuple[int, bytes]:
         """Run the handler; state-changing commands on a snapshot that is restored when the
         handler fails, its reply cannot be encoded or the new state breaks a status reply."""
+        if cmd.code not in PURE_REPORTS:
+            self._version += 1  # reused status replies are made again
         snap = snapshot(self.controller) if changes_state(cmd) else None
         req = Request(self.controller, addr, via, now, h["sequence"])
         why = None
@@ -282,7 +359,13 @@ class Simulator:
         if changes:
             cfg = cfg.changed(**changes)
         self.faults.config = cfg
+        self.changed()
         return cfg
+
+    def changed(self) -> None:
+        """Something outside the core changed the vehicle or the controller: status replies
+        are made afresh (`SimServer.locked()` calls this; so does every method below)."""
+        self._version += 1
 
     def make_ready(self) -> None:
         """Relocated, confirmed, automatic: the state a real vehicle reports after the
@@ -294,26 +377,32 @@ class Simulator:
         v.localisation = LOC_DONE
         v.relocate_left = 0.0
         v.confirmed = True
+        self.changed()
 
     def set_blocked(self, on: bool) -> None:
         self.vehicle.blocked = bool(on)
+        self.changed()
 
     def set_obstacle(self, on: bool) -> None:
         self.vehicle.obstacle = bool(on)
+        self.changed()
 
     def set_battery(self, level: float) -> None:
         """Battery level 0..1 (values above 1 are read as percent)."""
         level = level / 100.0 if level > 1.0 else level
         self.vehicle.battery.level = max(0.0, min(1.0, level))
+        self.changed()
 
     def place(self, point_id: int) -> None:
         """Put the vehicle on a map point (as if pushed there; localisation stays good)."""
         if self.vehicle.busy:
             raise KctoolError("the vehicle is running a task; cancel it first")
         self.vehicle.relocate_to(self._start_pose(point_id), keep_state=True)
+        self.changed()
 
     def raise_event(self, code: int, level: int = 2, hold: float | None = 30.0) -> None:
         self.vehicle.raise_event(code, level, hold=hold)
+        self.changed()
 
     def status(self) -> dict[str, Any]:
         """A one-glance summary (the prompt's `status`)."""

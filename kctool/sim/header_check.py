@@ -10,7 +10,9 @@ from __future__ import annotations
 from typing import Any, NamedTuple
 
 from kctool import protocol as p
-from kctool.protocol.header import ExecCode
+from kctool.protocol import types as T
+from kctool.protocol.header import ExecCode, Header
+from kctool.sim.guard import REPORTS
 
 WRONG_SERVICE, WRONG_COMMAND, BAD_HEADER = ExecCode.WRONG_SERVICE, ExecCode.WRONG_COMMAND, ExecCode.BAD_HEADER
 BAD_LENGTH, WRONG_AUTH = ExecCode.BAD_LENGTH, ExecCode.AUTH
@@ -45,3 +47,15 @@ def check_header(data: bytes, auth_code: bytes | None) -> Verdict:
     if h["data_length"] != actual or actual > p.MAX_DATA:
         return Verdict(h, BAD_LENGTH)
     return Verdict(h)
+
+
+def clean_queries() -> tuple[dict[bytes, p.Command], bytes]:
+    """For the status reports (`guard.REPORTS`: queries without data): ({the header bytes after
+    the sequence number of a clean request: service, command, exec code 0, reserved 0, data
+    length 0, reserved 0 -> the command}, the version and message-type bytes of a request).
+    A datagram of 28 bytes whose tail is a key and whose version/type bytes match passes every
+    check of `check_header` but the authorisation code's."""
+    after = T.offset_of(Header, "sequence") + 2
+    sample = p.build_datagram(REPORTS[0], p.REQUEST, b"")
+    tails = {p.build_datagram(code, p.REQUEST, b"")[after:]: p.REGISTRY.get(code) for code in REPORTS}
+    return tails, sample[T.offset_of(Header, "version"):T.offset_of(Header, "sequence")]

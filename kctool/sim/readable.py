@@ -11,28 +11,24 @@ from __future__ import annotations
 
 import select
 import socket
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 
-def readable_waiter(socks: Sequence[socket.socket]) -> Callable[[float], list[int]]:
-    """A function `wait(timeout_s) -> [file descriptor, ...]` of the sockets readable within
-    `timeout_s` seconds (an empty list when none became readable)."""
+def readable_waiter(socks: Sequence[socket.socket]) -> Callable[[float], Iterable[tuple[int, int]]]:
+    """A function `wait(timeout_ms) -> [(file descriptor, events), ...]` of the sockets readable
+    within `timeout_ms` milliseconds (empty when none became readable): on POSIX the poll
+    object's own `poll`, so nothing in Python runs between the wake-up and the caller."""
     poll_cls = getattr(select, "poll", None)
     if poll_cls is not None:
         poller = poll_cls()
         for s in socks:
             poller.register(s.fileno(), select.POLLIN)
-        poll = poller.poll
-
-        def wait(timeout: float) -> list[int]:
-            return [fd for fd, _ in poll(timeout * 1000.0)]
-
-        return wait
+        return poller.poll
 
     fds = [s.fileno() for s in socks]
     sel = select.select
 
-    def wait_select(timeout: float) -> list[int]:
-        return sel(fds, [], [], timeout)[0]
+    def wait_select(timeout_ms: float) -> list[tuple[int, int]]:
+        return [(fd, 1) for fd in sel(fds, [], [], timeout_ms / 1000.0)[0]]
 
     return wait_select

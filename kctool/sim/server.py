@@ -105,9 +105,13 @@ class SimServer:
     # -- control from other threads -----------------------------------------------------------
     @contextlib.contextmanager
     def locked(self) -> Iterator[Simulator]:
-        """The core, with the serving thread held off; changes take effect at once."""
+        """The core, with the serving thread held off; changes take effect at once (status
+        replies made before are not reused after it: `Simulator.changed`)."""
         with self._lock:
-            yield self.sim
+            try:
+                yield self.sim
+            finally:
+                self.sim.changed()
         self._wake()
 
     def set_faults(self, **changes: object) -> None:
@@ -128,58 +132,65 @@ class SimServer:
 
     # -- the loop -----------------------------------------------------------------------------
     def _loop(self) -> None:
+        """Wait, answer, run the timer. A datagram is read and answered right here, one per
+        wake-up (the poll reports the next one at once, so there is no extra recvfrom failing
+        with BlockingIOError after every datagram); the reply leaves before the core's log
+        lines about it are written. (Inline: every call on this path runs cold after the
+        client's 50 ms pacing gap.)"""
         assert self._wake_r is not None
         wake_fd = self._wake_r.fileno()
         by_fd = {s.fileno(): (s, i) for i, s in enumerate(self._socks)}
         wait_for = readable_waiter([*self._socks, self._wake_r])
-        sim, lock, running = self.sim, self._lock, self._running
-        sim.lines.defer = True  # log lines are written after the reply has gone (see _drain)
+        sim, lock, running, monotonic = self.sim, self._lock, self._running, time.monotonic
+        receive, lines, send = sim.receive_datagram, sim.lines, self._send
+        with lock:
+            lines.defer = True  # log lines are written after the reply has gone
+            sim.reuse_replies = True  # every change from outside comes through locked()
         try:
             while running.is_set():
                 with lock:
                     due = sim.next_timer()
-                wait = MAX_WAIT if due is None else min(MAX_WAIT, max(0.0, due - time.monotonic()))
+                wait = MAX_WAIT if due is None else min(MAX_WAIT, max(0.0, due - monotonic()))
                 try:
-                    ready = wait_for(wait)
+                    ready = wait_for(wait * 1000.0)
                 except OSError:
                     ready = []
                 woken = False
-                for fd in ready:
+                for fd, _ in ready:
                     if fd == wake_fd:
                         woken = True
                         with contextlib.suppress(OSError):
                             self._wake_r.recv(4096)
+                        continue
+                    sock, index = by_fd[fd]
+                    try:
+                        data, addr = sock.recvfrom(RECV_SIZE)
+                    except OSError:  # nothing after all, or e.g. ICMP port unreachable on Windows
+                        continue
+                    with lock:
+                        out = receive(data, addr, monotonic(), index)
+                    if len(out) == 1 and out[0].via == index:
+                        try:
+                            sock.sendto(out[0].data, out[0].addr)
+                        except OSError as exc:
+                            log.debug("send to %s failed: %s", out[0].addr, exc)
                     else:
-                        self._drain(*by_fd[fd])
-                now = time.monotonic()
+                        send(out)
+                    with lock:
+                        lines.flush()
+                now = monotonic()
                 if woken or not ready or (due is not None and due <= now):  # a datagram alone needs no timer run
                     with lock:
                         out = sim.handle_timer(now)
-                    self._send(out)
+                    send(out)
                     with lock:
-                        sim.lines.flush()
+                        lines.flush()
         except Exception:  # noqa: BLE001 - log, never die silently
             log.exception("simulator loop stopped by an unexpected error")
         finally:
             with lock:
-                sim.lines.defer = False
-                sim.lines.flush()
-
-    def _drain(self, sock: socket.socket, index: int) -> None:
-        """One datagram per wake-up: the poll reports the next one at once, so there is no
-        extra recvfrom failing with BlockingIOError after every datagram. The reply leaves
-        before the core's log lines about it are written."""
-        try:
-            data, addr = sock.recvfrom(RECV_SIZE)
-        except (BlockingIOError, InterruptedError):
-            return
-        except OSError:  # e.g. ICMP port unreachable reported on Windows
-            return
-        with self._lock:
-            out = self.sim.receive_datagram(data, addr, time.monotonic(), via=index)
-        self._send(out)
-        with self._lock:
-            self.sim.lines.flush()
+                lines.defer = sim.reuse_replies = False
+                lines.flush()
 
     def _send(self, out: list[Outgoing]) -> None:
         socks = self._socks

@@ -189,16 +189,33 @@ class Vehicle:
             self.variables.set_value("IsCarry", 1 if self.loads else 0)
 
     # -- time --------------------------------------------------------------------------------
-    def advance(self, dt: float) -> None:
-        """Let `dt` simulated seconds pass."""
-        if not self.busy and not self.actions.busy and self.localisation != LOC_LOCATING:
-            if dt > 1e-12:
-                self._idle_step(dt)  # nothing moves: one step is exact, and no motion to compute
-            return
+    def advance(self, dt: float) -> bool:
+        """Let `dt` simulated seconds pass. False when only the clocks ran and the battery
+        drained as it does standing still (nothing else a status report shows changed).
+        (`busy` and `actions.busy` written out: this runs for every datagram.)"""
+        task = self.task
+        if (task is None or not task.active) and not self.actions.running and self.localisation != LOC_LOCATING:
+            # nothing moves: one step is exact, and no motion to compute (`_step` for a vehicle
+            # standing still with nothing running: time, battery, events)
+            if dt <= 1e-12:
+                return False
+            self.time += dt
+            self.total_run_ms += dt * 1000.0
+            changed = False
+            if self.speed or self.turn_speed or self.acceleration:
+                self.acceleration = -self.speed / dt
+                self.speed = self.turn_speed = 0.0
+                changed = True
+            if self.battery.stand(dt, on_charger=self.point_id in self.site.charge_point_ids):
+                changed = True
+            if self.events or self.blocked or self.obstacle or self.battery.level < BATTERY_LOW:
+                changed |= self._condition_events()  # else: no event to raise, none to expire
+            return changed
         while dt > 1e-12:
             h = min(SUBSTEP, dt)
             self._step(h)
             dt -= h
+        return True
 
     def _speed_scale(self) -> float:
         if self.blocked or self._nearby_blocks():
@@ -253,17 +270,9 @@ class Vehicle:
                             on_charger=self.point_id in self.site.charge_point_ids)
         self._condition_events()
 
-    def _idle_step(self, h: float) -> None:
-        """`_step` for a vehicle standing still with nothing running: time, battery, events."""
-        self.time += h
-        self.total_run_ms += h * 1000.0
-        if self.speed or self.turn_speed or self.acceleration:
-            self.acceleration = -self.speed / h
-            self.speed = self.turn_speed = 0.0
-        self.battery.update(h, driving=False, on_charger=self.point_id in self.site.charge_point_ids)
-        self._condition_events()
-
-    def _condition_events(self) -> None:
+    def _condition_events(self) -> bool:
+        """Raise and clear the events of conditions; expire timed ones. True if any changed."""
+        n, before = len(self.events), list(self.events.values())
         for cond, code, level in ((self.blocked, EVENT_BLOCKED, 2), (self.obstacle, EVENT_OBSTACLE, 1),
                                   (self.battery.level < BATTERY_LOW, EVENT_BATTERY_LOW, 1)):
             if cond:
@@ -274,6 +283,7 @@ class Vehicle:
         for code, ev in list(self.events.items()):
             if ev.until is not None and ev.until <= self.time:
                 del self.events[code]
+        return len(self.events) != n or any(a is not b for a, b in zip(before, self.events.values()))
 
 
 def _near_polygon(x: float, y: float, poly: list[tuple[float, float]], margin: float) -> bool:

@@ -15,13 +15,28 @@ from collections.abc import Callable, Iterator
 from typing import Any
 
 from kctool.session.core import Session
-from kctool.session.events import Event, Exchange
+from kctool.session.events import Event, Exchange, ExchangeState
 from kctool.session.profile import ConnectionProfile
 from kctool.transport.resolve import open_socket, resolved
 
 
 #: session log lines wait at most about this long for an idle moment (s)
 LOG_AGE_S = 1.0
+#: the states an exchange ends in
+ENDED = (ExchangeState.ANSWERED, ExchangeState.TIMED_OUT, ExchangeState.CANCELLED)  # a tuple: no Enum.__hash__
+
+
+def _readable(sock: socket.socket) -> Callable[[float], list]:
+    """`wait(timeout_ms)`: non-empty once `sock` has a datagram or an error to read. A poll
+    object's own `poll` where there is one (no per-call list of sockets to turn into descriptor
+    sets, as `select.select` does: bench/roundtrip.py), else select."""
+    poll_cls = getattr(select, "poll", None)
+    if poll_cls is not None:
+        poller = poll_cls()
+        poller.register(sock.fileno(), select.POLLIN)
+        return poller.poll
+    sel = select.select
+    return lambda timeout_ms: sel([sock], [], [], timeout_ms / 1000.0)[0]
 
 
 class BlockingClient:
@@ -41,6 +56,7 @@ class BlockingClient:
                 pass
         self.clock = clock
         self.on_event = on_event
+        self._wait = _readable(self.sock)
         #: everything since the last request (cleared by each `request`, so a long poll does not
         #: keep every packet it ever saw), for callers that look
         self.events: list[Event] = []
@@ -68,9 +84,10 @@ class BlockingClient:
         self.events = []
         # a caller that waits between requests itself gives the client no idle moment: lines
         # older than a second are written now, before the request leaves
-        self.session.lines.flush_if_older(LOG_AGE_S)
+        if self.session.lines.kept:
+            self.session.lines.flush_if_older(LOG_AGE_S)
         ex = self.session.request(command, body, now=self.clock(), **kw)
-        self.run_until(lambda: ex.done)
+        self._run(ex, None, None)
         return ex
 
     def poll(self, command, body=None, *, interval: float, count: int | None = None,
@@ -86,23 +103,36 @@ class BlockingClient:
 
     def run_until(self, done: Callable[[], bool], limit: float | None = None) -> None:
         """Drive sockets and timers until `done()` (or `limit` seconds pass)."""
-        clock, s, sock, lines = self.clock, self.session, self.sock, self.session.lines
-        end = None if limit is None else clock() + limit
+        self._run(None, done, None if limit is None else self.clock() + limit)
+
+    def _run(self, ex: Exchange | None, done: Callable[[], bool] | None, end: float | None) -> None:
+        """The loop of `run_until`, until `ex` has ended (request) or `done()`: one clock reading
+        per wake-up, the timer read once per wait, datagrams and events taken from the session
+        right here (every call on this path runs cold after a 50 ms pacing gap)."""
+        clock, s, sock, lines, wait_for = self.clock, self.session, self.sock, self.session.lines, self._wait
+        now = clock()
         while True:
-            now = clock()
-            self._send(now)
-            if self._dispatch():  # a callback may have queued a request whose slot is open now
-                self._send(now)
-            if done() or (end is not None and now >= end):
+            out = s.datagrams_to_send(now)
+            if out:
+                self._send(out)
+            evs = s.events()
+            if evs:
+                self.events += evs
+                if self.on_event is not None:
+                    self._dispatch(evs)
+                    out = s.datagrams_to_send(now)  # a callback may have queued a request whose slot is open now
+                    if out:
+                        self._send(out)
+            if (ex.state in ENDED if ex is not None else done()) or (end is not None and now >= end):
                 return
             timer = s.get_timer()
             wait = 0.5 if timer is None else max(0.0, timer - now)
             if end is not None:
                 wait = min(wait, max(0.0, end - now))
-            if lines.pending and not s.awaiting_reply:
+            if lines.kept and not s.awaiting_reply:
                 lines.flush()  # idle until the next slot or timer: the log lines cost nothing here
                 wait = max(0.0, wait - (clock() - now))
-            readable, _, _ = select.select([sock], [], [], wait)
+            readable = wait_for(wait * 1000.0)
             now = clock()
             if readable:  # one datagram per wake-up: select says when the next is there, so no
                 try:          # extra recvfrom that fails with BlockingIOError every time
@@ -113,6 +143,8 @@ class BlockingClient:
                     self._note_refused()  # an ICMP error for an earlier datagram
                 else:
                     s.receive_datagram(data, addr, now)
+                    if timer is None or timer > now:
+                        continue  # a reply completes, it starts no timer: nothing is due yet
             timer = s.get_timer()
             if timer is not None and timer <= now:
                 s.handle_timer(now)
@@ -130,17 +162,14 @@ class BlockingClient:
                 return
             self.refused.add(tuple(addr[:2]) if addr else None)
 
-    def _send(self, now: float) -> None:
-        for data, addr in self.session.datagrams_to_send(now):
+    def _send(self, out: list[tuple[bytes, tuple[str, int]]]) -> None:
+        for data, addr in out:
             try:
                 self.sock.sendto(data, addr)
             except OSError:
                 pass  # unreachable network: the exchange times out and says so
 
-    def _dispatch(self) -> bool:
-        evs = self.session.events()
+    def _dispatch(self, evs: list[Event]) -> None:
+        on_event = self.on_event
         for ev in evs:
-            self.events.append(ev)
-            if self.on_event is not None:
-                self.on_event(ev)
-        return bool(evs)
+            on_event(ev)

@@ -42,14 +42,42 @@ def test_deferred_lines_wait_for_flush_and_keep_their_order_and_time(caplog):
     assert lines.pending == 0
 
 
-def test_a_level_that_is_off_keeps_nothing(caplog):
+def test_a_level_that_is_off_when_the_lines_are_written_writes_nothing_of_it(caplog):
     lines = DeferredLog(logging.getLogger(LOGGER))
     lines.defer = True
+    made = []
     with caplog.at_level(logging.WARNING, logger=LOGGER):
         lines.log(logging.DEBUG, "not wanted")
-        assert lines.pending == 0
+        lines.lazy(logging.DEBUG, lambda: made.append(1) or "not made")
+        lines.log(logging.WARNING, "wanted %d", 1)
         lines.flush()
-    assert caplog.records == []
+    assert [r.getMessage() for r in caplog.records] == ["wanted 1"]
+    assert made == [] and lines.pending == 0  # a lazy line of a level that is off is never made
+
+
+def test_lazy_lines_are_made_when_written_in_their_place_with_their_time(caplog):
+    lines = DeferredLog(logging.getLogger(LOGGER))
+    made = []
+
+    def make(a: int, b: str) -> str:
+        made.append(a)
+        return f"made {a} {b} 100%"  # a '%' in the text is no format
+
+    with caplog.at_level(logging.DEBUG, logger=LOGGER):
+        lines.lazy(logging.INFO, make, 1, "now")  # defer off: at once
+        assert made == [1] and [r.getMessage() for r in caplog.records] == ["made 1 now 100%"]
+        lines.defer = True
+        before = time.time()
+        lines.log(logging.INFO, "plain %d", 2)
+        lines.lazy(logging.DEBUG, make, 3, "later")
+        after = time.time()
+        assert made == [1] and lines.pending == 2
+        time.sleep(0.02)
+        lines.flush()
+    assert made == [1, 3]
+    assert [(r.getMessage(), r.levelno) for r in caplog.records[1:]] == [("plain 2", logging.INFO),
+                                                                          ("made 3 later 100%", logging.DEBUG)]
+    assert all(before <= r.created <= after for r in caplog.records[1:])
 
 
 def test_an_adapter_that_never_flushes_loses_no_line(caplog):

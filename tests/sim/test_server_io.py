@@ -31,14 +31,18 @@ def test_readable_waiter_reports_the_sockets_with_data_and_nothing_on_timeout(wa
     try:
         for s in (a, b):
             s.bind(("127.0.0.1", 0))
-        wait = readable_waiter([a, b])
-        assert wait(0.01) == []
+        waiter = readable_waiter([a, b])
+
+        def wait(timeout_ms: float) -> list[int]:  # the descriptors of (fd, events) pairs
+            return [fd for fd, _ in waiter(timeout_ms)]
+
+        assert wait(10) == []
         sender.sendto(b"x", b.getsockname())
-        assert wait(1.0) == [b.fileno()]
+        assert wait(1000) == [b.fileno()]
         sender.sendto(b"y", a.getsockname())
-        assert sorted(wait(1.0)) == sorted([a.fileno(), b.fileno()])
+        assert sorted(wait(1000)) == sorted([a.fileno(), b.fileno()])
         b.recvfrom(16)
-        assert wait(1.0) == [a.fileno()]
+        assert wait(1000) == [a.fileno()]
     finally:
         for s in (a, b, sender):
             s.close()

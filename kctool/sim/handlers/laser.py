@@ -205,17 +205,28 @@ def position(req: Request, body: dict) -> Reply:
     }
 
 
+#: the 0x17 fields a standing vehicle's clock still moves (battery drain, run times): a reused
+#: reply packs these afresh from `run_status_live`, the function the handler takes them from
+RUN_STATUS_LIVE = ("battery", "voltage", "run_time", "total_run_time")
+
+
+def run_status_live(v: Vehicle) -> tuple[float, float, float, float]:
+    b = v.battery
+    return round(b.level, 4), b.voltage, v.time * 1000.0, v.total_run_ms
+
+
 def run_status(req: Request, body: dict) -> Reply:
     v = req.vehicle
     x, y, a = v.pose
+    battery, voltage, run_time, total_run_time = run_status_live(v)
     return 0, {
-        "temperature": v.temperature, "x": x, "y": y, "angle": a, "battery": round(v.battery.level, 4),
+        "temperature": v.temperature, "x": x, "y": y, "angle": a, "battery": battery,
         "blocked": 1 if v.is_blocked else 0,
         "charging": 1 if v.battery.charging else 0, "mode": v.mode, "map_load_state": 0,
         "target_id": target_id(v), "speed": v.speed, "turn_speed": v.turn_speed,
-        "voltage": v.battery.voltage, "current": v.battery.current, "task_status": task_status(v),
+        "voltage": voltage, "current": v.battery.current, "task_status": task_status(v),
         "localisation_method": 3, "map_version": v.site.site.header.map_version & 0xFFFF,
-        "mileage": v.mileage, "run_time": v.time * 1000.0, "total_run_time": v.total_run_ms,
+        "mileage": v.mileage, "run_time": run_time, "total_run_time": total_run_time,
         "localisation_state": v.localisation,
         "traffic_controlled": 1 if v.traffic.waiting else 0,
         "map_count": 1, "map_name": v.site.name.encode("ascii", "replace").decode()[:MAP_NAME_WIDTH],
