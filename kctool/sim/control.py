@@ -50,7 +50,15 @@ def _number(arg: str, what: str) -> float:
 
 
 def execute(sim: Simulator, line: str) -> str:
-    """Run one control command on `sim` (the caller holds any lock needed)."""
+    """Run one control command on `sim` (the caller holds any lock needed). Status replies
+    made before it are not reused after it (`Simulator.changed`), whatever it changed."""
+    try:
+        return _execute(sim, line)
+    finally:
+        sim.changed()
+
+
+def _execute(sim: Simulator, line: str) -> str:
     words = line.split()
     if not words:
         return ""

@@ -207,24 +207,25 @@ class Simulator:
         (the full path then answers, and logs why)."""
         code = cmd.code
         quiet = quiet and self.reuse_replies and not self.faults.config.big_endian_length
-        reused = self._reused.get(code) if quiet else None
-        out = None
-        if reused is not None and reused.version == self._version:
-            out = reused.render(auth, seq, self.vehicle)
-            if replies.VERIFY and out is not None:
-                out = replies.verified(out, self._fresh(cmd, seq, addr, via, now), code)
-        if out is None:
-            try:
+        try:
+            reused = self._reused.get(code) if quiet else None
+            out = None
+            if reused is not None and reused.version == self._version:
+                out = reused.render(auth, seq, self.vehicle)
+                if replies.VERIFY and out is not None:
+                    out = replies.verified(out, self._fresh(cmd, seq, addr, via, now), code)
+            if out is None:
                 out = self._fresh(cmd, seq, addr, via, now)
-            except Exception:  # noqa: BLE001 - the full path answers it and says why
-                return None
-            plan = self._plans.get(code) if quiet else None
-            if plan is not None:
-                kept = plan.reuse(self._version, out, self.vehicle)
-                if kept is None:
-                    del self._plans[code]  # its live fields do not match its handler: made afresh
-                else:
-                    self._reused[code] = kept
+                plan = self._plans.get(code) if quiet else None
+                if plan is not None:
+                    kept = plan.reuse(self._version, out, self.vehicle)
+                    if kept is None:
+                        del self._plans[code]  # its live fields do not match its handler: made afresh
+                    else:
+                        self._reused[code] = kept
+        except Exception:  # noqa: BLE001 - the full path answers it and says why
+            self._reused.pop(code, None)
+            return None
         self.lines.log(INFO, "0x%02X seq=%d from %s: accepted, reply exec 0x%02X", code, seq, addr, 0)
         return out
 

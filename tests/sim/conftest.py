@@ -60,6 +60,18 @@ class CoreClient:
             self.advance(step, step)
 
 
+@pytest.fixture(autouse=True)
+def _reused_replies_checked(monkeypatch):
+    """Every reply a simulator reuses in these tests is also made afresh and compared
+    (kctool/sim/replies.py VERIFY); a difference fails the test."""
+    from kctool.sim import replies
+
+    monkeypatch.setattr(replies, "VERIFY", True)
+    monkeypatch.setattr(replies, "MISMATCHES", [])
+    yield
+    assert replies.MISMATCHES == [], replies.MISMATCHES
+
+
 @pytest.fixture(scope="session")
 def warehouse() -> SiteView:
     return SiteView.load()
