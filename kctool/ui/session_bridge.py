@@ -3,6 +3,9 @@
 Nothing here blocks the GUI thread: datagrams are read when Qt says they are ready, and the
 core is woken exactly when its timer says (pacing slots, timeouts, subscription renewals).
 Widgets connect to the signals below and never see sockets or bytes they must parse.
+The session's log lines (sent, reply, no reply) are deferred: written once the datagrams have
+left and the events have been handed on (kctool.session.deferred_log), so no log write sits
+between a request and its reply; closing or switching the profile writes what is left.
 
 Signals:
     reply_received(Exchange, Packet, float rtt_s)
@@ -90,7 +93,7 @@ class SessionBridge(TrafficSignals):
     def set_profile(self, profile: ConnectionProfile) -> None:
         """Switch vehicle/endpoints; pending exchanges are cancelled, sequence numbers go on."""
         self.session.cancel_all(self.now())
-        self._service()
+        self._service()  # (writes the old session's log lines too)
         self._install(profile, first_sequence=self.session.next_sequence())
 
     def set_gate(self, gate: Gate | None) -> None:
@@ -140,6 +143,7 @@ class SessionBridge(TrafficSignals):
 
     def close(self) -> None:
         self._timer.stop()
+        self.session.lines.flush()
         if self._socket is not None:
             self._socket.close()
 
@@ -148,6 +152,7 @@ class SessionBridge(TrafficSignals):
         # DNS for a host name blocks briefly; sites use IP addresses, so this is the rare path.
         self.profile = resolved(profile) if _needs_dns(profile) else profile
         self.session = Session(self.profile, first_sequence=first_sequence)
+        self.session.lines.defer = True  # written at the end of each _service, after the I/O
         if self._socket is not None:
             self._socket.close()
             self._socket.deleteLater()
@@ -195,6 +200,7 @@ class SessionBridge(TrafficSignals):
             self._timer.stop()
         else:
             self._timer.start(max(0, int((t - self.now()) * 1000 + 0.999)))
+        s.lines.flush()  # the datagrams are out and the events handed on: the log lines now
 
     def _emit(self, ev) -> None:
         if self.emit_traffic(ev):  # datagrams, replies, pushes, anomalies
