@@ -9,7 +9,7 @@ from __future__ import annotations
 from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QCheckBox, QFrame, QHBoxLayout, QLabel, QPushButton, QScrollArea, QSizePolicy, QSpinBox, QSplitter,
-    QTabWidget, QToolButton, QVBoxLayout, QWidget,
+    QToolButton, QVBoxLayout, QWidget,
 )
 
 from kctool.protocol import SPEC_AUTH_CODE
@@ -21,6 +21,7 @@ from kctool.ui.forms.problem_list import ProblemList
 from kctool.ui.hexview.panel import HexPanel
 from kctool.ui.preview import Preview, build_preview
 from kctool.ui.reply.panel import ReplyPanel
+from kctool.ui.workbench_arrangement import WorkbenchArrangement
 
 
 class NoticeBar(QFrame):
@@ -82,6 +83,7 @@ class Workbench(QWidget):
         self.command_meta = QLabel()
         self.command_meta.setObjectName("dimLabel")
         self.command_meta.setTextFormat(Qt.TextFormat.RichText)
+        self.command_meta.setWordWrap(True)  # beside the drive picker in a narrow pane: a second line, not a wider pane
         self.command_help = QLabel()
         self.command_help.setObjectName("dimLabel")
         self.command_help.setWordWrap(True)
@@ -143,9 +145,12 @@ class Workbench(QWidget):
         self.drive_picker = DrivePicker()
         self.drive_picker.command_picked.connect(self.command_picked)
         self.drive_picker.hide()
-        head.addWidget(self.drive_picker)
         head.addWidget(self.command_title)
-        head.addWidget(self.command_meta)
+        pick_row = QHBoxLayout()  # the picker and the command's effect on one line: height for the form
+        pick_row.setSpacing(10)
+        pick_row.addWidget(self.drive_picker)
+        pick_row.addWidget(self.command_meta, 1)
+        head.addLayout(pick_row)
         head.addWidget(self.command_help)
         left = QWidget()
         ll = QVBoxLayout(left)
@@ -177,14 +182,6 @@ class Workbench(QWidget):
         self.right_splitter.setObjectName("rightSplitter")
         self.right_splitter.addWidget(rw)
         self.right_splitter.addWidget(rw2)
-        self._request_box, self._reply_box = rw, rw2
-        # the stacked layout (`set_compact`): the reply and the request bytes as two tabs under the form
-        self.right_tabs = QTabWidget(self)
-        self.right_tabs.setObjectName("replyRequestTabs")
-        self.right_tabs.setDocumentMode(True)
-        self.right_tabs.hide()
-        self._compact = False
-        self._compact_sizes: list[int] | None = None
         self.right_splitter.setStretchFactor(0, 2)
         self.right_splitter.setStretchFactor(1, 3)
         self.right_splitter.setChildrenCollapsible(False)
@@ -199,6 +196,7 @@ class Workbench(QWidget):
         lay = QVBoxLayout(self)
         lay.setContentsMargins(0, 0, 0, 0)
         lay.addWidget(self.main_splitter)
+        self.arrangement = WorkbenchArrangement(self, left, rw, rw2)
 
         self._tooltip_timer = QTimer(self)
         self._tooltip_timer.setSingleShot(True)
@@ -217,10 +215,7 @@ class Workbench(QWidget):
         self.send_button.setText(self.tr("Send"))
         self.send_button.setToolTip(self.tr("Send the request (Ctrl+Enter)"))
         self.hex_panel.set_title(self.tr("Request"))
-        self.right_tabs.setTabText(0, self.tr("Reply"))
-        self.right_tabs.setTabText(1, self.tr("Request bytes"))
-        self.right_tabs.setTabToolTip(1, self.tr("The request as it will go on the wire: 16 bytes a row, "
-                                                 "or 8 where the pane is narrow"))
+        self.arrangement.retranslate()
         self.problem_list.retranslate()
         self._update_header()
         self._update_send_state()
@@ -228,77 +223,21 @@ class Workbench(QWidget):
     def command(self) -> Command | None:
         return self._command
 
-    # stacked: the form's share of the height (0x16's fields without scrolling at 1280×720; the
-    # reply keeps its banner and ≥ 15 rows)
-    STACKED_FORM_SHARE = 0.46
-
     def is_compact(self) -> bool:
-        return self._compact
+        return self.arrangement.stacked
 
     def set_compact(self, on: bool) -> None:
-        """Stacked (a narrow workbench beside a large map, the Drive workspace): the form and
-        Send over the reply, which gets the whole width for its values, the request bytes a
-        tab beside it. Otherwise side by side: form | request bytes over the reply."""
-        if on == self._compact:
-            return
-        self._compact = on
-        ms = self.main_splitter
-        if on:
-            self._wide_sizes = ms.sizes()
-            ms.replaceWidget(1, self.right_tabs)
-            self.right_splitter.setParent(self)
-            self.right_splitter.hide()
-            self.right_tabs.insertTab(0, self._reply_box, "")
-            self.right_tabs.insertTab(1, self._request_box, "")
-            self.right_tabs.setCurrentIndex(0)
-            self.right_tabs.show()
-            ms.setOrientation(Qt.Orientation.Vertical)
-            h = max(ms.height(), 400)
-            ms.setSizes(self._compact_sizes or [int(h * self.STACKED_FORM_SHARE), h - int(h * self.STACKED_FORM_SHARE)])
-        else:
-            self._compact_sizes = ms.sizes()
-            self.right_splitter.insertWidget(0, self._request_box)
-            self.right_splitter.insertWidget(1, self._reply_box)
-            ms.replaceWidget(1, self.right_splitter)
-            self.right_tabs.setParent(self)
-            self.right_tabs.hide()
-            self.right_splitter.show()
-            ms.setOrientation(Qt.Orientation.Horizontal)
-            ms.setSizes(self._wide_sizes)
-        # the tab names the panel: its own title line would only take a row of the reply
-        self.reply_panel.title.setVisible(not on)
-        self.drive_picker.setVisible(on)
-        self.command_title.setVisible(not on)  # the picker names the command
-        self.retranslate()
+        """Stacked (the Drive workspace) or side by side (`WorkbenchArrangement`)."""
+        self.arrangement.set_stacked(on)
 
     def default_sizes(self) -> None:
-        """The split as on first start: side by side 42 % form, the request bytes a third of the
-        height over the reply (≥ 15 rows at 1280×720); stacked, the form over the reply (`STACKED_FORM_SHARE`)."""
-        if self._compact:
-            h = max(self.main_splitter.height(), 400)
-            self.main_splitter.setSizes([int(h * self.STACKED_FORM_SHARE), h - int(h * self.STACKED_FORM_SHARE)])
-            return
-        w = max(self.width(), 800)
-        self.main_splitter.setSizes([int(w * 0.42), int(w * 0.58)])
-        h = max(self.height(), 500)
-        self.right_splitter.setSizes([int(h * 0.33), int(h * 0.67)])
+        self.arrangement.default_sizes()
 
     def splitter_states(self) -> tuple[bytes, bytes]:
-        """The side-by-side split (main, right) to remember; a splitter's state holds its
-        orientation, so the stacked one is never what is saved."""
-        compact = self._compact
-        if compact:
-            self.set_compact(False)
-        try:
-            return self.main_splitter.saveState(), self.right_splitter.saveState()
-        finally:
-            if compact:
-                self.set_compact(True)
+        return self.arrangement.splitter_states()
 
     def show_reply_tab(self) -> None:
-        """Stacked: bring the reply to the front (a request went out)."""
-        if self._compact:
-            self.right_tabs.setCurrentWidget(self._reply_box)
+        self.arrangement.show_reply_fields()
 
     def body(self) -> dict:
         return self.form.body()

@@ -41,10 +41,12 @@ WORKSPACES = ("commands", "drive", "tasks", "traffic", "checklists")
 DEFAULTS: dict[str, Layout] = {
     "commands": Layout(QT_TRANSLATE_NOOP("Workspaces", "Commands"), True,
                        ((L, ("commands", "presets")),), widths={"commands": 0.2}),
-    # the map large beside the drive form and its reply; the events and plots tabbed behind the
-    # map (one click), not under the workbench, where they took the reply's height at 1280×720
+    # the map large beside the drive form and its reply; the events and plots tabbed under the
+    # map, not under the workbench, where they took the reply's height at 1280×720 (and not
+    # behind the map: the map, whose 0xAF subscription feeds them, stays shown)
     "drive": Layout(QT_TRANSLATE_NOOP("Workspaces", "Drive"), True,
-                    ((R, ("map", "events", "plots")),), widths={"map": 0.55}, compact=True),
+                    ((R, ("map",)), (R, ("events", "plots"))),
+                    widths={"map": 0.55}, heights={"events": 0.22}, compact=True),
     "tasks": Layout(QT_TRANSLATE_NOOP("Workspaces", "Tasks"), False,
                     ((L, ("tasks", "checklists")), (R, ("map",))), widths={"tasks": 0.64}),
     "traffic": Layout(QT_TRANSLATE_NOOP("Workspaces", "Traffic"), False,

@@ -128,6 +128,22 @@ def test_one_rendering_rule_for_core_texts_and_gui_records(qapp):
     assert render(outer) == english
 
 
+def test_positional_placeholders_render_as_named_ones(qapp):
+    """Catalogue entries written with {0}, {1} (the order editor's) take positional arguments,
+    each a value, a Text or a callable given the language; a bad translation shows the English."""
+    what = Msg("OrderEditor", "Send order")
+    line = Msg("OrderEditor", "{0}: exec 0x{1:02X} {2} · {3:.0f} ms", what, 0, lambda lang: f"ok-{lang}", 12.4)
+    assert str(line) == "Send order: exec 0x00 ok-en · 12 ms"
+    assert repr(line).startswith("Msg('OrderEditor', '{0}: exec 0x{1:02X} {2} · {3:.0f} ms', ")
+    i18n.set_language("zh")
+    try:
+        assert render(line) == "下发订单：执行码 0x00 ok-zh · 12 ms"
+        bad = (lambda ctx, src: "{5}" if src.startswith("{0}") else src)  # a translation naming a missing argument
+        assert line.render(bad, "zh") == "Send order: exec 0x00 ok-zh · 12 ms"
+    finally:
+        i18n.set_language("en")
+
+
 def test_findings_and_upload_outcomes_are_texts():
     seg = dict(end_tag_id=1001, dx=1200, heading=0, speed=80)
     f = check_task(TaskKind.LONG_QR, {"segments": [seg, dict(seg)]})[0]

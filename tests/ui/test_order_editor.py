@@ -200,3 +200,54 @@ def test_read_progress_labels_events():
     assert prog.ours and not prog.done and prog.passed(2) and not prog.passed(3)
     assert prog.actions == {7: 2} and prog.events[0][0] == 0x3004 and "junction" in prog.events[0][2]
     assert not read_progress(body, 5).ours
+
+
+def test_the_result_line_follows_a_language_switch(qtbot, editor, sim, site):
+    """Sent / exec / refused lines are records (issue 13 §7): written in English, shown again in
+    Chinese after a switch, and in English once more after switching back."""
+    from kctool.ui import i18n
+
+    ids = three_points(sim, site)
+    editor.point_edit.setText(", ".join(map(str, ids)))
+    editor.add_button.click()
+    editor.send_button.click()
+    qtbot.waitUntil(lambda: editor.last_exec_code is not None, timeout=3000)
+    en = editor.result_label.text()
+    assert en.startswith("Send order: exec 0x00 ") and en.endswith(" ms"), en
+    try:
+        i18n.set_language("zh")
+        zh = editor.result_label.text()
+        assert zh.startswith("下发订单：执行码 0x00 "), zh
+        assert "success" not in zh and zh.split(" · ")[-1] == en.split(" · ")[-1]  # the same round trip
+        i18n.set_language("en")
+        assert editor.result_label.text() == en
+        editor.point_edit.setText("1, x")  # a refusal written while English …
+        editor.add_button.click()
+        assert editor.result_label.text() == "Type point ids as numbers, e.g. 1, 5, 9"
+        i18n.set_language("zh")  # … reads Chinese after the switch
+        assert editor.result_label.text() == "请以数字输入路径点编号，如 1, 5, 9"
+    finally:
+        i18n.set_language("en")
+
+
+def test_a_timed_out_order_reads_chinese_after_the_switch(qtbot, site):
+    from apphelpers import unused_port
+
+    from kctool.ui import i18n
+
+    b = SessionBridge(ConnectionProfile.single("127.0.0.1", unused_port()))
+    ed = OrderEditor(b, lambda: site)
+    qtbot.addWidget(ed)
+    try:
+        ed.set_targets([site.points[0].id])
+        assert ed.send_button.isEnabled()
+        ed.send_button.click()  # nobody answers on that port
+        assert ed.result_label.text() == "Send order: sent, waiting for the reply…"
+        qtbot.waitUntil(lambda: ed.result_label.text() != "Send order: sent, waiting for the reply…", timeout=15000)
+        assert ed.result_label.text() == "Send order: no reply (timed out)"
+        i18n.set_language("zh")
+        assert ed.result_label.text() == "下发订单：无应答（超时）"
+    finally:
+        i18n.set_language("en")
+        ed.shutdown()
+        b.close()

@@ -60,8 +60,10 @@ class HexPanel(QWidget):
         self.title.setObjectName("panelTitle")
         self.size_label = QLabel()
         self.size_label.setObjectName("dimLabel")
-        # a narrow pane (the task editor at 1280×720) wraps the size line instead of widening
-        self.size_label.setWordWrap(True)
+        # a narrow pane (the task editor at 1280×720) shows the short size line ("92 bytes"), the
+        # whole one in its tooltip: never a second line of height, never widening the pane
+        self._size_texts = ("", "")
+        self.size_label.setMinimumWidth(10)  # its text is fitted (`_fit_size_label`), not its minimum
         self.size_label.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         self.copy_button = QToolButton()
         self.copy_button.setAutoRaise(True)
@@ -103,9 +105,11 @@ class HexPanel(QWidget):
     def set_title(self, title: str) -> None:
         self._title_text = title
         self.title.setText(title)
+        self._fit_size_label()
 
     def retranslate(self, *_args) -> None:
         self.title.setText(self._title_text)
+        self._size_texts = ("", "")
         self.tabs.setTabText(0, self.tr("Bytes"))
         self.tabs.setTabText(1, self.tr("Explain"))
         self.copy_button.setText(self.tr("Copy hex"))
@@ -163,13 +167,22 @@ class HexPanel(QWidget):
 
     def _update_size_label(self) -> None:
         n = len(self.hex.data())
-        if n == 0:
-            self.size_label.setText("")
-        elif n >= HEADER_SIZE:
-            self.size_label.setText(self.tr("{n} bytes: {h} header + {d} data").format(
-                n=n, h=HEADER_SIZE, d=n - HEADER_SIZE))
-        else:
-            self.size_label.setText(self.tr("{n} bytes").format(n=n))
+        short = self.tr("{n} bytes").format(n=n) if n else ""
+        full = self.tr("{n} bytes: {h} header + {d} data").format(n=n, h=HEADER_SIZE, d=n - HEADER_SIZE) \
+            if n >= HEADER_SIZE else short
+        self._size_texts = (full, short)
+        self.size_label.setToolTip(full)
+        self._fit_size_label()
+
+    def _fit_size_label(self) -> None:
+        full, short = self._size_texts
+        room = self.width() - self.title.sizeHint().width() - self.copy_button.sizeHint().width() - 24
+        fits = self.size_label.fontMetrics().horizontalAdvance(full) <= room
+        self.size_label.setText(full if fits else short)
+
+    def resizeEvent(self, event) -> None:
+        super().resizeEvent(event)
+        self._fit_size_label()
 
     def _refresh_explain(self) -> None:
         if not self._explain_dirty or self.tabs.currentWidget() is not self.explain:

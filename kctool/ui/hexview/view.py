@@ -124,7 +124,8 @@ class HexView(QAbstractScrollArea):
     min_rows = 4
 
     def minimumSizeHint(self) -> QSize:
-        return QSize(self.content_width() // 2, self.row_h * self.min_rows)
+        # `min_rows` rows of bytes below the column header
+        return QSize(self.content_width() // 2, self.row_h * (self.min_rows + 1) + 4)
 
     def _update_scrollbars(self) -> None:
         vis_rows = max(1, self.viewport().height() // self.row_h)
