@@ -3237,10 +3237,6 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>请求</translation>
     </message>
     <message>
-        <source>Reply</source>
-        <translation>应答</translation>
-    </message>
-    <message>
         <source>Request bytes</source>
         <translation>请求字节</translation>
     </message>
