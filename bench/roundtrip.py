@@ -49,6 +49,22 @@ What was measured on this machine (2 vCPUs of a shared KVM host) while writing t
   a codec, a handler and a few dozen functions each). Per exchange that is ~20-25 µs of hot
   Python per side, ~0.15-0.3 ms per side cold. It shrinks only with less code per exchange.
 
+Second pass (less and less varied Python per exchange; paced added 0.63-0.64 ms → 0.33-0.34 ms
+median on the same loaded machine, back-to-back 0.26-0.45 → ~0.11 ms):
+
+- Simulator: a clean status query (28 bytes, its header a byte comparison away from the one
+  expected, its auth code counted before) goes straight to the report, and while the vehicle
+  stands quiet the report is the bytes made for the current state version, packed again with
+  the auth code, the sequence and the fields an idle clock moves (kctool/sim/replies.py; never
+  stale: tests/sim/test_reply_reuse.py). The server reads and answers inline, waiting in
+  poll's own C function. Cold, the simulator half went from ~300 to ~150-210 µs.
+- Client: a command's constants made once, an exchange out at once when nothing waits, lanes
+  keyed by address tuples, the exchange's events named tuples made in C, lazy log lines, one
+  loop in BlockingClient waiting on a poll object. Its cold half is ~210-240 µs, of which the
+  0x17 decode (kctool/protocol, not this work) is ~50 µs.
+- What a cold Python call costs here: an empty function ~7 µs (mostly the timer), a frozen
+  dataclass ~30, a slice and a dict lookup ~20. The rest of each half is a dozen calls.
+
 Every line says its goal and PASS, MISS or (reported).
 """
 
@@ -243,6 +259,7 @@ class Halves:
         self.sim = Simulator(SimConfig(ready=True), site=SiteView.load())
         self.session = Session(ConnectionProfile.single("127.0.0.1", 17800, pacing_ms=50))
         self.sim.lines.defer = self.session.lines.defer = True
+        self.sim.reuse_replies = True  # as SimServer (kctool sim) runs it
         self.peer, self.me = ("127.0.0.1", 17800), ("127.0.0.1", 40000)
         self.now = 1000.0
         self.replies: dict[bytes, bytes] = {}
@@ -383,16 +400,22 @@ def cold_pieces(halves: Halves) -> dict[str, dict[str, float]]:
     from kctool.session.core import Session
     from kctool.sim.core import Simulator
 
+    from kctool.session.deferred_log import DeferredLog
+    from kctool.sim.faults import FaultInjector
+    from kctool.sim.replies import ReusedReply
+
     pieces = {
-        "client": [(Session, "request", "Session.request (encode, queue, send slot)"),
-                   (proto, "build_datagram", "  of which the request's bytes"),
+        "client": [(Session, "request", "Session.request (bytes, exchange, send slot, event)"),
                    (Session, "receive_datagram", "Session.receive_datagram (match, decode, events)"),
                    (proto, "decode", "  of which decode (the 0x17 reply)"),
+                   (DeferredLog, "lazy", "  the deferred 'sent' / 'reply' lines, kept"),
                    (Session, "events", "Session.events"), (Session, "handle_timer", "Session.handle_timer")],
         "simulator": [(Simulator, "_advance", "vehicle brought up to date (idle step)"),
-                      (simcore, "check_header", "header check"),
-                      (simcore.HANDLERS, 0x17, "0x17 handler (the reply's values)"),
-                      (Simulator, "_encode", "reply encode"), (Simulator, "_see_auth", "auth code count"),
+                      (Simulator, "_report", "the report (reused bytes, packed again)"),
+                      (ReusedReply, "render", "  of which the pack: auth, sequence, live fields"),
+                      (simcore.HANDLERS, 0x17, "  0x17 handler (only when the state changed)"),
+                      (DeferredLog, "log", "the deferred request line, kept"),
+                      (FaultInjector, "process", "the fault stage (none configured)"),
                       (Simulator, "handle_timer", "handle_timer")],
     }
     out = {}
@@ -513,11 +536,13 @@ def print_breakdown(res: dict) -> None:
     if spin >= 0.7 * sleep:
         print(f"  why the rest stays: after 51 ms of busy spinning the halves take {spin / hot:.1f}× their\n"
               f"  back-to-back time, after 51 ms asleep {sleep / hot:.1f}×: it is not the idle state (no wake-up\n"
-              "  setting removes it) but the code each half runs — codec, handler, session bookkeeping, a\n"
-              "  few dozen Python functions — reloaded into caches and branch predictors that other\n"
-              "  work on the host used meanwhile. The raw echo runs three lines. What was ours (log writes\n"
-              "  between request and reply, the selector wrapper) is off the path; the rest shrinks\n"
-              "  only with less Python per exchange.")
+              "  setting removes it) but the code each half runs, reloaded into caches and branch\n"
+              "  predictors that other work on the host used meanwhile; the raw echo runs three lines.\n"
+              "  Off the path already: log writes, the selector wrapper, the simulator's handler and\n"
+              "  codec while nothing changed (a reused report), the session's per-request constants.\n"
+              "  Left: a dozen Python calls per half (cold ~7-15 µs each: vehicle clock, report pack,\n"
+              "  exchange record, reply decode ~50 µs in kctool/protocol, events); each call removed\n"
+              "  is worth ~10 µs paced.")
     else:
         print(f"  after 51 ms of busy spinning the halves take {spin / hot:.1f}× their back-to-back time,\n"
               f"  after 51 ms asleep {sleep / hot:.1f}×: here part of the paced cost is the idle state itself.")

@@ -29,7 +29,8 @@ ENDED = (ExchangeState.ANSWERED, ExchangeState.TIMED_OUT, ExchangeState.CANCELLE
 def _readable(sock: socket.socket) -> Callable[[float], list]:
     """`wait(timeout_ms)`: non-empty once `sock` has a datagram or an error to read. A poll
     object's own `poll` where there is one (no per-call list of sockets to turn into descriptor
-    sets, as `select.select` does: bench/roundtrip.py), else select."""
+    sets, as `select.select` does: bench/roundtrip.py), else select. poll's timeout is whole
+    milliseconds, rounded up: for waiting on a reply, not for timing a pacing slot."""
     poll_cls = getattr(select, "poll", None)
     if poll_cls is not None:
         poller = poll_cls()
@@ -129,10 +130,13 @@ class BlockingClient:
             wait = 0.5 if timer is None else max(0.0, timer - now)
             if end is not None:
                 wait = min(wait, max(0.0, end - now))
-            if lines.kept and not s.awaiting_reply:
-                lines.flush()  # idle until the next slot or timer: the log lines cost nothing here
-                wait = max(0.0, wait - (clock() - now))
-            readable = wait_for(wait * 1000.0)
+            if s.awaiting_reply:  # poll: the reply wakes it (its timeout is whole ms, rounded up)
+                readable = wait_for(wait * 1000.0)
+            else:  # a pacing slot or another timer: select keeps the microseconds
+                if lines.kept:
+                    lines.flush()  # idle until the next slot or timer: the log lines cost nothing here
+                    wait = max(0.0, wait - (clock() - now))
+                readable = select.select([sock], [], [], wait)[0]
             now = clock()
             if readable:  # one datagram per wake-up: select says when the next is there, so no
                 try:          # extra recvfrom that fails with BlockingIOError every time
