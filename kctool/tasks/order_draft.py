@@ -22,6 +22,7 @@ from typing import Any
 from kctool.errors import KctoolError
 from kctool.maps import SiteMap
 from kctool.protocol import actions as A
+from kctool.protocol.text import Text, text_of
 from kctool.tasks.orders import OrderBuilder, OrderKey
 
 #: a draft row: ("point" | "path", sequence number)
@@ -47,7 +48,7 @@ class OrderDraft:
         #: rows of the keys sent for the active order: (kind, row dict, task key)
         self.sent_rows: list[tuple[str, dict, int]] = []
         self.key: OrderKey | None = None
-        self.error = ""
+        self.error: Text | str = ""  # why the draft cannot be built ("" while it can)
         #: a loaded draft: (point ids, points, paths) from the file, kept while the targets match
         self._fixed: tuple[list[int], list[dict], list[dict]] | None = None
 
@@ -112,7 +113,7 @@ class OrderDraft:
         try:
             self.key = self._make_key(self._scratch(), self.active)
         except KctoolError as e:
-            self.error = str(e)
+            self.error = text_of(e)  # a Text: the GUI shows it in the user's language
         if self.key is not None:  # drop actions whose row is gone
             keys = {("point", p["sequence"]) for p in self.key.points} | {
                 ("path", p["sequence"]) for p in self.key.paths}

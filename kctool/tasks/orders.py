@@ -30,10 +30,12 @@ from kctool import protocol as p
 from kctool.errors import LocalProtocolError
 from kctool.maps import RouteError, RouteGraph, SiteMap
 from kctool.protocol import actions as A
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.tasks.errors import TaskError
 
 ORDER = 0xAE
 INSTANT_ACTION = 0xB2
+CTX = "kctool.tasks"  # the catalogue context of the task tools' sentences
 #: map curve driving direction → 0xAE path posture
 POSTURES = {"forward": 0, "backward": 1, "leftward": 2, "rightward": 3}
 
@@ -57,9 +59,10 @@ class OrderKey:
         try:
             p.encode_body(ORDER, p.REQUEST, b)
         except LocalProtocolError as e:
-            raise TaskError(f"order {self.order_id} key {self.task_key} ({len(self.points)} points, "
-                            f"{len(self.paths)} paths): {e} — send fewer points now and the rest with "
-                            "OrderBuilder.extend", field=e.field) from None
+            raise TaskError(_t(QT_TRANSLATE_NOOP(
+                "kctool.tasks", "order {order} key {key} ({points} points, {paths} paths): {why} — send fewer points "
+                     "now and the rest with OrderBuilder.extend"), order=self.order_id, key=self.task_key,
+                points=len(self.points), paths=len(self.paths), why=text_of(e)), field=e.field) from None
         return b
 
     @property
@@ -69,7 +72,8 @@ class OrderKey:
     def point_at(self, point_id: int, occurrence: int = 0) -> dict[str, Any]:
         hits = [pt for pt in self.points if pt["point_id"] == point_id]
         if len(hits) <= occurrence:
-            raise TaskError(f"point {point_id} is not in order {self.order_id} key {self.task_key}")
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "point {point} is not in order {order} key {key}"),
+                               point=point_id, order=self.order_id, key=self.task_key))
         return hits[occurrence]
 
     def add_point_action(self, index: int, action: Mapping[str, Any]) -> None:
@@ -87,7 +91,8 @@ class OrderKey:
     @staticmethod
     def _at(rows: list, index: int, what: str) -> dict:
         if not -len(rows) <= index < len(rows):
-            raise TaskError(f"there is no {what} {index} (this key has {len(rows)})", index=index)
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "there is no {what} {index} (this key has {count})"),
+                               what=what, index=index, count=len(rows)), index=index)
         return rows[index]
 
 
@@ -101,7 +106,7 @@ class OrderBuilder:
     def __init__(self, site: SiteMap | None = None, *, graph: RouteGraph | None = None,
                  first_order_id: int = 1, first_action_id: int = 1) -> None:
         if first_order_id < 1:
-            raise TaskError("order ids count up from 1")
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "order ids count up from 1")))
         self.site = site
         self.graph = graph if graph is not None else (RouteGraph(site) if site is not None else None)
         self._next_order = first_order_id
@@ -133,12 +138,12 @@ class OrderBuilder:
         last point, with the same sequence number (prepended when `point_ids` does not start
         there; then `path_ids`, if given, must include the joining path)."""
         if not self.keys:
-            raise TaskError("there is no order to extend; start one with new_order")
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "there is no order to extend; start one with new_order")))
         prev = self.keys[-1]
         last = prev.points[-1]["point_id"]
         ids = list(point_ids)
         if not ids:
-            raise TaskError("extend the order by at least one point")
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "extend the order by at least one point")))
         if ids[0] != last:
             ids.insert(0, last)
         points, paths = self._expand(ids, path_ids)
@@ -158,7 +163,8 @@ class OrderBuilder:
         try:
             p.encode_body(INSTANT_ACTION, p.REQUEST, a)
         except LocalProtocolError as e:
-            raise TaskError(f"action 0x{action_type:02X}: {e}", field=e.field) from None
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "action 0x{code:02X}: {why}"), code=action_type,
+                               why=text_of(e)), field=e.field) from None
         return a
 
     # -- 0xB2 for the active order -------------------------------------------------------------
@@ -183,21 +189,21 @@ class OrderBuilder:
 
     def _active(self) -> int:
         if not self.keys:
-            raise TaskError("no active order")
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "no active order")))
         return self.keys[-1].order_id
 
     def _expand(self, ids: list[int], path_ids: Sequence[int] | None) -> tuple[list[dict], list[dict]]:
         if not ids:
-            raise TaskError("an order needs at least one point")
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "an order needs at least one point")))
         if path_ids is not None:
             if len(path_ids) != len(ids) - 1:
-                raise TaskError(f"{len(ids)} points need {len(ids) - 1} path ids between them, "
-                                f"got {len(path_ids)}")
+                raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "{points} points need {need} path ids between them, got {got}"),
+                                   points=len(ids), need=len(ids) - 1, got=len(path_ids)))
             return [_point(i) for i in ids], [_path(pid) for pid in path_ids]
         if self.graph is None:
             if len(ids) == 1:
                 return [_point(ids[0])], []
-            raise TaskError("without a map, give the path ids between the points (path_ids=)")
+            raise TaskError(_t(QT_TRANSLATE_NOOP("kctool.tasks", "without a map, give the path ids between the points (path_ids=)")))
         points = [_point(ids[0])]
         paths: list[dict] = []
         for a, b in zip(ids, ids[1:]):
@@ -206,14 +212,33 @@ class OrderBuilder:
             try:
                 r = self.graph.route(a, b)
             except RouteError as e:
-                raise TaskError(f"no route from point {a} to point {b}: {e}") from None
+                raise TaskError(_route_refused(a, b, e, self.site)) from None
             for step in r.steps:
                 curve = self.site.curves[step.curve_index]
                 paths.append(_path(curve.id, POSTURES.get(curve.direction.lower(), 0)))
                 points.append(_point(step.end))
         if len(ids) == 1 and self.site is not None and ids[0] not in self.site.points_by_id:
-            raise TaskError(f"point {ids[0]} is not on the map")
+            raise TaskError(_not_on_map(ids[0]))
         return points, paths
+
+
+def _t(source: str, **args: Any) -> Text:
+    return Text(CTX, source, **args)
+
+
+def _not_on_map(point_id: int) -> Text:
+    return _t(QT_TRANSLATE_NOOP("kctool.tasks", "point {point} is not on the map"), point=point_id)
+
+
+def _route_refused(a: int, b: int, e: RouteError, site: SiteMap | None) -> Text:
+    """The routing error as a sentence the GUI translates (the map package words its errors in
+    English only): an unknown point, or no route (with the curves left out, as the router says)."""
+    for pid in (a, b):
+        if site is not None and pid not in site.points_by_id:
+            return _t(QT_TRANSLATE_NOOP("kctool.tasks", "no route from point {a} to point {b}: {why}"), a=a, b=b,
+                      why=_not_on_map(pid))
+    return _t(QT_TRANSLATE_NOOP("kctool.tasks", "no route from point {a} to point {b}: {why}"), a=a, b=b,
+              why=Text.plain(str(e)))
 
 
 def _defaults(layout) -> dict[str, Any]:

@@ -251,3 +251,23 @@ def test_a_timed_out_order_reads_chinese_after_the_switch(qtbot, site):
         i18n.set_language("en")
         ed.shutdown()
         b.close()
+
+
+def test_an_order_the_map_cannot_route_says_why_in_chinese(qtbot, editor, site):
+    """The draft's reason comes from the Qt-free order builder as a record: a point that is not
+    on the map reads Chinese after a switch, and nothing can be sent."""
+    from kctool.ui import i18n
+
+    missing = max(pt.id for pt in site.points) + 1000
+    editor.point_edit.setText(f"{site.points[0].id}, {missing}")
+    editor.add_button.click()
+    en = editor.result_label.text()
+    assert en == f"Cannot build the order: no route from point {site.points[0].id} to point {missing}: " \
+                 f"point {missing} is not on the map", en
+    assert not editor.send_button.isEnabled()
+    try:
+        i18n.set_language("zh")
+        assert editor.result_label.text() == (
+            f"无法生成订单：从点 {site.points[0].id} 到点 {missing} 没有路线：点 {missing} 不在地图上")
+    finally:
+        i18n.set_language("en")

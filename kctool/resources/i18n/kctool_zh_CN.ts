@@ -3765,5 +3765,59 @@ Help ▸ Create support bundle… collects it for support.</source>
         <source>{where}: {message}</source>
         <translation>{where}：{message}</translation>
     </message>
+    <message>
+        <source>order {order} key {key} ({points} points, {paths} paths): {why} — send fewer points now and the rest with OrderBuilder.extend</source>
+        <extracomment>map curve driving direction → 0xAE path posture True when the first point repeats the previous key&apos;s last one (join rule)</extracomment>
+        <translation>订单 {order} 任务键 {key}（{points} 个点，{paths} 条路径）：{why} — 请先下发较少的点，其余的再用追加下发</translation>
+    </message>
+    <message>
+        <source>point {point} is not in order {order} key {key}</source>
+        <translation>点 {point} 不在订单 {order} 任务键 {key} 中</translation>
+    </message>
+    <message>
+        <source>there is no {what} {index} (this key has {count})</source>
+        <translation>没有第 {index} 个{what}（此任务键共有 {count} 个）</translation>
+    </message>
+    <message>
+        <source>order ids count up from 1</source>
+        <translation>订单编号从 1 开始递增</translation>
+    </message>
+    <message>
+        <source>there is no order to extend; start one with new_order</source>
+        <extracomment>the keys sent for the active order, oldest first</extracomment>
+        <translation>没有可追加的订单；请先新建订单</translation>
+    </message>
+    <message>
+        <source>extend the order by at least one point</source>
+        <translation>追加订单至少需要一个点</translation>
+    </message>
+    <message>
+        <source>action 0x{code:02X}: {why}</source>
+        <translation>动作 0x{code:02X}：{why}</translation>
+    </message>
+    <message>
+        <source>no active order</source>
+        <translation>没有进行中的订单</translation>
+    </message>
+    <message>
+        <source>an order needs at least one point</source>
+        <translation>订单至少需要一个点</translation>
+    </message>
+    <message>
+        <source>{points} points need {need} path ids between them, got {got}</source>
+        <translation>{points} 个点之间需要 {need} 个路径编号，实际给了 {got} 个</translation>
+    </message>
+    <message>
+        <source>without a map, give the path ids between the points (path_ids=)</source>
+        <translation>没有地图时，请给出各点之间的路径编号</translation>
+    </message>
+    <message>
+        <source>point {point} is not on the map</source>
+        <translation>点 {point} 不在地图上</translation>
+    </message>
+    <message>
+        <source>no route from point {a} to point {b}: {why}</source>
+        <translation>从点 {a} 到点 {b} 没有路线：{why}</translation>
+    </message>
 </context>
 </TS>
