@@ -34,7 +34,7 @@ import construct as cs
 from kctool.fileio import atomic_write_text
 from kctool.protocol.jsonify import plain
 from kctool.protocol.schema import FieldInfo, schema_of
-from kctool.protocol.text import text_of
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.tasks.errors import FileProblem, TaskFileError
 from kctool.tasks.kinds import TaskKind, default_record, resolve_kind, spec_of
 from kctool.tasks.records import record_problems
@@ -69,11 +69,15 @@ def columns(layout: cs.Struct) -> list[Column]:
     return out
 
 
+def _t(source: str, **args: Any) -> Text:
+    return Text("kctool.tasks", source, **args)
+
+
 def _layout(kind: TaskKind | int | str, tags: bool) -> cs.Struct:
     spec = spec_of(kind)
     if tags:
         if spec.tag_layout is None:
-            raise TaskFileError([FileProblem(None, None, f"{spec.kind.hex} has no tag list")])
+            raise TaskFileError([FileProblem(None, None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "{kind} has no tag list"), kind=spec.kind.hex))])
         return spec.tag_layout
     return spec.segment_layout
 
@@ -129,14 +133,14 @@ def read_segments_csv(kind: TaskKind | int | str, path: str | Path, *, tags: boo
     try:
         data = p.read_bytes()
     except OSError as e:
-        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e}")], path=str(p)) from None
+        raise TaskFileError([FileProblem(None, None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "cannot read the file: {why}"), why=str(e)))], path=str(p)) from None
     try:
         text = data.decode("utf-8-sig")
     except UnicodeDecodeError:
         try:
             text = data.decode("gb18030")
         except UnicodeDecodeError:
-            raise TaskFileError([FileProblem(None, None, "the file is neither UTF-8 nor GB18030 text")],
+            raise TaskFileError([FileProblem(None, None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "the file is neither UTF-8 nor GB18030 text")))],
                                 path=str(p)) from None
     return parse_segments_csv(kind, text, tags=tags, path=str(p))
 
@@ -193,10 +197,10 @@ def _read_rows(text: str, problems: list[FileProblem]) -> tuple[int, list[str], 
             else:
                 rows.append((start, row))
     except csv.Error as e:
-        problems.append(FileProblem(reader.line_num, None, f"not valid CSV: {e}"))
+        problems.append(FileProblem(reader.line_num, None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "not valid CSV: {why}"), why=str(e))))
         return 0, [], []
     if header is None:
-        problems.append(FileProblem(None, None, "the file is empty; the first row must name the columns"))
+        problems.append(FileProblem(None, None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "the file is empty; the first row must name the columns"))))
         return 0, [], []
     return header_line, header, rows
 
@@ -214,11 +218,13 @@ def _map_header(header: list[str], header_line: int, cols: list[Column],
         c = by_header.get(_norm(h))
         if c is None:
             if h.strip():
-                problems.append(FileProblem(header_line, h, "unknown column; known: " + ", ".join(x.name for x in cols)))
+                problems.append(FileProblem(header_line, h, _t(QT_TRANSLATE_NOOP("kctool.tasks", "unknown column; known: {names}"),
+                                                               names=", ".join(x.name for x in cols))))
             mapping.append(None)
             continue
         if c.name in seen:
-            problems.append(FileProblem(header_line, h, f"names the same field as column {seen[c.name]!r}"))
+            problems.append(FileProblem(header_line, h, _t(QT_TRANSLATE_NOOP("kctool.tasks", "names the same field as column {other!r}"),
+                                                           other=seen[c.name])))
         seen[c.name] = h
         mapping.append(c)
     return mapping
@@ -230,8 +236,9 @@ def _read_record(layout, header: list[str], mapping: list[Column | None], start:
     if len(row) > len(header):
         extra = [c for c in row[len(header):] if c.strip()]
         if extra:
-            problems.append(FileProblem(start, None, f"{len(row)} cells but the header has {len(header)} "
-                                                     f"columns (extra: {', '.join(map(repr, extra[:3]))})"))
+            problems.append(FileProblem(start, None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "{cells} cells but the header has {columns} columns (extra: {extra})"),
+                                                        cells=len(row), columns=len(header),
+                                                        extra=", ".join(map(repr, extra[:3])))))
             return None
     rec = default_record(layout)
     where: dict[str, str] = {}
@@ -239,7 +246,7 @@ def _read_record(layout, header: list[str], mapping: list[Column | None], start:
         if c is None:
             if cell.strip():  # a cell under an unnamed column
                 problems.append(FileProblem(start, f"column {header.index(h) + 1}",
-                                            f"value {cell!r} under a column with no name"))
+                                            _t(QT_TRANSLATE_NOOP("kctool.tasks", "value {cell!r} under a column with no name"), cell=cell)))
             continue
         where[c.name] = h
         where.setdefault(c.field.name, h)  # a bit field's errors name the field, not the bit

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from kctool.errors import InputFileError, LocalProtocolError
-from kctool.protocol.text import text_of
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
 from kctool.fileio import atomic_write_text, decode_text, loads_json
 from kctool.protocol.jsonify import plain
 from kctool.tasks.errors import FileProblem, TaskFileError
@@ -67,13 +67,17 @@ def loads_task(text: str, *, path: str | None = None) -> Task:
     return task_from_dict(doc, path=path)
 
 
+def _t(source: str, **args: Any) -> Text:
+    return Text("kctool.tasks", source, **args)
+
+
 def _read_text(path: str | Path) -> str:
     """A task or order file's text; a file that cannot be read or decoded is a `TaskFileError`."""
     p = Path(path)
     try:
         return decode_text(p.read_bytes(), path=None)
     except OSError as e:
-        raise TaskFileError([FileProblem(None, None, f"cannot read the file: {e.strerror or e}")],
+        raise TaskFileError([FileProblem(None, None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "cannot read the file: {why}"), why=e.strerror or str(e)))],
                             path=str(p)) from None
     except InputFileError as e:
         raise TaskFileError([FileProblem(None, None, str(e))], path=str(p)) from None
@@ -84,42 +88,43 @@ def load_task(path: str | Path) -> Task:
 
 
 def task_from_dict(doc: Any, *, path: str | None = None) -> Task:
-    def fail(msg: str, where: str | None = None) -> TaskFileError:
+    def fail(msg: Text | str, where: str | None = None) -> TaskFileError:
         return TaskFileError([FileProblem(None, where, msg)], path=path)
 
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
-        raise fail(f"not a kctool task file (expected \"format\": \"{FORMAT}\")")
+        raise fail(_t(QT_TRANSLATE_NOOP("kctool.tasks", "not a kctool task file (expected \"format\": \"{format}\")"), format=FORMAT))
     version = doc.get("version")
     if not isinstance(version, int) or version < 1:
-        raise fail(f"bad format version {version!r}", "version")
+        raise fail(_t(QT_TRANSLATE_NOOP("kctool.tasks", "bad format version {version!r}"), version=version), "version")
     if version > VERSION:
-        raise fail(f"format version {version} is newer than this kctool reads ({VERSION}); update kctool",
-                   "version")
+        raise fail(_t(QT_TRANSLATE_NOOP("kctool.tasks", "format version {version} is newer than this kctool reads ({known}); update kctool"),
+                      version=version, known=VERSION), "version")
     while version < VERSION:
         doc = MIGRATIONS[version](doc)
         version += 1
     try:
         kind = resolve_kind(doc.get("kind", ""))
     except LocalProtocolError as e:
-        raise fail(str(e), "kind") from None
+        raise fail(text_of(e), "kind") from None
     spec = spec_of(kind)
     params = doc.get("params", {})
     segs = doc.get("segments", [])
     tags = doc.get("tagmarks", [])
     problems: list[FileProblem] = []
     if not isinstance(params, dict):
-        problems.append(FileProblem(None, "params", "must be an object"))
+        problems.append(FileProblem(None, "params", _t(QT_TRANSLATE_NOOP("kctool.tasks", "must be an object"))))
         params = {}
     for name in params:
         if name not in spec.params:
             problems.append(FileProblem(None, f"params.{name}",
-                                        f"{kind.hex} has no task parameter {name!r}; it takes {', '.join(spec.params)}"))
+                                        _t(QT_TRANSLATE_NOOP("kctool.tasks", "{kind} has no task parameter {name!r}; it takes {names}"),
+                                           kind=kind.hex, name=name, names=", ".join(spec.params))))
     for key, rows, layout in (("segments", segs, spec.segment_layout), ("tagmarks", tags, spec.tag_layout)):
         if not isinstance(rows, list):
-            problems.append(FileProblem(None, key, "must be a list"))
+            problems.append(FileProblem(None, key, _t(QT_TRANSLATE_NOOP("kctool.tasks", "must be a list"))))
             continue
         if rows and layout is None:
-            problems.append(FileProblem(None, key, f"{kind.hex} carries no {key}"))
+            problems.append(FileProblem(None, key, _t(QT_TRANSLATE_NOOP("kctool.tasks", "{kind} carries no {key}"), kind=kind.hex, key=key)))
             continue
         for i, row in enumerate(rows):
             for e in record_problems(layout, row):
@@ -186,18 +191,18 @@ def order_from_dict(doc: Any, *, path: str | None = None, lines: dict[str, int] 
 
     lines = lines or {}
 
-    def problem(where: str | None, msg: str) -> FileProblem:
+    def problem(where: str | None, msg: Text | str) -> FileProblem:
         return FileProblem(_line_of(lines, where), where, msg)
 
     if not isinstance(doc, dict) or doc.get("format") != ORDER_FORMAT:
-        raise TaskFileError([problem(None, f"not a kctool order file (expected \"format\": \"{ORDER_FORMAT}\")")],
+        raise TaskFileError([problem(None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "not a kctool order file (expected \"format\": \"{format}\")"), format=ORDER_FORMAT))],
                             path=path)
     version = doc.get("version")
     if not isinstance(version, int) or isinstance(version, bool) or version < 1:
-        raise TaskFileError([problem("version", f"bad format version {version!r}")], path=path)
+        raise TaskFileError([problem("version", _t(QT_TRANSLATE_NOOP("kctool.tasks", "bad format version {version!r}"), version=version))], path=path)
     if version > ORDER_VERSION:
-        raise TaskFileError([problem("version", f"format version {version} is newer than this kctool reads "
-                                                f"({ORDER_VERSION}); update kctool")], path=path)
+        raise TaskFileError([problem("version", _t(QT_TRANSLATE_NOOP("kctool.tasks", "format version {version} is newer than this kctool reads ({known}); update kctool"),
+                                                   version=version, known=ORDER_VERSION))], path=path)
     while version < ORDER_VERSION:
         doc = ORDER_MIGRATIONS[version](doc)
         version += 1
@@ -207,29 +212,30 @@ def order_from_dict(doc: Any, *, path: str | None = None, lines: dict[str, int] 
         v = doc.get(name, default)
         if not isinstance(v, int) or isinstance(v, bool) or v < low:
             problems.append(problem(name if name in doc else None,
-                                    f"{name} must be a whole number of at least {low}, found {v!r}"))
+                                    _t(QT_TRANSLATE_NOOP("kctool.tasks", "{name} must be a whole number of at least {low}, found {value!r}"),
+                                       name=name, low=low, value=v)))
         else:
             ints[name] = v
     rows: dict[str, list] = {}
     for name in ("points", "paths"):
         v = doc.get(name, [])
         if not isinstance(v, list) or not all(isinstance(r, dict) for r in v):
-            problems.append(problem(name if name in doc else None, f"{name} must be a list of objects"))
+            problems.append(problem(name if name in doc else None, _t(QT_TRANSLATE_NOOP("kctool.tasks", "{name} must be a list of objects"), name=name)))
         else:
             rows[name] = v
     if "points" in rows and not rows["points"]:
-        problems.append(problem("points", "an order needs at least one point"))
+        problems.append(problem("points", _t(QT_TRANSLATE_NOOP("kctool.tasks", "an order needs at least one point"))))
     if not problems:
         for i, r in enumerate(rows["points"] + rows["paths"]):
             if not isinstance(r.get("actions", []), list):
                 kind, j = ("points", i) if i < len(rows["points"]) else ("paths", i - len(rows["points"]))
-                problems.append(problem(f"{kind}[{j}].actions", "actions must be a list"))
+                problems.append(problem(f"{kind}[{j}].actions", _t(QT_TRANSLATE_NOOP("kctool.tasks", "actions must be a list"))))
     if not problems:
         body = {**ints, "points": rows["points"], "paths": rows["paths"]}
         try:
             P.encode_body(ORDER, P.REQUEST, body)
         except LocalProtocolError as e:
-            problems.append(problem(e.field, str(e)))
+            problems.append(problem(e.field, text_of(e)))
     if problems:
         raise TaskFileError(problems, path=path)
     points = [{**r, "actions": list(r.get("actions", []))} for r in rows["points"]]

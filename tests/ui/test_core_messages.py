@@ -238,3 +238,26 @@ def test_a_refused_upload_reads_chinese_in_the_task_log(qtbot, qr, bridge):
     assert "被拒绝" in qr.status_label.text()
     i18n.set_language("en")
     assert "packet 1 of 1 (offset 0) refused: exec code 0x84" in qr.log.toPlainText()
+
+
+def test_a_bad_task_file_reads_chinese_in_the_task_log(qtbot, qr, tmp_path):
+    """File-level problems of a task's JSON and of a segments CSV are records too."""
+    i18n.set_language("zh")
+    path = tmp_path / "other.json"
+    path.write_text(json.dumps({"format": "something-else"}), encoding="utf-8")
+    assert not qr.load_from(path)
+    log = qr.log.toPlainText()
+    assert '不是 kctool 任务文件（应有 "format": "kctool-task"）' in log, log
+    assert "not a kctool task file" not in log
+    _close(qr)
+    from kctool.tasks.csvfile import read_segments_csv
+    from kctool.tasks.errors import TaskFileError
+
+    csv_path = tmp_path / "segments.csv"
+    csv_path.write_text("end_tag_id,no_such_column\n1001,5\n", encoding="utf-8")
+    with pytest.raises(TaskFileError) as err:
+        read_segments_csv("0xF5", csv_path)
+    assert "未知列；已知列：end_tag_id" in render(err.value.report_text()), render(err.value.report_text())
+    i18n.set_language("en")
+    assert "unknown column; known: end_tag_id" in str(err.value)
+    assert "not a kctool task file" in qr.log.toPlainText()

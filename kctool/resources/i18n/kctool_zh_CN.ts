@@ -3800,8 +3800,52 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>没有进行中的订单</translation>
     </message>
     <message>
+        <source>not a kctool task file (expected &quot;format&quot;: &quot;{format}&quot;)</source>
+        <translation>不是 kctool 任务文件（应有 &quot;format&quot;: &quot;{format}&quot;）</translation>
+    </message>
+    <message>
+        <source>bad format version {version!r}</source>
+        <translation>格式版本 {version!r} 无效</translation>
+    </message>
+    <message>
+        <source>format version {version} is newer than this kctool reads ({known}); update kctool</source>
+        <translation>格式版本 {version} 比本 kctool 能读取的（{known}）更新；请升级 kctool</translation>
+    </message>
+    <message>
+        <source>must be an object</source>
+        <translation>必须是对象</translation>
+    </message>
+    <message>
+        <source>{kind} has no task parameter {name!r}; it takes {names}</source>
+        <translation>{kind} 没有任务参数 {name!r}；可用参数：{names}</translation>
+    </message>
+    <message>
+        <source>must be a list</source>
+        <translation>必须是列表</translation>
+    </message>
+    <message>
+        <source>{kind} carries no {key}</source>
+        <translation>{kind} 不含 {key}</translation>
+    </message>
+    <message>
+        <source>not a kctool order file (expected &quot;format&quot;: &quot;{format}&quot;)</source>
+        <translation>不是 kctool 订单文件（应有 &quot;format&quot;: &quot;{format}&quot;）</translation>
+    </message>
+    <message>
+        <source>{name} must be a whole number of at least {low}, found {value!r}</source>
+        <translation>{name} 必须是不小于 {low} 的整数，实际为 {value!r}</translation>
+    </message>
+    <message>
+        <source>{name} must be a list of objects</source>
+        <translation>{name} 必须是对象列表</translation>
+    </message>
+    <message>
         <source>an order needs at least one point</source>
         <translation>订单至少需要一个点</translation>
+    </message>
+    <message>
+        <source>actions must be a list</source>
+        <translation>actions 必须是列表</translation>
     </message>
     <message>
         <source>{points} points need {need} path ids between them, got {got}</source>
@@ -3818,6 +3862,43 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>no route from point {a} to point {b}: {why}</source>
         <translation>从点 {a} 到点 {b} 没有路线：{why}</translation>
+    </message>
+    <message>
+        <source>{kind} has no tag list</source>
+        <translation>{kind} 没有标签列表</translation>
+    </message>
+    <message>
+        <source>cannot read the file: {why}</source>
+        <extracomment>version n → function turning a version-n document into version n+1 (none yet)</extracomment>
+        <translation>无法读取文件：{why}</translation>
+    </message>
+    <message>
+        <source>the file is neither UTF-8 nor GB18030 text</source>
+        <translation>文件既不是 UTF-8 也不是 GB18030 文本</translation>
+    </message>
+    <message>
+        <source>not valid CSV: {why}</source>
+        <translation>不是有效的 CSV：{why}</translation>
+    </message>
+    <message>
+        <source>the file is empty; the first row must name the columns</source>
+        <translation>文件为空；第一行必须是列名</translation>
+    </message>
+    <message>
+        <source>unknown column; known: {names}</source>
+        <translation>未知列；已知列：{names}</translation>
+    </message>
+    <message>
+        <source>names the same field as column {other!r}</source>
+        <translation>与列 {other!r} 指向同一字段</translation>
+    </message>
+    <message>
+        <source>{cells} cells but the header has {columns} columns (extra: {extra})</source>
+        <translation>有 {cells} 个单元格，但表头只有 {columns} 列（多出：{extra}）</translation>
+    </message>
+    <message>
+        <source>value {cell!r} under a column with no name</source>
+        <translation>值 {cell!r} 位于没有列名的列下</translation>
     </message>
 </context>
 </TS>
