@@ -22,6 +22,7 @@ from kctool.fileio import atomic_write_text
 from kctool.checklists.expect import got_text
 from kctool.checklists.results import PacketRecord, RunReport, StepResult, StepState
 from kctool.protocol.jsonify import plain
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, Translate
 
 
 def _atomic(path: Path | str, text: str) -> None:
@@ -92,7 +93,30 @@ def _e(text: Any) -> str:
     return html.escape(str(text))
 
 
-def _packets_html(packets: list[PacketRecord], total: int) -> str:
+_CTX = "kctool.checklists"
+# a step's state as the details pane and the report word it
+STATE_WORDS = {StepState.PENDING: QT_TRANSLATE_NOOP("kctool.checklists", "pending"),
+               StepState.RUNNING: QT_TRANSLATE_NOOP("kctool.checklists", "running"),
+               StepState.PASSED: QT_TRANSLATE_NOOP("kctool.checklists", "passed"),
+               StepState.FAILED: QT_TRANSLATE_NOOP("kctool.checklists", "failed"),
+               StepState.SKIPPED: QT_TRANSLATE_NOOP("kctool.checklists", "skipped")}
+
+
+class _Words:
+    """The fixed words of a step's block in one language: `translate` as `Text.render` takes it
+    (None: English, as the hand-over report is written); `lang` for command names."""
+
+    def __init__(self, translate: Translate | None, lang: str) -> None:
+        self.translate, self.lang = translate, lang
+
+    def __call__(self, source: str, **args: Any) -> str:
+        return _e(Text(_CTX, source, **args).render(self.translate, self.lang))
+
+    def text(self, text: Text) -> str:
+        return _e(text.render(self.translate, self.lang))
+
+
+def _packets_html(packets: list[PacketRecord], total: int, w: _Words) -> str:
     """Each exchange: a line saying what it was, then request and reply as hex dumps, one under
     the other (16 bytes a line fits an A4 page; side by side would wrap)."""
     if not packets:
@@ -100,40 +124,52 @@ def _packets_html(packets: list[PacketRecord], total: int) -> str:
     out = []
     for p in packets:
         rtt = "" if p.rtt_ms is None else f" · {p.rtt_ms:.1f} ms"
-        out.append(f"<div class=packet><b>{_e(p.command)}</b> <span class=muted>seq {p.sequence} · "
-                   f"{_e(p.outcome)}{rtt}</span><pre>request ({len(p.sent)} B)\n{_e(hexdump(p.sent))}\n"
-                   + (f"reply ({len(p.reply)} B)\n{_e(hexdump(p.reply))}" if p.reply is not None else "no reply")
-                   + "</pre></div>")
-    more = (f"<p class=muted>{total} exchange(s); the first and the last {len(packets) - 1} are shown.</p>"
-            if total > len(packets) else "")
+        reply = (w(QT_TRANSLATE_NOOP("kctool.checklists", "reply ({n} B)"), n=len(p.reply)) + "\n"
+                 + _e(hexdump(p.reply))) if p.reply is not None else w(QT_TRANSLATE_NOOP("kctool.checklists", "no reply"))
+        out.append(f"<div class=packet><b>{_e(p.command)}</b> <span class=muted>"
+                   + w(QT_TRANSLATE_NOOP("kctool.checklists", "seq {n}"), n=p.sequence)
+                   + f" · {_e(p.outcome)}{rtt}</span><pre>"
+                   + w(QT_TRANSLATE_NOOP("kctool.checklists", "request ({n} B)"), n=len(p.sent))
+                   + f"\n{_e(hexdump(p.sent))}\n" + reply + "</pre></div>")
+    more = ("<p class=muted>" + w(QT_TRANSLATE_NOOP(
+        "kctool.checklists", "{total} exchange(s); the first and the last {n} are shown."),
+        total=total, n=len(packets) - 1) + "</p>") if total > len(packets) else ""
     return "".join(out) + more
 
 
-def step_html(r: StepResult) -> str:
-    """One step as an HTML block (the report's, and the dock's details pane)."""
+def step_html(r: StepResult, translate: Translate | None = None, lang: str = "en") -> str:
+    """One step as an HTML block: the report's (English), and the dock's details pane (in the
+    GUI's language: `translate` and `lang` as `Text.render` takes them)."""
+    w = _Words(translate, lang)
     s = r.step
-    cmd = f" <span class=muted>{_e(s.command.hex)} {_e(s.command.en)}</span>" if s.command else ""
+    cmd = f" <span class=muted>{_e(s.command.hex)} {_e(s.command.name(lang))}</span>" if s.command else ""
     parts = [f"<div class='step {r.state.value}'><h2>{_e(s.number)}. {_e(s.title)}{cmd}</h2>",
-             f"<p><span class=state>{r.state.value}</span> · {r.elapsed:.2f} s"
-             + (f" · {_e(r.message)}" if r.message else "") + "</p>"]
+             f"<p><span class=state>{w(STATE_WORDS[r.state])}</span> · {r.elapsed:.2f} s"
+             + (f" · {w.text(r.text)}" if r.message else "") + "</p>"]
     if s.note:
         parts.append(f"<p class=muted>{_e(s.note)}</p>")
     if r.body:
-        parts.append("<table><tr><th>sent</th><th>value</th></tr>" + "".join(
+        sent, value = w(QT_TRANSLATE_NOOP("kctool.checklists", "sent")), w(QT_TRANSLATE_NOOP("kctool.checklists", "value"))
+        parts.append(f"<table><tr><th>{sent}</th><th>{value}</th></tr>" + "".join(
             f"<tr><td>{_e(k)}</td><td>{_e(_value(v))}</td></tr>" for k, v in r.body.items()) + "</table>")
     if r.checks:
-        parts.append("<table><tr><th>expected</th><th>got</th><th></th></tr>" + "".join(
+        expected, got = (w(QT_TRANSLATE_NOOP("kctool.checklists", "expected")),
+                         w(QT_TRANSLATE_NOOP("kctool.checklists", "got")))
+        parts.append(f"<table><tr><th>{expected}</th><th>{got}</th><th></th></tr>" + "".join(
             f"<tr><td>{_e(c.expected)}</td><td>{_e(c.got_text)}</td>"
             f"<td class={'ok' if c.ok else 'bad'}>{'✓' if c.ok else '✗'}</td></tr>" for c in r.checks) + "</table>")
     if r.saved:
-        parts.append("<p>saved: " + ", ".join(f"<b>{_e(k)}</b> = {_e(_value(v))}" for k, v in r.saved.items()) + "</p>")
+        parts.append("<p>" + w(QT_TRANSLATE_NOOP("kctool.checklists", "saved: {values}"), values="\0") .replace(
+            "\0", ", ".join(f"<b>{_e(k)}</b> = {_e(_value(v))}" for k, v in r.saved.items())) + "</p>")
     if s.kind == "prompt":
-        parts.append(f"<p>question: {_e(s.text)}</p>")
+        parts.append("<p>" + w(QT_TRANSLATE_NOOP("kctool.checklists", "question: {text}"), text=s.text) + "</p>")
     if r.answer is not None:
-        parts.append(f"<p>answer: <b class={'ok' if r.answer.passed else 'bad'}>"
-                     f"{'pass' if r.answer.passed else 'fail'}</b>"
+        verdict = w(QT_TRANSLATE_NOOP("kctool.checklists", "pass") if r.answer.passed
+                    else QT_TRANSLATE_NOOP("kctool.checklists", "fail"))
+        parts.append("<p>" + w(QT_TRANSLATE_NOOP("kctool.checklists", "answer: {verdict}"), verdict="\0").replace(
+            "\0", f"<b class={'ok' if r.answer.passed else 'bad'}>{verdict}</b>")
                      + (f" — “{_e(r.answer.comment)}”" if r.answer.comment else "") + "</p>")
-    parts.append(_packets_html(r.packets, r.exchanges))
+    parts.append(_packets_html(r.packets, r.exchanges, w))
     parts.append("</div>")
     return "".join(parts)
 
@@ -146,7 +182,7 @@ def render_html(rep: RunReport) -> str:
                       f"{r.state.value}</td><td>{r.elapsed:.2f} s</td></tr>" for r in rep.results)
     stop = ""
     if rep.info.stop_packets:
-        stop = "<div class='step failed'><h2>STOP</h2>" + _packets_html(rep.info.stop_packets, 0) + "</div>"
+        stop = "<div class='step failed'><h2>STOP</h2>" + _packets_html(rep.info.stop_packets, 0, _Words(None, "en")) + "</div>"
     return (f"<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>{_e(title)}</title>"
             f"<style>{CSS}</style></head><body><h1>{_e(title)}</h1>"
             + (f"<p>{_e(rep.checklist.description)}</p>" if rep.checklist.description else "")

@@ -3384,6 +3384,74 @@ Help ▸ Create support bundle… collects it for support.</source>
         <source>failed</source>
         <translation>失败</translation>
     </message>
+    <message>
+        <source>pending</source>
+        <translation>待运行</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>运行中</translation>
+    </message>
+    <message>
+        <source>skipped</source>
+        <translation>已跳过</translation>
+    </message>
+    <message>
+        <source>reply ({n} B)</source>
+        <translation>应答（{n} 字节）</translation>
+    </message>
+    <message>
+        <source>no reply</source>
+        <translation>无应答</translation>
+    </message>
+    <message>
+        <source>seq {n}</source>
+        <translation>序列号 {n}</translation>
+    </message>
+    <message>
+        <source>request ({n} B)</source>
+        <translation>请求（{n} 字节）</translation>
+    </message>
+    <message>
+        <source>{total} exchange(s); the first and the last {n} are shown.</source>
+        <translation>共 {total} 次收发；显示第一次和最后 {n} 次。</translation>
+    </message>
+    <message>
+        <source>sent</source>
+        <translation>发送</translation>
+    </message>
+    <message>
+        <source>value</source>
+        <translation>值</translation>
+    </message>
+    <message>
+        <source>expected</source>
+        <translation>期望</translation>
+    </message>
+    <message>
+        <source>got</source>
+        <translation>实际</translation>
+    </message>
+    <message>
+        <source>saved: {values}</source>
+        <translation>已保存：{values}</translation>
+    </message>
+    <message>
+        <source>question: {text}</source>
+        <translation>问题：{text}</translation>
+    </message>
+    <message>
+        <source>pass</source>
+        <translation>通过</translation>
+    </message>
+    <message>
+        <source>fail</source>
+        <translation>不通过</translation>
+    </message>
+    <message>
+        <source>answer: {verdict}</source>
+        <translation>回答：{verdict}</translation>
+    </message>
 </context>
 <context>
     <name>kctool.protocol</name>

@@ -27,7 +27,7 @@ from kctool.checklists.variables import names_in, request_body, substitute
 from kctool.errors import KctoolError
 from kctool.ui import i18n
 from kctool.ui.checklists.driver import ChecklistDriver
-from kctool.ui.live_text import Msg, render
+from kctool.ui.live_text import Msg, qt_translate, render
 
 COL_NUMBER, COL_STEP, COL_STATE, COL_TIME, COL_RESULT = range(5)
 STATE_COLOURS = {StepState.PASSED: "#2e7d32", StepState.FAILED: "#c62828", StepState.RUNNING: "#1565c0",
@@ -149,6 +149,9 @@ class ChecklistDock(QWidget):
             self._update_row(i)
         if self.tree.topLevelItemCount():
             self._size_columns()
+        current = self.tree.currentItem()
+        if current is not None:  # the details pane in the new language
+            self._show_details(self.tree.indexOfTopLevelItem(current))
         self._update_buttons()
 
     def state_text(self, state: StepState) -> str:
@@ -295,7 +298,8 @@ class ChecklistDock(QWidget):
         if self.run is None or not 0 <= i < len(self.run.results):
             self.details.clear()
             return
-        self.details.setHtml(f"<style>{CSS}</style>" + step_html(self.run.results[i]))
+        # in the GUI's language (the saved hand-over report stays English)
+        self.details.setHtml(f"<style>{CSS}</style>" + step_html(self.run.results[i], qt_translate, i18n.lang()))
 
     def _update_buttons(self) -> None:
         busy = self.driver.busy

@@ -242,3 +242,27 @@ def test_a_run_never_goes_on_against_another_vehicle(qtbot, app, tmp_path):
     assert not dock.driver.busy and not dock.prompt.isVisible()
     assert states(dock) == [StepState.PASSED, StepState.FAILED, StepState.SKIPPED]
     assert dock.run.results[1].message == "aborted: the vehicle profile changed"
+
+
+def test_the_details_pane_follows_the_language_while_the_saved_report_stays_english(qtbot, app, tmp_path):
+    from kctool.ui import i18n
+
+    _window, _controller, dock = app
+    open_checklist(dock, tmp_path / "bad.yaml",
+                   "checklist: bad\nsteps:\n  - send: run_status\n    expect: {battery: {gt: 1.5}}\n")
+    qtbot.mouseClick(dock.run_button, Qt.MouseButton.LeftButton)
+    qtbot.waitUntil(lambda: not dock.driver.busy, timeout=5000)
+    dock.tree.setCurrentItem(dock.tree.topLevelItem(0))
+    en = dock.details.toPlainText()
+    assert "failed" in en and "expected" in en and "request (28 B)" in en and "get run status" in en, en
+    try:
+        i18n.set_language("zh")
+        zh = dock.details.toPlainText()
+        assert "不通过" in zh or "失败" in zh, zh
+        assert "请求（28 字节）" in zh and "查询机器人运行状态" in zh and "request (28 B)" not in zh, zh
+    finally:
+        i18n.set_language("en")
+    assert dock.details.toPlainText() == en
+    from kctool.checklists.report import step_html
+
+    assert "request (28 B)" in step_html(dock.run.results[0])  # the report's block: English
