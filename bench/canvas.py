@@ -242,8 +242,9 @@ def main(argv: list[str] | None = None) -> int:
         view2.grab()
         load_file = time.perf_counter() - t
         view2.close()
-
-    stalls = stall_rows(app, site, rounds)
+        view2.deleteLater()
+        del view2, site2  # the frames below are timed with one map in memory, as before
+        app.processEvents()
 
     loads, base_loads = [], []
     rows = []
@@ -272,6 +273,10 @@ def main(argv: list[str] | None = None) -> int:
             app.processEvents()
         rows.append((name, statistics.median(ours_all), max(ours_all), statistics.median(base_all),
                      max(base_all), statistics.median(wall_all), max(wall_all)))
+
+    # last: the stall rounds open the map from its file six times, and what they leave behind
+    # (panels deleted later, the maps' objects) must not weigh on the frames above
+    stalls = stall_rows(app, site, rounds)
 
     (load_wall, load_model), (base_wall, base_load) = loads[0], base_loads[0]
     print()
