@@ -19,7 +19,6 @@ from typing import Any
 
 from kctool import __version__
 from kctool.fileio import atomic_write_text
-from kctool.checklists.expect import got_text
 from kctool.checklists.results import PacketRecord, RunReport, StepResult, StepState
 from kctool.protocol.jsonify import plain
 from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, Translate

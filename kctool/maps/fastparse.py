@@ -33,7 +33,7 @@ from typing import Any
 
 from lxml import etree
 
-from kctool.maps.forms import Form, forms, new, new_tuple
+from kctool.maps.forms import Form, forms, get_ci, new, new_tuple
 from kctool.maps.markup import structure
 from kctool.maps.model import (
     AREA_CLASSES,
@@ -107,16 +107,6 @@ def _fields(form: Form, attrib: dict[str, str]) -> list[Any]:
     return out
 
 
-def _get_ci(attrib: dict[str, str], name: str) -> str | None:
-    value = attrib.get(name)
-    if value is None:
-        low = name.lower()
-        for key, val in attrib.items():
-            if key.lower() == low:
-                return val
-    return value
-
-
 class _Rare:
     """A header, path template or area being read: few per map, so a method call per child
     is fine. `child`/`grandchild` get the element's children and their children (the
@@ -144,11 +134,11 @@ class _Rare:
         elif low == "posgroup":
             self.vertices.append(self.xy(attrib))
         elif low == "request_devices" and "devices" in at:
-            self.device = [_get_ci(attrib, "type") or "", [], Attrs(tuple(attrib), tuple(attrib.values()))]
+            self.device = [get_ci(attrib, "type") or "", [], Attrs(tuple(attrib), tuple(attrib.values()))]
 
     def grandchild(self, tag: str, attrib: dict[str, str]) -> None:
         if self.device is not None and tag.lower() == "param":
-            self.device[1].append((_get_ci(attrib, "name") or "", _get_ci(attrib, "value") or ""))
+            self.device[1].append((get_ci(attrib, "name") or "", get_ci(attrib, "value") or ""))
 
     def close_device(self) -> None:
         if self.device is not None:
@@ -331,6 +321,8 @@ def _reader(depths: list[int], lines: list[int], progress: Callable[[int], None]
         return g
 
     def start(tag: str, attrib: dict[str, str]) -> None:
+        # one call per element of the map: `_fields` is written out inline for the two hot kinds
+        # (points and curves) on purpose: a call more per element adds up over a 50k map
         nonlocal g, kind, cur, rare, index, pos, props, s_id, e_id, s_x, s_y, e_x, e_y, c1, c2, into
         d = depths[g]
         g += 1

@@ -205,3 +205,15 @@ def forms() -> dict[type, Form]:
             if not _FORMS:
                 _FORMS.update({cls: Form(cls, spec) for cls, spec in FORMS_OF.items()})
     return _FORMS
+
+
+def get_ci(attrs: Any, name: str) -> str | None:
+    """Attribute `name` of an element or an attribute dict (anything with ``get`` and ``items``),
+    matched exactly first and then in any case, as map editors write either."""
+    value = attrs.get(name)
+    if value is None:
+        low = name.lower()
+        for key, val in attrs.items():
+            if key.lower() == low:
+                return val
+    return value

@@ -26,7 +26,7 @@ from lxml import etree
 
 from kctool.maps import schema
 from kctool.maps.errors import MapFileError
-from kctool.maps.forms import Form, forms, new, new_tuple
+from kctool.maps.forms import Form, forms, get_ci, new, new_tuple
 from kctool.maps.model import (
     AREA_CLASSES,
     Annotation,
@@ -168,16 +168,6 @@ def _describe(el: etree._Element) -> str:
     return f"{tag} id={ident}" if ident is not None else tag
 
 
-def _get_ci(el: etree._Element, name: str) -> str | None:
-    value = el.get(name)
-    if value is None:
-        low = name.lower()
-        for key, val in el.items():
-            if key.lower() == low:
-                return val
-    return value
-
-
 class _Reader:
     """One parse: holds the file name for messages and the per-class attribute layouts."""
 
@@ -251,7 +241,7 @@ class _Reader:
         """Case-insensitive names, and a clear message for bad numbers."""
         out: list[float] = []
         for f in schema.XY:
-            text = _get_ci(el, f.xml)
+            text = get_ci(el, f.xml)
             try:
                 out.append(f.read(text))
             except ValueError as exc:
@@ -397,7 +387,7 @@ class _Reader:
 
     def curve_end_id(self, el: etree._Element, text: str | None) -> int:
         if text is None:
-            text = _get_ci(el, "id")
+            text = get_ci(el, "id")
         try:
             point_id = int(text)  # type: ignore[arg-type]
         except (TypeError, ValueError):
@@ -487,9 +477,9 @@ class _Reader:
         params = []
         for child in el:
             if isinstance(child.tag, str) and child.tag.lower() == "param":
-                params.append((_get_ci(child, "name") or "", _get_ci(child, "value") or ""))
+                params.append((get_ci(child, "name") or "", get_ci(child, "value") or ""))
         return RequestDevice(
-            type=_get_ci(el, "type") or "", params=tuple(params), attrs=Attrs.of(el.items())
+            type=get_ci(el, "type") or "", params=tuple(params), attrs=Attrs.of(el.items())
         )
 
     def annotation(self, el: etree._Element, index: int) -> Annotation:
@@ -497,7 +487,7 @@ class _Reader:
         for child in el:
             if isinstance(child.tag, str) and child.tag.lower() == "pos":
                 pos = self.xy(child)
-        text = _get_ci(el, "text")
+        text = get_ci(el, "text")
         if text is None:
             text = (el.text or "").strip()
         return Annotation(

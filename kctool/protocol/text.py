@@ -93,6 +93,22 @@ class Text:
         return hash(Text.render(self))
 
 
+
+class WithText:
+    """For a frozen dataclass that declares a ``text: Text`` field (a finding, a file problem):
+    a plain string given for it is kept as `Text.plain`, and `message` is its English."""
+
+    __slots__ = ()
+    text: Text
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.text, Text):
+            object.__setattr__(self, "text", Text.plain(self.text))
+
+    @property
+    def message(self) -> str:
+        return str(self.text)
+
 def _value(v: Any, tr: Translate, lang: str) -> Any:
     if isinstance(v, Text):
         return v.render(tr, lang)

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 from kctool.capture.exchanges import Record
 from kctool.protocol.header import ExecCode
-from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, WithText
 from kctool.session.profile import MIN_PACING_MS
 
 DISPATCHER, VEHICLE = "dispatcher", "vehicle"
@@ -44,7 +44,7 @@ CTX = "kctool.relay"
 
 
 @dataclass(frozen=True)
-class Finding:
+class Finding(WithText):
     """`text` is the sentence as a `Text` (the GUI shows it translated); `message` its English."""
 
     rule: str
@@ -52,14 +52,6 @@ class Finding:
     text: Text
     time: float
     record: Record | None = None
-
-    def __post_init__(self) -> None:
-        if not isinstance(self.text, Text):
-            object.__setattr__(self, "text", Text.plain(self.text))
-
-    @property
-    def message(self) -> str:
-        return str(self.text)
 
     def __str__(self) -> str:
         where = f" (frame {self.record.index})" if self.record is not None and self.record.index else ""

@@ -22,7 +22,7 @@ from typing import Any
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
 from kctool.protocol.diagnostics import Severity
-from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, WithText, text_of
 from kctool.tasks.kinds import TaskKind, resolve_kind
 from kctool.tasks.records import record_problems
 from kctool.tasks.task import Task
@@ -39,7 +39,7 @@ _WHERE = {
 
 
 @dataclass(frozen=True)
-class Finding:
+class Finding(WithText):
     """`index`: 0-based segment (None: the task as a whole); `field`: the field's path inside the
     segment (``heading``, ``actions[0].action.params.height``) or a task parameter; `table` is
     "segments" ("landmarks"/"tagmarks" for 0xE0). `text` is the sentence as a `Text` (the GUI
@@ -50,14 +50,6 @@ class Finding:
     field: str | None
     text: Text
     table: str = "segments"
-
-    def __post_init__(self) -> None:
-        if not isinstance(self.text, Text):
-            object.__setattr__(self, "text", Text.plain(self.text))
-
-    @property
-    def message(self) -> str:
-        return str(self.text)
 
     def describe(self) -> Text:
         """"error: segment 3: …" as a `Text`."""

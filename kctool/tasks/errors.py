@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from kctool.errors import InputFileError, LocalProtocolError
-from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
+from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, WithText
 
 
 class TaskError(LocalProtocolError):
@@ -21,21 +21,13 @@ class TaskError(LocalProtocolError):
 
 
 @dataclass(frozen=True)
-class FileProblem:
+class FileProblem(WithText):
     """One bad place in a task file: `line` is the file line (1-based), `column` a header name;
     `text` the sentence as a `Text` (the GUI shows it translated), `message` its English."""
 
     line: int | None
     column: str | None
     text: Text
-
-    def __post_init__(self) -> None:
-        if not isinstance(self.text, Text):
-            object.__setattr__(self, "text", Text.plain(self.text))
-
-    @property
-    def message(self) -> str:
-        return str(self.text)
 
     def __str__(self) -> str:
         return self.describe(with_line=True)

@@ -47,7 +47,7 @@ from kctool.tasks.errors import TaskFileError
 from kctool.tasks.jsonfile import load_order, order_from_dict, order_to_dict, save_order
 from kctool.tasks.order_draft import OrderDraft, parse_ids
 from kctool.tasks.order_progress import Progress, read_progress
-from kctool.tasks.orders import INSTANT_ACTION, ORDER, OrderBuilder, OrderKey
+from kctool.tasks.orders import INSTANT_ACTION, ORDER, OrderKey
 from kctool.ui import i18n
 from kctool.ui.forms.form import StructForm
 from kctool.ui.live_text import Msg, concat, text_of

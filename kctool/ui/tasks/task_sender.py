@@ -18,7 +18,7 @@ from kctool.protocol.diagnostics import Severity
 from kctool.tasks import UploadFinished, UploadState, split_task
 from kctool.ui import i18n
 from kctool.ui.live_text import Msg, Text, render, text_of
-from kctool.ui.tasks.texts import CONTEXT, tr
+from kctool.ui.tasks.texts import CONTEXT
 from kctool.ui.tasks.upload_bridge import BridgeUpload
 
 if TYPE_CHECKING:
