@@ -51,6 +51,8 @@ class OrderDraft:
         self.error: Text | str = ""  # why the draft cannot be built ("" while it can)
         #: a loaded draft: (point ids, points, paths) from the file, kept while the targets match
         self._fixed: tuple[list[int], list[dict], list[dict]] | None = None
+        #: the last key `build_send` built and the builder copy that counted it (`mark_sent` adopts it)
+        self._built: tuple[OrderKey, OrderBuilder] | None = None
 
     # -- state ---------------------------------------------------------------------------------
     @property
@@ -197,33 +199,35 @@ class OrderDraft:
 
     # -- sending -------------------------------------------------------------------------------
     def build_send(self, *, extend: bool) -> tuple[OrderKey, dict] | None:
-        """The key to send now, counted by the builder, and its 0xAE body (None: nothing to send).
-        A key that cannot be built is taken back from the builder and KctoolError raised."""
+        """The key to send now and its 0xAE body (None: nothing to send); raises KctoolError when
+        the key cannot be built. Nothing is counted yet: the key is built on a copy of the builder,
+        which `mark_sent` takes over once the key went out — a key the bridge refused (disarmed)
+        leaves the order id, the task key and the active order as they were."""
         self.compute()
         if self.key is None or (extend and not self.active):
             return None
-        try:
-            key = self._make_key(self.builder, extend)
-            for i, pt in enumerate(key.points):
-                if i == 0 and key.joins_previous:
-                    continue
-                for a in self.actions.get(("point", pt["sequence"]), []):
-                    key.add_point_action(i, a)
-            for i, pa in enumerate(key.paths):
-                for a in self.actions.get(("path", pa["sequence"]), []):
-                    key.add_path_action(i, a)
-            body = key.body()
-        except KctoolError:
-            if not extend:
-                self.builder.finish()
-            elif self.builder.keys and self.builder.keys[-1].task_key > 1:
-                self.builder.keys.pop()
-            raise
+        builder = self._scratch()
+        key = self._make_key(builder, extend)
+        for i, pt in enumerate(key.points):
+            if i == 0 and key.joins_previous:
+                continue
+            for a in self.actions.get(("point", pt["sequence"]), []):
+                key.add_point_action(i, a)
+        for i, pa in enumerate(key.paths):
+            for a in self.actions.get(("path", pa["sequence"]), []):
+                key.add_path_action(i, a)
+        body = key.body()
+        self._built = (key, builder)
         return key, body
 
     def mark_sent(self, key: OrderKey, *, extend: bool, map_linked: bool) -> None:
-        """`key` went out: its rows join the sent ones, the draft starts empty. `map_linked`: the
+        """`key` (from `build_send`) went out: it is counted (its order id, its task key, the
+        active order), its rows join the sent ones, the draft starts empty. `map_linked`: the
         points were the map's picks (those picks are kept as sent)."""
+        built, self._built = self._built, None
+        if built is None or built[0] is not key:
+            raise ValueError("mark_sent takes the key build_send returned last")
+        self.builder.keys, self.builder._next_order = built[1].keys, built[1]._next_order
         if not extend:
             self.next_order_id = key.order_id + 1
             self.sent_rows = []

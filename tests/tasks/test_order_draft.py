@@ -135,3 +135,28 @@ def test_typed_point_ids():
     assert parse_ids(" 1, 5;9  0x10 ") == [1, 5, 9, 16]
     with pytest.raises(ValueError):
         parse_ids("1, a")
+
+
+def test_a_key_built_but_not_marked_sent_counts_nothing(draft):
+    """Send refused by the bridge (disarmed): `build_send` without `mark_sent` leaves the order
+    id, the task key and the active order as they were."""
+    draft.targets = [1, 3]
+    refused, _body = draft.build_send(extend=False)
+    assert refused.order_id == 1 and not draft.active and draft.shown_ids() == (1, "1")
+    assert draft.targets == [1, 3] and draft.sent_rows == []
+    assert send(draft)["order_id"] == 1  # the same id when it goes out at last
+    draft.targets = [15]
+    draft.build_send(extend=True)  # refused
+    assert draft.builder.task_key == 1 and draft.shown_ids() == (1, "1 → 2")
+    draft.build_send(extend=False)  # a new order refused: the active one stays
+    assert draft.active and draft.builder.order_id == 1 and len(draft.sent_rows) == 5
+    assert (send(draft, extend=True)["order_id"], draft.builder.task_key) == (1, 2)
+
+
+def test_mark_sent_takes_only_the_key_just_built(draft):
+    draft.targets = [1, 3]
+    old, _ = draft.build_send(extend=False)
+    draft.build_send(extend=False)
+    with pytest.raises(ValueError):
+        draft.mark_sent(old, extend=False, map_linked=False)
+    assert not draft.active

@@ -130,14 +130,27 @@ def test_order_builder_send_extend_pause_resume_are_refused_cancel_passes(qtbot,
     g = RouteGraph(site)
     start = site.points[0].id
     nxt = next(pt.id for pt in site.points[1:] if _reach(g, start, pt.id))
+    further = next(pt.id for pt in site.points[1:] if pt.id != nxt and _reach(g, nxt, pt.id))
     ed.point_edit.setText(f"{start}, {nxt}")
+    ed.add_button.click()
+    qtbot.mouseClick(ed.send_button, Qt.MouseButton.LeftButton)
+    assert "Disarmed" in ed.result_label.text() and not ed.active  # a refused order is not active
+    controller.set_armed(True)  # an order that went out, for Extend / Pause / Resume / Cancel to steer
+    qtbot.mouseClick(ed.send_button, Qt.MouseButton.LeftButton)
+    assert ed.active
+    qtbot.waitUntil(lambda: "no reply" in ed.result_label.text(), timeout=5000)  # its retries are over
+    armed_out = listener.gated()
+    assert [pk.command.code for pk in armed_out] and {pk.command.code for pk in armed_out} == {0xAE}
+    controller.set_armed(False)
+    ed.point_edit.setText(str(further))
     ed.add_button.click()
     for b in (ed.send_button, ed.extend_button, ed.pause_button, ed.resume_button):
         b.setEnabled(True)
+        ed.result_label.setText("")
         qtbot.mouseClick(b, Qt.MouseButton.LeftButton)
-    assert "Disarmed" in ed.result_label.text()
+        assert "Disarmed" in ed.result_label.text(), b.text()
     settle(qtbot)
-    assert listener.gated() == []
+    assert listener.gated() == armed_out  # (the listener keeps all it got)
     ed.cancel_button.setEnabled(True)
     qtbot.mouseClick(ed.cancel_button, Qt.MouseButton.LeftButton)  # a cancel is never gated
     qtbot.waitUntil(lambda: any(pk.command.code == 0xB2 for pk in listener.drain() if pk.command), timeout=2000)

@@ -11,7 +11,7 @@ from kctool.resources import resource_path
 from kctool.session.profile import ConnectionProfile
 from kctool.sim import SimConfig, SimServer
 from kctool.ui.session_bridge import SessionBridge
-from kctool.ui.tasks.order_editor import OrderEditor, parse_ids
+from kctool.ui.tasks.order_editor import ROLE_ROW, OrderEditor, parse_ids
 from kctool.tasks.order_progress import read_progress
 
 WAREHOUSE = resource_path("maps", "demo-warehouse.xmap")
@@ -271,3 +271,89 @@ def test_an_order_the_map_cannot_route_says_why_in_chinese(qtbot, editor, site):
             f"无法生成订单：从点 {site.points[0].id} 到点 {missing} 没有路线：点 {missing} 不在地图上")
     finally:
         i18n.set_language("en")
+
+
+# -- a refused Send (the controller's arming gate in the session bridge) ---------------------------
+
+@pytest.fixture
+def disarmed(qtbot, settings, store, sim):
+    """The assembled application talking to the simulator as an external vehicle, disarmed."""
+    from apphelpers import app_window_factory, docks_of
+
+    make, cleanup = app_window_factory(qtbot, settings, store, docks=True)
+    _window, controller = make()
+    host, port = sim.addresses[0]
+    controller.profiles.select(controller.profiles.add("site", "disarmed", ConnectionProfile.single(host, port)))
+    assert not controller.armed and not controller.profiles.is_simulator()
+    controller.bridge.sent = []
+    controller.bridge.datagram_sent.connect(lambda ev: controller.bridge.sent.append(p.decode(ev.data)))
+    yield controller, docks_of(controller).orders
+    cleanup()
+
+
+def row_states(editor: OrderEditor) -> list[tuple[str, int, bool]]:
+    """(kind, sequence, sent) of every row the editor shows, as the rows widget holds them."""
+    rows = editor.rows
+    return [rows.topLevelItem(i).data(0, ROLE_ROW) for i in range(rows.topLevelItemCount())]
+
+
+def click(qtbot, button) -> None:
+    from PySide6.QtCore import Qt
+
+    assert button.isEnabled()
+    qtbot.mouseClick(button, Qt.MouseButton.LeftButton)
+
+
+def test_a_refused_send_marks_no_row_sent_and_says_why(qtbot, disarmed, sim):
+    controller, ed = disarmed
+    bodies: list[dict] = []
+    ed.order_sent.connect(bodies.append)
+    ids = three_points(sim, ed.site_provider())
+    ed.point_edit.setText(", ".join(map(str, ids[:2])))
+    click(qtbot, ed.add_button)
+    draft_rows = row_states(ed)
+    assert draft_rows and not any(sent for _k, _s, sent in draft_rows)
+
+    click(qtbot, ed.send_button)  # disarmed: the bridge's gate refuses it
+    assert "Not sent" in ed.result_label.text() and "Disarmed" in ed.result_label.text()
+    assert row_states(ed) == draft_rows  # still the draft: nothing is shown as sent
+    assert ed.targets == ids[:2] and not ed.active and bodies == []
+    assert (ed.order_id_edit.text(), ed.task_key_edit.text()) == ("1", "1")  # no order id used up
+    assert not ed.extend_button.isEnabled() and not ed.pause_button.isEnabled()
+    assert sent(controller.bridge, 0xAE) == []
+
+    controller.set_armed(True)  # the same draft, now let through: its rows are sent, as order 1
+    click(qtbot, ed.send_button)
+    qtbot.waitUntil(lambda: ed.last_exec_code is not None, timeout=3000)
+    assert [b["order_id"] for b in sent(controller.bridge, 0xAE)] == [1] and len(bodies) == 1
+    assert [(k, s) for k, s, _ in row_states(ed)] == [(k, s) for k, s, _ in draft_rows]
+    assert all(sent_ for _k, _s, sent_ in row_states(ed)) and ed.active
+
+
+def test_a_refused_extend_keeps_its_rows_a_draft_and_the_task_key(qtbot, disarmed, sim):
+    controller, ed = disarmed
+    ids = three_points(sim, ed.site_provider())
+    controller.set_armed(True)
+    ed.add_points(ids[:2])
+    click(qtbot, ed.send_button)
+    qtbot.waitUntil(lambda: ed.last_exec_code is not None, timeout=3000)
+    first = row_states(ed)
+    ed.add_points([ids[2]])
+    assert ed.task_key_edit.text() == "1 → 2"
+
+    controller.set_armed(False)
+    click(qtbot, ed.extend_button)
+    assert "Not sent" in ed.result_label.text() and "Disarmed" in ed.result_label.text()
+    after = row_states(ed)
+    assert after[:len(first)] == first and after[len(first):]  # the new rows are there…
+    assert not any(s for _k, _s, s in after[len(first):])  # …and not sent
+    assert ed.task_key_edit.text() == "1 → 2" and ed.targets == [ids[2]]
+    assert len(sent(controller.bridge, 0xAE)) == 1
+
+    controller.set_armed(True)
+    ed.last_exec_code = None
+    click(qtbot, ed.extend_button)
+    qtbot.waitUntil(lambda: ed.last_exec_code is not None, timeout=3000)
+    second = sent(controller.bridge, 0xAE)[1]
+    assert (second["order_id"], second["task_key"]) == (1, 2)  # the refused try counted no key
+    assert all(s for _k, _s, s in row_states(ed))

@@ -131,6 +131,30 @@ def test_a_bad_offset_is_refused_with_its_meaning(qtbot, qr, bridge):
     assert not qr.cancel_button.isEnabled() and qr.send_button.isEnabled()
 
 
+def test_a_packet_the_bridge_refuses_mid_upload_stops_it_and_says_why(qtbot, qr, bridge):
+    """Disarmed after the first packet (the bridge's gate refuses the second): the upload ends
+    FAILED naming the packet and the reason; nothing is shown as acknowledged beyond packet 1."""
+    qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, heading=0, speed=80) for i in range(45)])
+
+    def gate(cmd, body):  # what the controller's arming rule would answer after a disarm
+        return "Disarmed: test" if cmd.code == int(qr.kind) and body["segment_offset"] > 0 else ""
+
+    bridge.set_gate(gate)
+    with qtbot.waitSignal(qr.upload_finished, timeout=15000) as blocker:
+        assert qr.send()
+    result = blocker.args[0]
+    assert result.state is UploadState.FAILED and result.exec_code is None
+    assert "packet 2 of 2 not sent: Disarmed: test" in result.message
+    assert "not sent" in qr.status_label.text() and "Disarmed: test" in qr.log.toPlainText()
+    assert [pk.body["segment_offset"] for pk in bridge.sent if pk.command and pk.command.code == int(qr.kind)] == [0]
+    assert qr.progress.value() == 1 and qr.send_button.isEnabled() and not qr.cancel_button.isEnabled()
+    i18n.set_language("zh")
+    try:
+        assert "Disarmed: test" in qr.status_label.text()  # the reason as the bridge gave it
+    finally:
+        i18n.set_language("en")
+
+
 def test_cancel_stops_the_upload(qtbot, qr, bridge):
     qr.segment_list.segments.replace_all(
         [dict(end_tag_id=1001 + i, heading=0, speed=80) for i in range(200)])

@@ -425,7 +425,8 @@ class OrderEditor(QWidget):
         if built is None:
             return
         key, body = built
-        self.link.request(ORDER, body, "extend" if extend else "order")
+        if not self.link.request(ORDER, body, "extend" if extend else "order"):
+            return  # refused (disarmed …): the reason is on the result line, the draft stays a draft
         self.order.mark_sent(key, extend=extend, map_linked=self._view is not None)
         self.order_sent.emit(body)
         self._refresh()

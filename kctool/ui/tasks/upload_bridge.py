@@ -13,7 +13,8 @@ after it has recorded its exchange.
 Signals:
     packet_sent(int index)                a packet left (first attempt)
     packet_acked(int index, object Progress)
-    finished(object UploadFinished)       done, refused (exec code and meaning), timed out or cancelled
+    finished(object UploadFinished)       done, refused (exec code and meaning), timed out, cancelled,
+                                          or FAILED when the bridge refused a packet (disarmed mid-upload)
     status_changed()                      some `PacketStatus` changed (for a per-packet view)
 """
 
@@ -24,13 +25,15 @@ from typing import Any
 
 from dataclasses import replace
 
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 
 from kctool.errors import KctoolError
 
 from kctool.session.events import Cancelled, ReplyReceived, TimedOut
-from kctool.tasks import PacketAcked, PacketSent, Uploader, UploadFinished
+from kctool.tasks import PacketAcked, PacketSent, Uploader, UploadFinished, UploadState
+from kctool.ui.live_text import Msg, text_of
 from kctool.ui.session_bridge import SessionBridge
+from kctool.ui.tasks.texts import CONTEXT
 
 
 class _BridgeSession:
@@ -120,10 +123,7 @@ class BridgeUpload(QObject):
             try:
                 out = list(step())
             except KctoolError as e:  # the bridge's gate refused a packet (disarmed mid-upload)
-                out = list(self.uploader.cancel(self.bridge.now()))
-                if self.uploader.result is not None:
-                    self.uploader.result = replace(self.uploader.result, message=str(e))
-                    out = [self.uploader.result]
+                out = self._refused(e)
             while self._pending:  # events the bridge emitted while the uploader was inside `step`
                 ev = self._pending.pop(0)
                 out.extend(self.uploader.handle(ev, self.bridge.now()))
@@ -131,6 +131,20 @@ class BridgeUpload(QObject):
             self._busy = False
         for ue in out:
             self._emit(ue)
+
+    def _refused(self, error: KctoolError) -> list:
+        """The bridge refused the next packet (nothing of it left): the upload stops, FAILED,
+        its outcome naming the packet and the bridge's reason."""
+        out = list(self.uploader.cancel(self.bridge.now()))
+        res = self.uploader.result
+        if res is None:
+            return out
+        n = (res.index or 0) + 1
+        text = Msg(CONTEXT, QT_TRANSLATE_NOOP("TaskEditor", "packet {n} of {total} not sent: {why}; upload stopped"),
+                   n=n, total=len(self.uploader.packets), why=text_of(error))
+        self.uploader.state = UploadState.FAILED
+        self.uploader.result = replace(res, state=UploadState.FAILED, text=text)
+        return [self.uploader.result]
 
     def _emit(self, ue) -> None:
         self.status_changed.emit()
