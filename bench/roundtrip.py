@@ -330,20 +330,26 @@ def log_lines(halves: Halves, n: int = 200) -> dict:
 
 
 def python_work(halves: Halves) -> dict:
-    """Per half: hot (blocks of 200, process CPU time), and single calls back to back, after
-    51 ms asleep and after 51 ms of busy spinning (wall time, interleaved). Without writing
-    log lines (cores_not_logging)."""
-    res = {}
+    """Hot: rounds of one block of 200 client halves then one of 200 simulator halves (process
+    CPU time), so both sides of a round met the same machine; min and median per side and of
+    the round's sum (this vCPU's speed moves with its host's other tenants from round to round,
+    1x-2x: the min is the quiet machine). Then single calls back to back, after 51 ms asleep
+    and after 51 ms of busy spinning (wall time, interleaved). Without writing log lines
+    (cores_not_logging)."""
     n = 12 if QUICK else 40
-    for name in ("client", "simulator"):
-        fn = getattr(halves, name)
-        hot = []
-        for _ in range(5 if QUICK else 15):
+    hot: dict[str, list[float]] = {"client": [], "simulator": []}
+    for _ in range(8 if QUICK else 30):
+        for name, times in hot.items():
+            fn = getattr(halves, name)
             t = time.process_time()
             for _ in range(200):
                 fn()
-            hot.append((time.process_time() - t) / 200)
+            times.append((time.process_time() - t) / 200)
             halves.flush()
+    both = [c + s for c, s in zip(hot["client"], hot["simulator"])]
+    res: dict = {"both": {"hot_min_us": min(both) * 1e6, "hot_median_us": statistics.median(both) * 1e6}}
+    for name in ("client", "simulator"):
+        fn = getattr(halves, name)
         single: dict[str, list[float]] = {"back_to_back": [], "after_sleep": [], "after_spin": []}
         for _ in range(n):
             for mode in single:
@@ -357,7 +363,7 @@ def python_work(halves: Halves) -> dict:
                 fn()
                 single[mode].append(time.perf_counter() - t)
                 halves.flush()
-        res[name] = {"hot_min_us": min(hot) * 1e6, "hot_median_us": statistics.median(hot) * 1e6,
+        res[name] = {"hot_min_us": min(hot[name]) * 1e6, "hot_median_us": statistics.median(hot[name]) * 1e6,
                      **{f"{mode}_median_us": statistics.median(xs) * 1e6 for mode, xs in single.items()}}
     return res
 
@@ -520,7 +526,8 @@ def print_breakdown(res: dict) -> None:
     print(f"    {'idle pacing costs the raw echo itself (paced − back-to-back)':<58} "
           f"{paced['baseline']['median_ms'] - b2b['baseline']['median_ms']:+.3f}  (in the baseline)")
     print("  the same Python in process, sans-I/O (µs, median per call):")
-    for side, w in res["python_work"].items():
+    for side in ("client", "simulator"):
+        w = res["python_work"][side]
         print(f"    {side:<10} back to back {w['back_to_back_median_us']:6.1f}   after 51 ms asleep "
               f"{w['after_sleep_median_us']:6.1f}   after 51 ms busy spinning {w['after_spin_median_us']:6.1f}")
     print("  after 51 ms asleep, piece by piece (µs, median; a timer per piece):")
@@ -529,7 +536,7 @@ def print_breakdown(res: dict) -> None:
         for label, us in pieces.items():
             if label != "whole":
                 print(f"      {label:<52} {us:6.1f}")
-    work = res["python_work"].values()
+    work = [res["python_work"][side] for side in ("client", "simulator")]
     spin = sum(w["after_spin_median_us"] for w in work)
     sleep = sum(w["after_sleep_median_us"] for w in work)
     hot = sum(w["back_to_back_median_us"] for w in work)
@@ -611,13 +618,14 @@ def report(res: dict) -> None:
           f"{u['ratio_to_raw']:16.3f}×  ≤ {GOAL_UPLOAD}× the raw client's upload  "
           f"{verdict(u['ratio_to_raw'] <= GOAL_UPLOAD)}")
     work = res["python_work"]
-    total_hot = work["client"]["hot_min_us"] + work["simulator"]["hot_min_us"]
+    both = work["both"]
     for side in ("client", "simulator"):
         w = work[side]
         print(f"{'Python per exchange, ' + side:<42} {w['hot_min_us']:8.1f}/{w['hot_median_us']:.1f}µs "
               f"{'':>17} {w['after_sleep_median_us']:14.1f}µs  hot min/median; after 51 ms asleep (right)")
-    print(f"{'Python per exchange, both sides (hot)':<42} {total_hot:15.1f}µs {'':>17} {'':>17}  "
-          f"≤ {GOAL_WORK_US} µs (half the 51 µs of issue 18)  {verdict(total_hot <= GOAL_WORK_US)}")
+    print(f"{'Python per exchange, both sides (hot)':<42} {both['hot_min_us']:8.1f}/{both['hot_median_us']:.1f}µs "
+          f"{'':>17} {'':>17}  ≤ {GOAL_WORK_US} µs (half the 51 µs of issue 18), min of rounds  "
+          f"{verdict(both['hot_min_us'] <= GOAL_WORK_US)}")
     for side, lg in res["log_lines"].items():
         print(f"{'  + its log lines, ' + side:<42} {lg['us_per_exchange']:15.1f}µs {'':>17} {'':>17}  "
               f"{lg['lines_per_exchange']:.0f} line(s) to the log file, written after the I/O (reported)")

@@ -10,11 +10,11 @@ Counts, sizes and reserved bytes are left out (the codec derives them).
 
 from __future__ import annotations
 
-import copy
 from functools import lru_cache
 from typing import Any
 
 from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case, schema_of
+from kctool.protocol.values import copy_values
 
 
 def field_default(f: FieldInfo, scope: tuple | None = None) -> Any:
@@ -40,7 +40,7 @@ def field_default(f: FieldInfo, scope: tuple | None = None) -> Any:
 
 def default_body(layout) -> dict:
     """The default body of a struct layout (a fresh copy each call)."""
-    return copy.deepcopy(_default_body(layout))
+    return copy_values(_default_body(layout))
 
 
 @lru_cache(maxsize=None)
@@ -89,7 +89,7 @@ def carry_over(old: Any, case: StructInfo | None, scope: tuple | None) -> Any:
     if isinstance(old, dict):
         for f in case.fields:
             if f.settable and f.name in old and _same_kind(old[f.name], new.get(f.name)):
-                new[f.name] = copy.deepcopy(old[f.name])
+                new[f.name] = copy_values(old[f.name])
     return new
 
 

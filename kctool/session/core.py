@@ -291,15 +291,15 @@ class Session:
         return min(times) if times else None
 
     def handle_timer(self, now: float) -> None:
-        for ex_id, deadline in list(self._deadlines.items()):
-            if deadline <= now:
+        deadlines = self._deadlines
+        if deadlines:  # (empty ones cost nothing: a timer is often only a pacing slot)
+            for ex_id in [ex_id for ex_id, deadline in deadlines.items() if deadline <= now]:
                 self._expire(ex_id, now)
-        for sub in list(self._subs.values()):
-            if not sub.active:
-                continue
-            if now >= sub.renew_at:
-                self._events.append(SubscriptionChanged(sub, "renewing"))
-                self._send_subscription(sub, now)
+        if self._subs:
+            for sub in list(self._subs.values()):
+                if sub.active and now >= sub.renew_at:
+                    self._events.append(SubscriptionChanged(sub, "renewing"))
+                    self._send_subscription(sub, now)
         recent = self._recent
         while recent:  # oldest first (see _remember): stop at the first one still remembered
             key = next(iter(recent))

@@ -7,7 +7,6 @@ classes above it, so the list does not build its owner to count itself.
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -15,6 +14,7 @@ from typing import Any
 from kctool import protocol as p
 from kctool.errors import LocalProtocolError
 from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
+from kctool.protocol.values import copy_values
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import PACKET_LIMIT, TaskKind, spec_of
 from kctool.tasks.records import encode_record
@@ -31,7 +31,7 @@ class Totals:
 def task_header(kind: TaskKind, params: Mapping[str, Any], segments: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
     """The header fields every packet of a task carries (per-packet ones excluded)."""
     spec = spec_of(kind)
-    out = {k: copy.deepcopy(params.get(k, spec.defaults.get(k))) for k in spec.params}
+    out = {k: copy_values(params.get(k, spec.defaults.get(k))) for k in spec.params}
     if "angle_limit" in out:
         limit = out["angle_limit"] or 0
         if out.get("angle_limit_enabled") is None:
@@ -110,9 +110,9 @@ def plan(kind: TaskKind, header: dict[str, Any], segs: list[dict], tags: list[di
                 fixed=fixed, limit=PACKET_LIMIT), index=start, field="actions")
         chunk = segs[start:start + count]
         if kind is TaskKind.SPLICE_QR:
-            body = {**copy.deepcopy(header), "path_sequence": first_path_sequence + len(out), "segments": chunk}
+            body = {**copy_values(header), "path_sequence": first_path_sequence + len(out), "segments": chunk}
         else:
-            body = {**copy.deepcopy(header), "segment_offset": start, "segments": chunk}
+            body = {**copy_values(header), "segment_offset": start, "segments": chunk}
         out.append((body, size))
         start += count
     return out

@@ -7,7 +7,6 @@ after each `LocalProtocolError`, puts that field back to its default and tries a
 
 from __future__ import annotations
 
-import copy
 from typing import Any
 
 import construct as cs
@@ -16,6 +15,7 @@ from kctool.errors import LocalProtocolError
 from kctool.protocol.layouts import encode_layout
 from kctool.protocol.schema import schema_of
 from kctool.protocol.text import QT_TRANSLATE_NOOP, Text
+from kctool.protocol.values import copy_values
 from kctool.tasks.kinds import default_record
 
 #: counts and sizes the codec derives; accepted in a record (decoded packets carry them) and ignored
@@ -37,7 +37,7 @@ def record_problems(layout: cs.Struct, record: Any, *, limit: int = 32) -> list[
     """Every field of `record` the codec refuses, each as its LocalProtocolError (`.field` set)."""
     if not isinstance(record, dict):
         return [LocalProtocolError(_not_a_mapping(record))]
-    work = copy.deepcopy(record)
+    work = copy_values(record)
     defaults = default_record(layout)
     out: list[LocalProtocolError] = []
     for _ in range(limit):
@@ -50,7 +50,7 @@ def record_problems(layout: cs.Struct, record: Any, *, limit: int = 32) -> list[
             if top is None or top not in work:
                 break  # nothing we can reset: report what we have
             if top in defaults:
-                work[top] = copy.deepcopy(defaults[top])
+                work[top] = copy_values(defaults[top])
             else:
                 del work[top]  # an unknown name, or a count
     order = {f.name: i for i, f in enumerate(schema_of(layout).fields)}

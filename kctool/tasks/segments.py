@@ -13,7 +13,6 @@ uses that instead of re-reading the list.
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Callable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from typing import Any
@@ -22,6 +21,7 @@ import construct as cs
 
 from kctool.errors import LocalProtocolError
 from kctool.protocol.text import QT_TRANSLATE_NOOP, Text, text_of
+from kctool.protocol.values import copy_values
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import TaskKind, default_record, spec_of
 from kctool.tasks.packets import Totals, task_header, totals
@@ -62,13 +62,13 @@ class SegmentList:
 
     def __getitem__(self, index: int) -> dict[str, Any]:
         """A copy of the segment at `index`: edit it and `update` it back."""
-        return copy.deepcopy(self._items[self._index(index)])
+        return copy_values(self._items[self._index(index)])
 
     def __iter__(self) -> Iterator[dict[str, Any]]:
-        return (copy.deepcopy(s) for s in self._items)
+        return (copy_values(s) for s in self._items)
 
     def to_list(self) -> list[dict[str, Any]]:
-        return copy.deepcopy(self._items)
+        return copy_values(self._items)
 
     def new(self, **fields: Any) -> dict[str, Any]:
         """A fresh segment at the defaults, with `fields` filled in (not stored)."""
@@ -90,7 +90,7 @@ class SegmentList:
     def update(self, index: int, segment: Mapping[str, Any] | None = None, **changes: Any) -> None:
         """Replace the segment at `index` (when `segment` is given) and/or change some fields."""
         i = self._index(index)
-        rec = dict(segment) if segment is not None else copy.deepcopy(self._items[i])
+        rec = dict(segment) if segment is not None else copy_values(self._items[i])
         for k, v in changes.items():  # a bit field given in part keeps its other bits
             rec[k] = {**rec[k], **v} if isinstance(v, dict) and isinstance(rec.get(k), dict) else v
         self._items[i] = self._accept(self._complete(rec), i)
@@ -121,7 +121,7 @@ class SegmentList:
         """Insert a copy right after `index`; returns the copy's index. (Two equal segments in a
         row will not run on a QR vehicle — `check_task` says so — so edit the copy.)"""
         i = self._index(index)
-        return self.insert(i + 1, copy.deepcopy(self._items[i]))
+        return self.insert(i + 1, copy_values(self._items[i]))
 
     def replace_all(self, items: Iterable[Mapping[str, Any]]) -> None:
         """Load a whole list at once (file import); all or nothing."""
@@ -173,12 +173,12 @@ class SegmentList:
             raise TaskError(Text("kctool.tasks", QT_TRANSLATE_NOOP("kctool.tasks", "a segment is a mapping of field names to values, not {type}"),
                                  type=type(given).__name__))
         rec = default_record(self.layout)
-        for k, v in copy.deepcopy(dict(given)).items():
+        for k, v in copy_values(dict(given)).items():
             rec[k] = {**rec[k], **v} if isinstance(v, dict) and isinstance(rec.get(k), dict) else v
         return rec
 
     def _accept(self, rec: Mapping[str, Any], index: int) -> dict[str, Any]:
-        rec = copy.deepcopy(dict(rec))
+        rec = copy_values(dict(rec))
         if self.check:
             try:
                 encode_record(self.layout, rec)

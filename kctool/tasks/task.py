@@ -17,11 +17,11 @@ packet sits in the task, are derived here and never typed by the user:
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from kctool.protocol.values import copy_values
 from kctool.tasks.errors import TaskError
 from kctool.tasks.kinds import TaskKind, resolve_kind, spec_of
 from kctool.tasks.packets import Totals, task_header, totals
@@ -88,7 +88,7 @@ class Task:
 
     def header(self) -> dict[str, Any]:
         """The header fields every packet of this task carries (per-packet ones excluded)."""
-        return task_header(self.kind, self.params, self.segments.to_list())
+        return task_header(self.kind, self.params, self.segments)  # reads its length and last segment: no copy
 
     def totals(self) -> Totals:
         """Segments, packets and data-area bytes per packet; zeros for an empty task."""
@@ -97,4 +97,4 @@ class Task:
 
     def copy(self) -> "Task":
         return Task.new(self.kind, self.segments.to_list(),
-                        self.tagmarks.to_list() if self.tagmarks is not None else (), **copy.deepcopy(self.params))
+                        self.tagmarks.to_list() if self.tagmarks is not None else (), **copy_values(self.params))
