@@ -91,11 +91,15 @@ class LineLeg(Leg):
 
 
 def line_leg(x0: float, y0: float, x1: float, y1: float, speed: float, *, heading: float | None = None,
-             **kw) -> LineLeg:
+             end_heading: float | None = None, start_id: int = 0, end_id: int = 0, path_id: int = 0,
+             tag: dict | None = None, posture_offset: float = 0.0) -> LineLeg:
+    """A straight leg; one of no length turns on the spot to `end_heading`. (One positional
+    call into the dataclass: a long QR task's last packet builds thousands before its reply.)"""
     length = math.hypot(x1 - x0, y1 - y0)
     if heading is None and length < 1e-9:
-        heading = kw.pop("end_heading", None) or 0.0
-    return LineLeg(length=length, speed=speed, x0=x0, y0=y0, x1=x1, y1=y1, heading=heading, **kw)
+        heading, end_heading = end_heading or 0.0, None
+    return LineLeg(length, speed, start_id, end_id, path_id, {} if tag is None else tag, x0, y0, x1, y1, heading,
+                   posture_offset, end_heading)
 
 
 class Drive:

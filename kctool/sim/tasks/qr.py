@@ -47,22 +47,25 @@ class QrTask(DriveTask):
 
     # -- building ----------------------------------------------------------------------------
     def add_segments(self, segments: list[dict], path_sequence: int = 0) -> None:
+        """One straight leg per segment (a long task's last packet builds thousands at once,
+        before its reply: lookups bound once)."""
         site = self.vehicle.site
+        by_tag, default_speed = site.points_by_tag, site.default_speed()
+        radians = math.radians
         x0, y0, h0, point0 = self._end
         legs: list[Leg] = []
         for seg in segments:
-            tag = int(seg.get("end_tag_id", 0))
-            p = site.points_by_tag.get(tag)
+            get = seg.get
+            p = by_tag.get(int(get("end_tag_id", 0)))
             if p is not None:
                 x1, y1, point1 = p.x, p.y, p.id
             else:  # a tag the map does not know: drive the offsets, on no map point
-                x1, y1, point1 = x0 + seg.get("dx", 0) / 1000.0, y0 + seg.get("dy", 0) / 1000.0, 0
-            speed = seg.get("speed", 0) / 100.0 or site.default_speed()
-            end_h = wrap(math.radians(seg.get("heading", 0) / 10.0))
-            leg = line_leg(x0, y0, x1, y1, speed, end_heading=end_h, start_id=point0, end_id=point1,
-                           path_id=int(seg.get("segment_id", 0)),
-                           tag={"segment": seg, "path_sequence": path_sequence})
-            legs.append(leg)
+                x1, y1, point1 = x0 + get("dx", 0) / 1000.0, y0 + get("dy", 0) / 1000.0, 0
+            speed = get("speed", 0) / 100.0 or default_speed
+            end_h = wrap(radians(get("heading", 0) / 10.0))
+            legs.append(line_leg(x0, y0, x1, y1, speed, end_heading=end_h, start_id=point0, end_id=point1,
+                                 path_id=int(get("segment_id", 0)),
+                                 tag={"segment": seg, "path_sequence": path_sequence}))
             x0, y0, h0, point0 = x1, y1, end_h, point1
         self._end = (x0, y0, h0, point0)
         self.drive.extend(legs)
