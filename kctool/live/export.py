@@ -15,7 +15,6 @@ from pathlib import Path
 import numpy as np
 
 from kctool.fileio import atomic_write_bytes
-from kctool.fileio import atomic_write_bytes
 from kctool.live.series import Series
 
 BOM = "\ufeff"

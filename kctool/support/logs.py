@@ -1,7 +1,7 @@
 """The rotating log file, faulthandler, and frozen-app safe standard streams.
 
 `setup_logging()` is called once at start by the GUI and the CLI: a `RotatingFileHandler` in
-the user log folder (`paths.log_dir()`, 1 MiB × 5 files) at DEBUG level — the session's
+the user log folder (`paths.log_dir()`, 4 MiB × 11 files) at DEBUG level — the session's
 exchanges (logger ``kctool.session``) and every warning and error — plus, when asked, a console
 handler on stderr at the level of ``-v``/``-vv``. `faulthandler` writes a hard crash's Python
 stacks to ``faults.log`` in the same folder (a windowed build has no stderr to write them to).
@@ -23,8 +23,10 @@ from kctool.support import paths
 
 LOG_NAME = "kctool.log"
 FAULT_NAME = "faults.log"
-MAX_BYTES = 1024 * 1024
-BACKUPS = 5
+#: a 20 Hz poll logs ~20 KB/s (two lines of hex per exchange): 4 MiB × 11 files keep the last
+#: ~35 minutes of such a session, an hour or more of clicking through commands
+MAX_BYTES = 4 * 1024 * 1024
+BACKUPS = 10
 FORMAT = "%(asctime)s %(name)s %(levelname)s %(message)s"
 
 _state: dict[str, object] = {}

@@ -136,6 +136,35 @@ print(path, faulthandler.is_enabled())
     assert (tmp_path / "logs" / "faults.log").exists()
 
 
+def test_the_rotated_log_keeps_half_an_hour_of_20_hz_polling(tmp_path):
+    """What the engineer reproducing a fault can still read: the log's capacity over what a
+    0x17 poll really writes per exchange (the session's sent and reply lines, the simulator's)."""
+    code = """
+from kctool.support.logs import setup_logging, log_file
+from kctool.sim import SimConfig, SimServer
+from kctool.session.profile import ConnectionProfile
+from kctool.transport.blocking import BlockingClient
+path = setup_logging()
+server = SimServer(SimConfig(ready=True), host="127.0.0.1", ports=[0]).start()
+try:
+    with BlockingClient(ConnectionProfile.single("127.0.0.1", server.addresses[0][1])) as c:
+        for ex in c.poll(0x17, interval=0.05, count=40):
+            assert ex.reply.exec_code == 0
+finally:
+    server.stop()
+print(path)
+"""
+    from kctool.support import logs
+
+    p = _run(code, tmp_path)
+    assert p.returncode == 0, p.stderr
+    text = Path(p.stdout.strip()).read_text(encoding="utf-8")
+    assert text.count("reply to 0x17") == 40
+    per_exchange = len(text.encode("utf-8")) / 40
+    minutes = logs.MAX_BYTES * (logs.BACKUPS + 1) / (per_exchange * 20) / 60
+    assert minutes >= 30, f"{per_exchange:.0f} B per exchange: the log keeps {minutes:.1f} min at 20 Hz"
+
+
 def test_rotation_is_configured(tmp_path, monkeypatch):
     import logging.handlers
 

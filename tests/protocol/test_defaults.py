@@ -7,7 +7,6 @@ import pytest
 from kctool import protocol as p
 from kctool.protocol.commands.qr import QrActionLandmark, SpliceLandmark
 from kctool.protocol.defaults import default_body, element_default
-from kctool.protocol.schema import schema_of
 from kctool.tasks.kinds import TaskKind, default_record, spec_of
 
 REQUESTS = [c for c in p.REGISTRY if c.request is not None]

@@ -13,7 +13,6 @@ from PySide6.QtWidgets import (
 )
 
 from kctool.protocol import REGISTRY
-from kctool.resources import resource_path
 from kctool.ui import i18n
 from kctool.ui.workspaces import WORKSPACES
 
