@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
-from kctool.errors import InputFileError
+from kctool.fileio import read_json
 from kctool.protocol import REGISTRY
 from kctool.protocol.registry import Command
 
@@ -26,10 +25,6 @@ def task_packets(doc: dict[str, Any], *, path: str | None = None) -> tuple[Comma
 
 
 def load_task_packets(path: Path) -> tuple[Command, list[dict[str, Any]]]:
-    try:
-        doc = json.loads(path.read_text(encoding="utf-8-sig"))
-    except OSError as exc:
-        raise InputFileError(f"cannot read it: {exc.strerror or exc}", path=str(path)) from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InputFileError(f"not JSON: {exc}", path=str(path)) from None
-    return task_packets(doc, path=str(path))
+    """The packets of a saved task or order file; InputFileError for anything else a file can
+    hold (unreadable, too big, not text, not JSON, nested too deep: `fileio.read_json`)."""
+    return task_packets(read_json(path), path=str(path))

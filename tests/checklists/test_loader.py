@@ -143,6 +143,18 @@ def test_task_files_and_presets_are_checked(write, tmp_path):
     assert cl.steps[0].command.code == 0x16
 
 
+@pytest.mark.parametrize(("content", "reason"), [
+    (b"[" * 100_000 + b"]" * 100_000, "nested deeper than"),
+    (b'{"format": "kctool-task",', "not JSON: Expecting"),
+    (b"\xff\xfe\x00\xd8", "not UTF-16"),
+    (b"", "the file is empty"),
+])
+def test_a_hostile_task_file_is_a_problem_of_its_step_not_a_crash(write, content, reason):
+    write("t.json", "").write_bytes(content)
+    err, _ = problems(write, HEAD + "  - send: run_status\n  - task: t.json\n")
+    assert err.problems[0].line == 4 and "task file t.json" in str(err) and reason in str(err)
+
+
 def test_variables_in_conditions_are_checked_too(write):
     err, _ = problems(write, HEAD + "  - send: position\n    save: {px: x}\n  - send: run_status\n"
                       "    expect:\n      x: {approx: '${pxx}', tol: 0.1}\n")
