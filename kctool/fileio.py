@@ -175,15 +175,16 @@ def decode_text(data: bytes, *, path: str | None = None) -> str:
     """UTF-8 text (a byte-order mark, UTF-8/16/32, is honoured and dropped); else InputFileError."""
     from kctool.errors import InputFileError
 
-    encoding = "utf-8"
+    encoding, skip = "utf-8", 0
     for bom, enc in _BOMS:
         if data.startswith(bom):
-            data, encoding = data[len(bom):], enc
+            encoding, skip = enc, len(bom)
             break
     try:
-        return data.decode(encoding)
-    except UnicodeDecodeError as exc:
-        raise InputFileError(f"not {encoding.upper()} text (byte {exc.start} is 0x{data[exc.start]:02X}); "
+        return data[skip:].decode(encoding)
+    except UnicodeDecodeError as exc:  # the offset in the file, its byte-order mark counted
+        at = exc.start + skip
+        raise InputFileError(f"not {encoding.upper()} text (byte {at} is 0x{data[at]:02X}); "
                              "save it as UTF-8", path=path) from None
 
 

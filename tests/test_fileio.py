@@ -99,6 +99,7 @@ def test_clean_leftovers_removes_only_old_temp_files_of_ours(tmp_path):
     (b"[" * 200_000, "deeper"),  # the decoder recurses before it sees the end
     (b'{"a": ' + b"1" * 6000 + b"}", "thousands of digits"),
     (b"\xff\xfe\xfa", "not UTF-16-LE"),
+    (b'\xff\xfe{\x00}\x00\x00\xd8', "not UTF-16-LE text (byte 6 is 0x00)"),  # offset in the file, its BOM counted
     (b"caf\xe9", "not UTF-8"),
 ])
 def test_read_json_refuses_with_a_sentence(tmp_path, data, says):

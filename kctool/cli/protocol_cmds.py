@@ -6,10 +6,10 @@ import argparse
 import json
 import re
 import sys
-from pathlib import Path
 from typing import Any
 
 from kctool.errors import InputFileError, LocalProtocolError
+from kctool.fileio import loads_json, read_json
 from kctool.protocol import REGISTRY, SPEC_AUTH_CODE, decode, encode_reply, encode_request
 from kctool.protocol.diagnostics import Severity
 from kctool.protocol.explain import explain_text
@@ -91,15 +91,8 @@ def build_body(command, message_type: int, sets: list[str], from_json_path: str 
     layout = command.layout(message_type)
     body: dict = {}
     if from_json_path:
-        path = Path(from_json_path)
-        try:
-            text = sys.stdin.read() if from_json_path == "-" else path.read_text(encoding="utf-8")
-            loaded = json.loads(text)
-        except OSError as exc:
-            raise InputFileError(f"cannot read: {exc.strerror}", path=from_json_path) from None
-        except json.JSONDecodeError as exc:
-            raise InputFileError(f"not JSON: {exc.msg} (column {exc.colno})", path=from_json_path,
-                                 line=exc.lineno) from None
+        # InputFileError only, whatever the file holds (unreadable, not text, not JSON, too deep)
+        loaded = loads_json(sys.stdin.read(), path="-") if from_json_path == "-" else read_json(from_json_path)
         if isinstance(loaded, dict) and "body" in loaded and ("header" in loaded or "command" in loaded):
             loaded = loaded["body"]  # a `kctool decode --json` document
         if not isinstance(loaded, dict):

@@ -36,6 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from kctool.errors import InputFileError
+from kctool.fileio import loads_json
 from kctool.protocol import types as T
 from kctool.protocol.commands import variables as V
 from kctool.resources import resource_path
@@ -142,7 +143,7 @@ def _csv_value(typ: str, text: str) -> Any:
         return text
     try:
         return json.loads(text.lower() if text.lower() in ("true", "false") else text)
-    except json.JSONDecodeError:
+    except (ValueError, RecursionError):  # not JSON, a number of thousands of digits, nested 100k deep
         return text  # _make names the type it does not fit
 
 
@@ -188,10 +189,7 @@ class VariableTable:
     @classmethod
     def from_json(cls, text: str, *, path: str | None = None) -> VariableTable:
         """Parse a JSON variables file; raises InputFileError naming the file, line and entry."""
-        try:
-            doc = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise InputFileError(f"not JSON: {exc.msg}", path=path, line=exc.lineno) from None
+        doc = loads_json(text, path=path)  # InputFileError only, whatever the text (syntax, depth)
         entries = doc.get("variables") if isinstance(doc, dict) else doc
         if not isinstance(entries, list):
             raise InputFileError('expected {"variables": [ … ]}', path=path)
@@ -206,9 +204,16 @@ class VariableTable:
     @classmethod
     def from_csv(cls, text: str, *, path: str | None = None) -> VariableTable:
         """Parse a CSV variables file (header ``name,type,size,value``); errors name the line."""
-        rows = list(csv.reader(io.StringIO(text.lstrip("\ufeff"))))
-        lines = [(n + 1, r) for n, r in enumerate(rows) if r and any(c.strip() for c in r)
-                 and not r[0].lstrip().startswith("#")]
+        reader = csv.reader(io.StringIO(text.lstrip("\ufeff")))
+        lines: list[tuple[int, list[str]]] = []  # (the file line a row starts on, its cells)
+        start = 1
+        try:
+            for r in reader:
+                if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#"):
+                    lines.append((start, r))
+                start = reader.line_num + 1
+        except csv.Error as exc:  # a cell past the csv module's limit, a NUL byte …
+            raise InputFileError(f"not a CSV table: {exc}", path=path, line=reader.line_num or 1) from None
         if not lines:
             raise InputFileError("empty: expected a header row name,type,size,value", path=path)
         head_line, head = lines[0]

@@ -3,7 +3,8 @@ file error on a hostile file, and a bad file among good ones is listed and skipp
 
 The hostile set: 27 preset variants (garbage, wrong types, huge numbers, nesting 100,000 deep,
 byte-order marks, wrong encodings, empty …) fed to the preset store, and the same bytes fed to
-the task / order / CSV readers, the checklist reader and the simulator's variable table.
+the task / order / CSV readers, a checklist's task step, the simulator's variable table (JSON
+and CSV) and `kctool encode --from-json`.
 """
 
 from __future__ import annotations
@@ -100,19 +101,24 @@ def test_scan_lists_bad_files_and_loads_the_rest(tmp_path):
     assert all(isinstance(e, KctoolError) for e in problems)
 
 
+def _as(suffix: str, read):  # noqa: ANN001, ANN202 - a reader that goes by the file's suffix
+    def _read(path: Path):  # noqa: ANN202
+        return read(path.replace(path.with_suffix(suffix)))
+    return _read
+
+
 def _readers():
+    from kctool.checklists.tasks import load_task_packets
+    from kctool.cli.protocol_cmds import build_body
+    from kctool.protocol import REGISTRY, REQUEST
+    from kctool.sim.variables import VariableTable
     from kctool.tasks.csvfile import read_segments_csv
     from kctool.tasks.jsonfile import load_order, load_task
 
-    out = {"task": load_task, "order": load_order, "csv": lambda p: read_segments_csv(0xF5, p)}
-    try:
-        from kctool.checklists import tasks as checklist_tasks
-
-        if hasattr(checklist_tasks, "load_task_file"):
-            out["checklist task"] = checklist_tasks.load_task_file
-    except ImportError:  # pragma: no cover
-        pass
-    return out
+    return {"task": load_task, "order": load_order, "csv": lambda p: read_segments_csv(0xF5, p),
+            "checklist task": load_task_packets,
+            "variables (json)": _as(".json", VariableTable.load), "variables (csv)": _as(".csv", VariableTable.load),
+            "encode --from-json": lambda p: build_body(REGISTRY.get(0x16), REQUEST, [], str(p))}
 
 
 @pytest.mark.parametrize("reader", sorted(_readers()))

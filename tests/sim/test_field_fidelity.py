@@ -141,6 +141,18 @@ def _write(tmp_path, name: str, text: str):
     return path
 
 
+def test_a_csv_error_names_the_line_its_row_starts_on(tmp_path):
+    """A quoted cell may span lines: the row after it is found on its file line, not its row count."""
+    text = 'name,type,size,value\n# a comment\nA,STRING[16],,"two\nlines"\nB,U99,,0\n'
+    with pytest.raises(InputFileError) as e:
+        VariableTable.load(_write(tmp_path, "m.csv", text))
+    assert ":5:" in str(e.value) and "U99" in str(e.value)
+    huge = _write(tmp_path, "h.csv", "name,type,size,value\nA,U8,,1\nB,U8,,\"" + "x" * 200_000 + '"\n')
+    with pytest.raises(InputFileError) as e:
+        VariableTable.load(huge)
+    assert f"{huge}:3: not a CSV table: field larger than field limit" in str(e.value)
+
+
 def test_csv_and_json_errors_name_file_and_line(tmp_path):
     bad = _write(tmp_path, "v.csv", "name,type,size,value\nA,U8,,1\nB,U99,,0\n")
     with pytest.raises(InputFileError) as e:
