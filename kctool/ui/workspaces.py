@@ -51,10 +51,12 @@ DEFAULTS: dict[str, Layout] = {
                     ((L, ("tasks", "checklists")), (R, ("map",))), widths={"tasks": 0.64}),
     "traffic": Layout(QT_TRANSLATE_NOOP("Workspaces", "Traffic"), False,
                       ((L, ("traffic_log",)),)),
-    # a run beside the form its steps open ("send this by hand") and the vehicle on the map
+    # a run beside the form its steps open ("send this by hand") and the vehicle on the map: the
+    # run the window's full height at the left (under the workbench, whose minimum height wins,
+    # the list kept 2-5 rows at 1280×720), the workbench stacked between it and the map
     "checklists": Layout(QT_TRANSLATE_NOOP("Workspaces", "Checklists"), True,
-                         ((B, ("checklists",)), (R, ("map",))),
-                         widths={"map": 0.34}, heights={"checklists": 0.42}),
+                         ((L, ("checklists",)), (R, ("map",))),
+                         widths={"checklists": 0.38, "map": 0.27}, compact=True),
 }
 #: docks added by other parts, and the workspace they belong to
 DOCK_HOME = {"plots": "drive", "events": "drive", "checklists": "tasks"}

@@ -267,3 +267,36 @@ def test_the_other_task_tabs_do_not_scroll_sideways(qtbot, lang, laptop_app):
         qtbot.wait(30)
         area = tabs.currentWidget()
         assert not area.horizontalScrollBar().isVisible(), (lang, tabs.tabText(i))
+
+
+def whole_rows_shown(tree) -> int:
+    """Rows of a uniform-row tree its viewport shows whole: the viewport's height over the row's."""
+    return tree.viewport().height() // tree.visualItemRect(tree.topLevelItem(0)).height()
+
+
+def test_the_checklists_workspace_shows_eight_steps_and_the_run_buttons(qtbot, lang, laptop_app):
+    """A run on a 13-inch laptop: ≥ 8 steps of the list, Run / Run from here / Step / Stop and
+    Save report… on screen without scrolling; the details, the form's Send and the map beside."""
+    from kctool.resources import resource_path
+
+    window, controller = laptop_app
+    window.workspaces.switch("checklists")
+    window.reset_layout()
+    dock = docks_of(controller).checklists
+    assert dock.open_file(resource_path("checklists", "first-drive.yaml"))
+    qtbot.wait(50)
+    tree = dock.tree
+    assert tree.topLevelItemCount() >= 8
+    assert whole_rows_shown(tree) >= 8, (lang, tree.viewport().height(), tree.visualItemRect(tree.topLevelItem(0)))
+    for i in range(8):  # the first eight rows whole inside the viewport, nothing scrolled
+        assert tree.viewport().rect().contains(tree.visualItemRect(tree.topLevelItem(i))), (lang, i)
+    assert tree.verticalScrollBar().value() == 0 and not tree.horizontalScrollBar().isVisible(), lang
+    for b in (dock.run_button, dock.from_here_button, dock.step_button, dock.stop_button, dock.report_button,
+              dock.open_button, dock.reload_button):
+        assert in_window(window, b) and b.width() >= b.minimumSizeHint().width(), (lang, b.text(), b.width())
+    row_h = tree.visualItemRect(tree.topLevelItem(0)).height()
+    assert dock.details.isVisible() and dock.details.viewport().height() >= 5 * row_h, lang
+    wb = window.workbench
+    assert in_window(window, wb.send_button) and in_window(window, wb.reply_panel.banner), lang
+    map_dock = window.docks["map"]
+    assert map_dock.isVisible() and map_dock.widget().view.width() >= 300, (lang, map_dock.width())

@@ -16,7 +16,7 @@ from pathlib import Path
 from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import (
-    QFileDialog, QFrame, QHBoxLayout, QHeaderView, QLabel, QLineEdit, QPushButton, QSplitter, QTextBrowser,
+    QBoxLayout, QFileDialog, QFrame, QHBoxLayout, QHeaderView, QLabel, QLineEdit, QPushButton, QSplitter, QTextBrowser,
     QToolButton, QTreeWidget, QTreeWidgetItem, QVBoxLayout, QWidget,
 )
 
@@ -27,6 +27,7 @@ from kctool.checklists.variables import names_in, request_body, substitute
 from kctool.errors import KctoolError
 from kctool.ui import i18n
 from kctool.ui.checklists.driver import ChecklistDriver
+from kctool.ui.checklists.shape import DockShape
 from kctool.ui.live_text import Msg, qt_translate, render
 
 COL_NUMBER, COL_STEP, COL_STATE, COL_TIME, COL_RESULT = range(5)
@@ -36,6 +37,7 @@ STATE_COLOURS = {StepState.PASSED: "#2e7d32", StepState.FAILED: "#c62828", StepS
 
 class ChecklistDock(QWidget):
     message = Signal(object)  # a live_text.Msg (shown again in a new language) or plain text
+    RESULT_ROOM = 90  # px the Result column keeps at least (its text whole in the tooltip and details)
 
     def __init__(self, window, controller, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -58,12 +60,13 @@ class ChecklistDock(QWidget):
         lay.addLayout(top)
         lay.addWidget(self.prompt)
         lay.addWidget(split, 1)
+        self.shape = DockShape(self, top, split)
         window.stop_requested.connect(self.on_window_stop_requested)
         controller.profile_changed.connect(self.on_controller_profile_changed)
         i18n.language().changed.connect(self.retranslate)
         self.retranslate()
 
-    def _build_buttons(self) -> QHBoxLayout:
+    def _build_buttons(self) -> QBoxLayout:
         self.title = QLabel()
         self.title.setWordWrap(True)
         self.open_button, self.reload_button = QToolButton(), QToolButton()
@@ -76,13 +79,19 @@ class ChecklistDock(QWidget):
                         (self.step_button, self.on_step_button_clicked), (self.stop_button, self.on_stop_button_clicked),
                         (self.report_button, self.on_report_button_clicked)):
             b.clicked.connect(slot)
-        top = QHBoxLayout()  # one row: a bottom dock has width to spare, not height
+        # the run buttons, then the title and the file buttons: one row in a bottom dock (width to
+        # spare, not height), two rows at a side (DockShape)
+        run_row, file_row = QHBoxLayout(), QHBoxLayout()
         for b in (self.run_button, self.from_here_button, self.step_button, self.stop_button):
-            top.addWidget(b)
-        top.addSpacing(8)
-        top.addWidget(self.title, 1)
+            run_row.addWidget(b)
+        run_row.addStretch(0)
+        file_row.addWidget(self.title, 1)
         for b in (self.report_button, self.open_button, self.reload_button):
-            top.addWidget(b)
+            file_row.addWidget(b)
+        top = QBoxLayout(QBoxLayout.Direction.LeftToRight)
+        top.addLayout(run_row)
+        top.addSpacing(8)
+        top.addLayout(file_row, 1)
         return top
 
     def _build_list(self) -> QSplitter:
@@ -97,7 +106,7 @@ class ChecklistDock(QWidget):
         self.tree.currentItemChanged.connect(self.on_tree_currentItemChanged)
         self.details = QTextBrowser()
         self.details.setOpenLinks(False)
-        split = QSplitter(Qt.Orientation.Horizontal)  # a bottom dock is wide: list | details
+        split = QSplitter(Qt.Orientation.Horizontal)  # list | details, or stacked at a side (DockShape)
         split.addWidget(self.tree)
         split.addWidget(self.details)
         split.setStretchFactor(0, 3)
@@ -206,12 +215,21 @@ class ChecklistDock(QWidget):
         self._update_buttons()
 
     def _size_columns(self) -> None:
-        fm = self.tree.fontMetrics()
-        self.tree.resizeColumnToContents(COL_NUMBER)
-        self.tree.setColumnWidth(COL_STEP, min(max(180, self.tree.sizeHintForColumn(COL_STEP)), 320))
-        words = [self.state_text(s) for s in StepState] + [self.tree.headerItem().text(COL_STATE)]
-        self.tree.setColumnWidth(COL_STATE, max(fm.horizontalAdvance(w) for w in words) + 16)
-        self.tree.setColumnWidth(COL_TIME, fm.horizontalAdvance("000.00 s") + 16)
+        """#, State and Time as wide as their text; Step as its titles (180-320 px), but never so
+        wide that Result keeps less than `RESULT_ROOM` (no sideways scrolling in a side dock)."""
+        fm, tree = self.tree.fontMetrics(), self.tree
+        tree.resizeColumnToContents(COL_NUMBER)
+        words = [self.state_text(s) for s in StepState] + [tree.headerItem().text(COL_STATE)]
+        tree.setColumnWidth(COL_STATE, max(fm.horizontalAdvance(w) for w in words) + 16)
+        tree.setColumnWidth(COL_TIME, fm.horizontalAdvance("00.00 s") + 14)
+        room = tree.viewport().width() - sum(tree.columnWidth(c) for c in (COL_NUMBER, COL_STATE, COL_TIME))
+        tree.setColumnWidth(COL_STEP, max(120, min(max(180, tree.sizeHintForColumn(COL_STEP)), 320,
+                                                   room - self.RESULT_ROOM)))
+
+    def resizeEvent(self, event) -> None:  # noqa: N802 - Qt's name
+        super().resizeEvent(event)
+        if self.tree.topLevelItemCount():
+            self._size_columns()  # the Step column for the new width
 
     def _info(self) -> RunInfo:
         p = self.controller.profile

@@ -266,3 +266,30 @@ def test_the_details_pane_follows_the_language_while_the_saved_report_stays_engl
     from kctool.checklists.report import step_html
 
     assert "request (28 B)" in step_html(dock.run.results[0])  # the report's block: English
+
+
+def test_the_dock_lays_itself_out_for_its_shape(qtbot, app):
+    """Wide and low (a bottom dock): one row of buttons, the list beside the details; tall (a
+    side dock): two rows of buttons, the list over the details."""
+    from PySide6.QtWidgets import QBoxLayout
+
+    from kctool.ui.checklists.dock import ChecklistDock
+
+    window, controller, _docked = app
+    dock = ChecklistDock(window, controller)  # a second one, alone, to resize at will
+    qtbot.addWidget(dock)
+    dock.show()
+    for size, wide in (((1200, 220), True), ((480, 640), False), ((1100, 700), False), ((1300, 600), True)):
+        dock.resize(*size)
+        qtbot.waitUntil(lambda: dock.shape.wide is wide, timeout=2000)
+        qtbot.wait(50)  # the layout's new direction applied
+        first, second = dock.run_button.mapTo(dock, dock.run_button.rect().topLeft()), \
+            dock.report_button.mapTo(dock, dock.report_button.rect().topLeft())
+        if wide:
+            assert dock.splitter.orientation() == Qt.Orientation.Horizontal
+            assert dock.shape.top.direction() == QBoxLayout.Direction.LeftToRight
+            assert abs(first.y() - second.y()) < dock.run_button.height()  # one row
+        else:
+            assert dock.splitter.orientation() == Qt.Orientation.Vertical
+            assert second.y() >= first.y() + dock.run_button.height()  # the file buttons under the run buttons
+            assert dock.details.y() > dock.tree.y()
