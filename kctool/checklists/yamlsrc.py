@@ -75,10 +75,51 @@ class YamlSyntaxError(Exception):
         self.line = line
 
 
+#: values a document may hold once its aliases are followed (a checklist has hundreds; an
+#: alias bomb — nine lists of nine aliases of the one before — has 9**9 and would never finish)
+MAX_EXPANDED_NODES = 100_000
+
+
+def _expanded_size(root: yaml.Node) -> int:
+    """How many values the document holds with every alias followed: each node's size counted
+    once (aliases share the node they name), so this takes time in the nodes, not the values.
+    A YamlSyntaxError for an alias inside the collection it names (a value without end)."""
+    sizes: dict[int, int] = {}
+    open_: set[int] = set()  # collections whose children are being counted
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, children_done = stack.pop()
+        if isinstance(node, yaml.ScalarNode):
+            sizes[id(node)] = 1
+            continue
+        kids = [n for pair in node.value for n in pair] if isinstance(node, yaml.MappingNode) else node.value
+        if children_done:
+            sizes[id(node)] = 1 + sum(sizes[id(k)] for k in kids)
+            open_.discard(id(node))
+            continue
+        if id(node) in sizes:
+            continue
+        if id(node) in open_:
+            raise YamlSyntaxError("not a checklist: an alias (*name) inside the collection it names",
+                                  node.start_mark.line + 1)
+        open_.add(id(node))
+        stack.append((node, True))
+        stack.extend((k, False) for k in kids)
+    return sizes[id(root)]
+
+
 def load_yaml(text: str) -> Any:
     """The document's value with YMap/YList containers; raises YamlSyntaxError with its line."""
+    loader = None
     try:
-        return yaml.load(text, Loader=_Loader)  # noqa: S506 - _Loader is a SafeLoader
+        loader = _Loader(text)  # its reader refuses control characters at once
+        root = loader.get_single_node()
+        if root is None:
+            return None
+        if _expanded_size(root) > MAX_EXPANDED_NODES:
+            raise YamlSyntaxError(f"not a checklist: with its aliases (*name) followed the file holds more "
+                                  f"than {MAX_EXPANDED_NODES:,} values", root.start_mark.line + 1)
+        return loader.construct_document(root)
     except DuplicateKey as exc:
         raise YamlSyntaxError(str(exc), exc.line) from None
     except yaml.MarkedYAMLError as exc:
@@ -87,3 +128,8 @@ def load_yaml(text: str) -> Any:
         raise YamlSyntaxError(f"YAML syntax: {what}", mark.line + 1 if mark else None) from None
     except yaml.YAMLError as exc:
         raise YamlSyntaxError(f"YAML: {exc}", None) from None
+    except RecursionError:  # PyYAML composes and builds nested collections recursively
+        raise YamlSyntaxError("not a checklist: YAML nested thousands of levels deep", None) from None
+    finally:
+        if loader is not None:
+            loader.dispose()

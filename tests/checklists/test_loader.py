@@ -169,3 +169,23 @@ def test_an_include_may_pass_on_a_value_saved_earlier(write):
     assert cl.steps[1].scope == {"to_x": "${px}"} and cl.steps[1].number == "2.1"
     err, _ = problems(write, HEAD + "  - include: move.yaml\n    variables: {to_x: '${nope}'}\n")
     assert "step 1 variables.to_x: unknown variable '${nope}'" in str(err)
+
+
+BOMB = "".join(f"{a}: &{a} [{', '.join(['*' + p] * 9)}]\n" for p, a in zip("abcdefgh", "bcdefghi"))
+
+
+@pytest.mark.parametrize(("text", "line", "reason"), [
+    ("checklist: t\na: &a [1, 2, 3, 4, 5, 6, 7, 8, 9]\n" + BOMB + "steps:\n  - send: run_status\n    set: *i\n",
+     1, "holds more than 100,000 values"),
+    (HEAD + "  - &s [*s]\n", 3, "an alias (*name) inside the collection it names"),
+    ("[" * 50_000, None, "nested thousands of levels deep"),
+])
+def test_yaml_bombs_are_refused_at_once(write, text, line, reason):
+    err, path = problems(write, text)
+    assert reason in str(err) and err.problems[0].line == line
+
+
+def test_anchors_and_aliases_of_a_normal_size_still_load(write):
+    cl = load_checklist(write("a.yaml", HEAD + "  - &s {send: run_status}\n  - *s\n"))
+    assert [s.command.code for s in cl.steps] == [0x17, 0x17]
+    assert cl.steps[1].line == 3  # an alias is the node it names: errors point at the anchor
