@@ -204,7 +204,8 @@ class ChecklistRun:
             yield Sleep(s.seconds)
             return StepState.PASSED, Text(CTX, QT_TRANSLATE_NOOP("kctool.checklists", "waited {s} s"), s=f"{s.seconds:g}")
         if s.kind == "prompt":
-            ans = yield Ask(substitute(s.text, self._scope(s)), s)
+            r.question = substitute(s.text, self._scope(s))
+            ans = yield Ask(r.question, s)
             r.answer = ans if isinstance(ans, Answer) else Answer(False, "no answer")
             return (StepState.PASSED if r.answer.passed else StepState.FAILED), _answer_text(r.answer)
         if s.kind == "send":

@@ -136,6 +136,11 @@ def _packets_html(packets: list[PacketRecord], total: int, w: _Words) -> str:
     return "".join(out) + more
 
 
+def _asked(r: StepResult) -> str:
+    """A prompt's question as the engineer saw it (the step's text until it has been asked)."""
+    return r.question if r.question is not None else r.step.text
+
+
 def step_html(r: StepResult, translate: Translate | None = None, lang: str = "en") -> str:
     """One step as an HTML block: the report's (English), and the dock's details pane (in the
     GUI's language: `translate` and `lang` as `Text.render` takes them)."""
@@ -161,7 +166,7 @@ def step_html(r: StepResult, translate: Translate | None = None, lang: str = "en
         parts.append("<p>" + w(QT_TRANSLATE_NOOP("kctool.checklists", "saved: {values}"), values="\0") .replace(
             "\0", ", ".join(f"<b>{_e(k)}</b> = {_e(_value(v))}" for k, v in r.saved.items())) + "</p>")
     if s.kind == "prompt":
-        parts.append("<p>" + w(QT_TRANSLATE_NOOP("kctool.checklists", "question: {text}"), text=s.text) + "</p>")
+        parts.append("<p>" + w(QT_TRANSLATE_NOOP("kctool.checklists", "question: {text}"), text=_asked(r)) + "</p>")
     if r.answer is not None:
         verdict = w(QT_TRANSLATE_NOOP("kctool.checklists", "pass") if r.answer.passed
                     else QT_TRANSLATE_NOOP("kctool.checklists", "fail"))
@@ -217,7 +222,7 @@ def render_markdown(rep: RunReport) -> str:
         if r.saved:
             out += ["", "Saved: " + ", ".join(f"`{k}` = {_value(v)}" for k, v in r.saved.items())]
         if s.kind == "prompt":
-            out += ["", f"Question: {s.text}"]
+            out += ["", f"Question: {_asked(r)}"]
         if r.answer is not None:
             out += ["", f"Answer: **{'pass' if r.answer.passed else 'fail'}**"
                     + (f" — “{r.answer.comment}”" if r.answer.comment else "")]

@@ -55,6 +55,8 @@ class StepResult:
     packets: list[PacketRecord] = field(default_factory=list)
     exchanges: int = 0  # all exchanges (a poll keeps only its first and last packets)
     answer: Answer | None = None
+    #: a prompt's question as asked, its variables filled in (the step's `text` has ``${…}``)
+    question: str | None = None
 
     @property
     def message(self) -> str:
@@ -71,6 +73,7 @@ class StepResult:
     def reset(self) -> None:
         self.state, self.started, self.elapsed, self.message = StepState.PENDING, None, 0.0, ""
         self.body, self.checks, self.saved, self.packets, self.exchanges, self.answer = {}, [], {}, [], 0, None
+        self.question = None
 
 
 @dataclass

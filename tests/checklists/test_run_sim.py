@@ -112,6 +112,19 @@ def test_prompts_fail_under_non_interactive_and_ask_on_the_terminal(sim_server, 
     assert "Answer: **pass** — “seen on site”" in report.read_text(encoding="utf-8")
 
 
+def test_a_prompt_reads_in_the_reports_as_it_was_asked(sim_server, write, tmp_path, engineer, capsys):
+    """${…} filled in: on the terminal, in the hand-over report and in the HTML details."""
+    path = write("q.yaml", "checklist: q\nsteps:\n  - send: run_status\n    save: {here: target_id}\n"
+                           "  - prompt: Is the vehicle at point ${here} and ${to}?\n")
+    report, html = tmp_path / "q.md", tmp_path / "q.html"
+    assert run_cli(sim_server, path, "--var", "to=B7", "--report", report) == 0
+    assert "Is the vehicle at point 0 and B7?" in capsys.readouterr().out and engineer
+    md = report.read_text(encoding="utf-8")
+    assert "Question: Is the vehicle at point 0 and B7?" in md  # (the step title stays the file's text)
+    assert run_cli(sim_server, path, "--var", "to=B7", "--report", html) == 0
+    assert "question: Is the vehicle at point 0 and B7?" in html.read_text(encoding="utf-8")
+
+
 def test_variables_from_the_command_line_and_a_site_profile(sim_server, write, examples, capsys):
     profile = write("site.yaml", "name: AGV-07\nsite: Hall 3\nvariables: {target: '3'}\n")
     assert run_cli(sim_server, examples / "first-drive.yaml", "--profile", profile) == 0
