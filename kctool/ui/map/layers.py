@@ -98,35 +98,142 @@ def _box(x: np.ndarray, y: np.ndarray, margin: float = 0.0) -> QRectF:
 PIXMAP_CACHE_KIB = 96 * 1024
 
 
+#: relative change of the view's scale below which a range change is a pan (a pan's range is
+#: shifted, its width computed again: the scale differs in the last bits)
+SAME_SCALE = 1e-9
+#: a pan moves a layer drawn whole by blitting its cache at whole pixels, up to half a pixel from
+#: where drawing would put it; this long (ms) after the last pan it is drawn again at the exact
+#: place (a moving map is never wrong by more than half a pixel, a resting one not at all)
+REALIGN_MS = 150
+SUBPIXEL = 0.02  #: px: closer than this to where it was drawn is exact
+
+
 class MapLayer(pg.GraphicsObject):
     """Base: a bounding rect set with the data, nothing drawn outside it.
 
     The map does not change while a vehicle moves over it, so each layer is drawn once per view
     transform into a device-pixel cache (Qt's DeviceCoordinateCache) and a repaint under the
     vehicle, its label or its trail only blits the exposed part. The cache is dropped when the
-    data or colours change (`update()`) and when the view is zoomed, panned or resized (the
-    view's transform changes), so what shows is always drawn for the current view."""
+    data or colours change (`update()`) and when the view is zoomed or resized, so what shows is
+    always drawn for the current view.
+
+    A pan keeps the cache when it holds the whole layer (`whole_in_cache`: the layer at this
+    scale is not much larger than the view, e.g. the whole map in view): the layer was then drawn
+    whole, not culled to the view, and a layer whose drawing depends only on the scale
+    (`SCALE_ONLY`) is the same picture moved — Qt blits it at the new place, at whole pixels;
+    `REALIGN_MS` after a pan by a fraction of a pixel it is drawn again exactly where it belongs.
+    Otherwise a pan draws the layer again, for the part in view.
+    """
+
+    #: the drawing depends on the view's scale only, not on where the view is (false for the
+    #: labels: their overlap filter hangs from the view's corner)
+    SCALE_ONLY = True
 
     def __init__(self) -> None:
         super().__init__()
-        self._rect = QRectF()
+        self._rect = QRectF()  #: what the layer draws in (map m)
+        self._bounds = QRectF()  #: `_rect` padded to whole device pixels (`_pad_to_pixels`)
+        #: the linear part of the transform the layer was last drawn whole with (None: culled)
+        self._whole_at: tuple[float, float, float, float] | None = None
+        self._whole_frac = (0.0, 0.0)  #: and the fraction of a pixel it was drawn at
         if QPixmapCache.cacheLimit() < PIXMAP_CACHE_KIB:
             QPixmapCache.setCacheLimit(PIXMAP_CACHE_KIB)
         self.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
 
     def viewTransformChanged(self) -> None:  # noqa: N802 - pyqtgraph hook
         # redraw the whole layer for the new view: the level of detail, the labels' overlap
-        # filter and the culling to the view depend on it (Qt would only scroll the pixmap)
+        # filter and the culling to the view depend on it — except for a pan over a layer drawn
+        # whole, whose cached pixmap Qt moves
         super().viewTransformChanged()
+        t = self._device_transform()
+        if self._whole_at is not None and self.SCALE_ONLY and self._same_scale(t):
+            if self._off_pixel(t):  # moved by a fraction of a pixel: exact again once the view rests
+                self._realign_timer().start()
+            return
+        self._whole_at = None  # until a paint draws it whole again
+        self._pad_to_pixels()
         self.update()
 
+    def _device_transform(self) -> QTransform | None:
+        """Item → viewport pixels, None while the item is in no view."""
+        view = self.getViewWidget()
+        return None if view is None else self.deviceTransform(view.viewportTransform())
+
+    def _off_pixel(self, t: QTransform) -> bool:
+        """Is the cache, moved to where `t` puts the layer, off by a fraction of a pixel? (Qt
+        blits it at whole pixels: up to half a pixel from where drawing it would put it.)"""
+        fx, fy = self._whole_frac
+        return any(abs((a - b + 0.5) % 1.0 - 0.5) > SUBPIXEL for a, b in ((t.dx(), fx), (t.dy(), fy)))
+
+    def _realign_timer(self) -> QTimer:
+        timer = getattr(self, "_realign", None)
+        if timer is None:
+            timer = self._realign = QTimer()
+            timer.setSingleShot(True)
+            timer.setInterval(REALIGN_MS)
+            timer.timeout.connect(self._on_realign)
+        return timer
+
+    def _on_realign(self) -> None:
+        t = self._device_transform()
+        if self._whole_at is not None and t is not None and self._off_pixel(t):
+            self.update()
+
+    def _same_scale(self, t: QTransform | None) -> bool:
+        if t is None or self._whole_at is None:
+            return False
+        now = (t.m11(), t.m12(), t.m21(), t.m22())
+        return all(abs(a - b) <= SAME_SCALE * max(abs(a), abs(b), 1e-12) for a, b in zip(now, self._whole_at))
+
+    def whole_in_cache(self) -> bool:
+        """Does Qt's device cache hold the whole layer, not only the part in view? Qt's rule
+        (QGraphicsScenePrivate::drawItemHelper): the cache covers the item's whole device rect
+        unless the item is partly outside the view and 20 % wider or taller than it."""
+        if self.cacheMode() is not QGraphicsItem.CacheMode.DeviceCoordinateCache:
+            return False
+        view, t = self.getViewWidget(), self._device_transform()
+        if view is None or t is None or not t.isAffine() or t.m12() or t.m21():
+            return False
+        dev = t.mapRect(self._bounds).toRect().adjusted(-1, -1, 1, 1)
+        box = view.viewport().rect()
+        return box.contains(dev) or not (box.width() * 1.2 < dev.width() or box.height() * 1.2 < dev.height())
+
+    def cull_rect(self, p: QPainter) -> QRectF | None:
+        """What a paint draws (map rect; None: everything): the whole layer when the cache holds
+        all of it (a pan then only moves it), else the part in view. Call once per paint."""
+        if self.SCALE_ONLY and self.whole_in_cache():
+            t = p.transform()
+            self._whole_at = (t.m11(), t.m12(), t.m21(), t.m22())
+            d = self._device_transform() or t  # where on the view it was drawn, to the fraction of a pixel
+            self._whole_frac = (d.dx() % 1.0, d.dy() % 1.0)
+            return None
+        self._whole_at = None
+        return self.viewRect()
+
     def boundingRect(self) -> QRectF:  # noqa: N802 - Qt override
-        return self._rect
+        return self._bounds
 
     def _set_rect(self, rect: QRectF) -> None:
         self.prepareGeometryChange()
         self._rect = QRectF(rect)
+        self._bounds = QRectF(rect)
+        self._pad_to_pixels()
         self.update()
+
+    def _pad_to_pixels(self) -> None:
+        """Widen the bounding rect to a whole number of device pixels at the view's scale. Qt
+        sizes the device cache from the rect rounded to pixels, and a rect a fractional number
+        of pixels wide rounds to one pixel more or less depending on where it lies: the cache
+        would be made anew (the layer drawn again) every other frame of a pan."""
+        t = self._device_transform()
+        rect = QRectF(self._rect)
+        if t is not None and not rect.isEmpty() and not t.m12() and not t.m21() and t.m11() and t.m22():
+            sx, sy = abs(t.m11()), abs(t.m22())
+            w, h = rect.width() * sx, rect.height() * sy
+            rect.adjust(0.0, 0.0, (math.ceil(w) - w) / sx, (math.ceil(h) - h) / sy)
+        if rect != self._bounds:
+            self.prepareGeometryChange()
+            self._bounds = rect
 
 
 # -- curves -------------------------------------------------------------------------------------
@@ -339,7 +446,7 @@ class CurveLayer(MapLayer):
             return
         scale = device_scale(p)
         step = self.level_for(scale)
-        tiles = self._tiles_for_frame(step, self.viewRect())
+        tiles = self._tiles_for_frame(step, self.cull_rect(p))
         vertices = int(sum(t.vertices for t in tiles))
         self.last_level, self.last_vertices = step, vertices
         # One-pixel lines, antialiased, always (the fast path); wider ones only for a frame
@@ -446,7 +553,7 @@ class ArrowLayer(MapLayer):
             return
         if self._mid is None or self._dir is None:
             return
-        view = self.viewRect()
+        view = self.cull_rect(p)
         sel = long_enough & self._ok & rect_mask(self._mid[:, 0], self._mid[:, 1], view, 1.0)
         idx = np.nonzero(sel)[0]
         if idx.size > style.ARROW_MAX:
@@ -564,7 +671,7 @@ class PointLayer(MapLayer):
         dev = p.device()
         dpr = float(dev.devicePixelRatioF()) if dev is not None else 1.0
         margin = self._size / max(device_scale(p), 1e-9)
-        sel = rect_mask(self.xy[:, 0], self.xy[:, 1], self.viewRect(), margin)
+        sel = rect_mask(self.xy[:, 0], self.xy[:, 1], self.cull_rect(p), margin)
         if not sel.any():
             return
         dx, dy = to_device(p, self.xy[sel, 0], self.xy[sel, 1])
@@ -590,6 +697,7 @@ class PointLayer(MapLayer):
         if self.mode == "symbols":
             self._paint_symbols(p)
             return
+        self.cull_rect(p)  # the dots cover the painter's device: the whole layer when it is cached whole
         # Many points: rasterise them with numpy into one image the size of the viewport.
         # (QPainter.drawPoints with a pen wider than 1 px costs ~10 ms for 50k points; this
         # is ~2 ms.)
@@ -645,6 +753,8 @@ def _take_boxes(taken: set, boxes: list, gx: float, gy: float, cell: float) -> N
 
 class LabelLayer(MapLayer):
     """Point ids (and names when closer in) beside the points in view, only when few are."""
+
+    SCALE_ONLY = False  # the overlap filter and the count threshold depend on the view
 
     def __init__(self, text_spec: str, back_spec: str) -> None:
         super().__init__()
@@ -853,6 +963,7 @@ class AreaLayer(MapLayer):
     def paint(self, p: QPainter, *args: object) -> None:
         if not self.count:
             return
+        view = self.cull_rect(p)
         p.setRenderHint(QPainter.RenderHint.Antialiasing, True)
         p.setPen(cosmetic_pen(self._outline, 1.4))
         p.setBrush(QBrush(colour(self._fill)))
@@ -867,7 +978,6 @@ class AreaLayer(MapLayer):
             return
         scale = device_scale(p)
         t = p.transform()
-        view = self.viewRect()
         p.save()
         p.resetTransform()
         p.setFont(self._font)

@@ -28,6 +28,7 @@ from PySide6.QtWidgets import QGraphicsItem, QMenu, QWidget
 from kctool.maps import MapFileError, Point, SiteMap, geometry_of, load_map
 from kctool.ui.live_text import Msg
 from kctool.ui.map import style
+from kctool.ui.map.axes import GridLayer, MapAxis
 from kctool.ui.map.layers import colour
 from kctool.ui.map.overlays import PickOverlay, RouteItem, TrailItem, VehicleItem
 from kctool.ui.map.picking import Picker, Tool
@@ -54,7 +55,7 @@ LAYER_KEYS: tuple[str, ...] = (
 _GROUP_OF = {leaf: group for group, leaves in LAYER_GROUPS.items() for leaf in leaves}
 
 Z = {"area": -30, "curve": -20, "arrow": -19, "route": -10, "trail": -9, "point": 0,
-     "label": 5, "vehicle": 10, "picks": 20}
+     "label": 5, "vehicle": 10, "picks": 20, "grid": 100}
 
 
 class MapViewBox(pg.ViewBox):
@@ -123,7 +124,8 @@ class MapView(pg.PlotWidget):
                  footprint: tuple[float, float] = style.FOOTPRINT) -> None:
         self._theme = style.THEMES.get(theme, style.DARK)
         self._vb = MapViewBox(self)
-        super().__init__(parent, background=self._theme.background, viewBox=self._vb)
+        super().__init__(parent, background=self._theme.background, viewBox=self._vb,
+                         axisItems={"left": MapAxis("left"), "bottom": MapAxis("bottom")})
         self.clock = clock
         self.footprint = footprint
         self.site: SiteMap | None = None
@@ -145,6 +147,8 @@ class MapView(pg.PlotWidget):
         self.areas, self.curves, self.forbidden = layers.areas, layers.curves, layers.forbidden
         self.arrows, self.points, self.labels = layers.arrows, layers.points, layers.labels
         self.picks = self.add_item(PickOverlay(), "picks")
+        # the axes' grid, over everything on the canvas as pyqtgraph's axes draw it
+        self.grid_lines = self.add_item(GridLayer([pi.getAxis("bottom"), pi.getAxis("left")]), "grid")
         self.picker = Picker(self)
         self.vehicles = Vehicles(self)
 

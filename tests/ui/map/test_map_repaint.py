@@ -32,10 +32,14 @@ class PaintRecorder(QObject):
         return sum(rect.width() * rect.height() for rect in r)
 
 
-def _settle(qtbot) -> None:  # noqa: ANN001
+def _settle(qtbot, *, rest: bool = True) -> None:  # noqa: ANN001
+    """Let the paints run; `rest`: and the view rest (a pan's moved pixmaps drawn again exactly,
+    `kctool.ui.map.layers.REALIGN_MS`), else only the paints of the moment (a view in motion)."""
+    from kctool.ui.map.layers import REALIGN_MS
+
     for _ in range(3):
         QApplication.processEvents()
-    qtbot.wait(30)
+    qtbot.wait(REALIGN_MS + 60 if rest else 30)
     QApplication.processEvents()
 
 
@@ -90,17 +94,118 @@ def test_zoom_and_map_changes_draw_the_static_layers_again(warehouse_view, clock
     assert view.curves.last_level is not None, "the curves kept an old colour"
 
 
-def test_a_follow_pan_repaints_the_map(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+def _direct(view) -> np.ndarray:  # noqa: ANN001
+    """The canvas drawn with every static layer's cache off (what it must look like); the caches
+    are switched back on afterwards (and so made anew)."""
+    from PySide6.QtWidgets import QGraphicsItem
+
+    cached = [x for x in (view.curves, view.forbidden, view.arrows, view.labels, *view.points.values(),
+                          *view.areas.values())]
+    for layer in cached:
+        layer.setCacheMode(QGraphicsItem.CacheMode.NoCache)
+    QApplication.processEvents()
+    out = _pixels(_image(view))
+    for layer in cached:
+        layer.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
+    return out
+
+
+def _off(a: np.ndarray, b: np.ndarray) -> int:
+    """Pixels that differ by more than compositing rounding (see the cached-layers test)."""
+    delta = np.abs(a.view(np.uint8).astype(int) - b.view(np.uint8).astype(int)).reshape(a.shape + (4,)).max(axis=2)
+    return int((delta > 48).sum())
+
+
+def _off_by_a_pixel(a: np.ndarray, b: np.ndarray) -> int:
+    """Pixels of `a` that match no pixel of `b` within one pixel of them: `a` is `b` moved by at
+    most a pixel, where this is 0. Matching allows for half of an antialiased edge (moved by half
+    a pixel it spreads over two pixels: ~100 in a channel); another picture differs by ~200."""
+    ca, cb = (x.view(np.uint8).astype(int).reshape(x.shape + (4,)) for x in (a, b))
+    best = np.full(a.shape, 255)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            moved = np.roll(np.roll(cb, dy, axis=0), dx, axis=1)
+            best = np.minimum(best, np.abs(ca - moved).max(axis=2))
+    return int((best[1:-1, 1:-1] > 100).sum())
+
+
+def test_a_follow_pan_over_the_whole_map_moves_the_cached_map(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    """The whole map in view: its layers were drawn whole, a pan only moves their pixmaps (the
+    curves are not drawn again) — by whole pixels, so within a pixel of the map's new place, and
+    once the view rests the layers are drawn again exactly there."""
     view = warehouse_view
     _drive(view, clock, 5)
     _settle(qtbot)
+    assert view.curves.whole_in_cache()
     rec = PaintRecorder(view.viewport())
     _sentinels(view)
-    view.view_box.translateBy(x=3.0, y=0.0)  # what Follow does when the vehicle moves
-    _settle(qtbot)
+    step = (round(3.0 / view.pixel_size()) + 0.5) * view.pixel_size()  # ~3 m, a pixel and a half over
+    view.view_box.translateBy(x=step, y=0.0)  # what Follow does when the vehicle moves
+    _settle(qtbot, rest=False)
     vp = view.viewport()
     assert rec.area() >= 0.9 * vp.width() * vp.height()
+    assert view.curves.last_level is None, "the curves were drawn again for a pan of the whole map"
+    moving = _pixels(_image(view))
+    _settle(qtbot)
+    assert view.curves.last_level is not None, "not drawn again at the exact place once the view rested"
+    resting = _pixels(_image(view))
+    direct = _direct(view)
+    assert _off(resting, direct) <= 20
+    assert _off_by_a_pixel(moving, direct) <= 20
+
+
+def test_a_pan_by_whole_pixels_needs_no_redraw(warehouse_view, qtbot) -> None:  # noqa: ANN001
+    """A drag moves the view by whole pixels: the moved pixmaps are exact, nothing is drawn again."""
+    view = warehouse_view
+    _settle(qtbot)  # the layout's last moves realigned
+    _sentinels(view)
+    view.view_box.translateBy(x=25 * view.pixel_size(), y=0.0)
+    _settle(qtbot)
+    assert view.curves.last_level is None
+    assert _off(_pixels(_image(view)), _direct(view)) <= 20
+
+
+def test_a_pan_zoomed_in_draws_the_map_again(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
+    """Zoomed in, a layer's cache holds only the part in view: a pan draws it again."""
+    view = warehouse_view
+    view.view_box.scaleBy((0.15, 0.15))
+    _settle(qtbot)
+    assert not view.curves.whole_in_cache()
+    _sentinels(view)
+    view.view_box.translateBy(x=3.0, y=0.0)
+    _settle(qtbot, rest=False)
     assert view.curves.last_level is not None
+    moving = _pixels(_image(view))
+    _settle(qtbot)  # layers small enough to be cached whole (a class with few points) were moved
+    direct = _direct(view)
+    assert _off(_pixels(_image(view)), direct) <= 20
+    assert _off_by_a_pixel(moving, direct) <= 20
+
+
+def test_a_pan_after_the_map_changed_shows_the_new_map(warehouse_view, qtbot) -> None:  # noqa: ANN001
+    """A map of the same extent (the view's transform unchanged by the load) with half the curves
+    and half the points moved: the layers' caches of the old map must not be what a pan moves."""
+    import dataclasses
+
+    from kctool.maps import SiteMap
+    view = warehouse_view
+    old = view.site
+    _settle(qtbot)
+    before = _pixels(_image(view))
+    keep = {old.points[0].id, old.points[-1].id}
+    points = tuple(p if p.id in keep or i % 2 else dataclasses.replace(p, x=p.x + 0.9)
+                   for i, p in enumerate(old.points))
+    new = SiteMap(header=old.header, templates=old.templates, points=points, curves=old.curves[::2],
+                  areas=old.areas)
+    rng = view.view_box.viewRange()
+    view.load_map(new)
+    view.view_box.setRange(xRange=rng[0], yRange=rng[1], padding=0)
+    _settle(qtbot)
+    view.view_box.translateBy(x=2.0, y=0.0)
+    _settle(qtbot)
+    after = _pixels(_image(view))
+    assert _off(after, _direct(view)) <= 20
+    assert _off(after, before) > 500, "the new map looks like the old one: the check would not see a stale cache"
 
 
 def _image(view) -> QImage:  # noqa: ANN001
