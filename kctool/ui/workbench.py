@@ -127,13 +127,19 @@ class Workbench(QWidget):
         self.send_button.setDefault(True)
         self.send_button.setMinimumWidth(110)
         self.send_button.clicked.connect(self.on_send_button_clicked)
-        send_bar = QHBoxLayout()
+        # why Send is blocked on a line of its own over the buttons: beside them, in the middle
+        # column at 1280×720, it had ~90 px and wrapped a short sentence into four lines
+        buttons = QHBoxLayout()
+        buttons.addStretch(1)
+        buttons.addWidget(self.repeat_check)
+        buttons.addWidget(self.interval_spin)
+        buttons.addSpacing(8)
+        buttons.addWidget(self.send_button)
+        send_bar = QVBoxLayout()
         send_bar.setContentsMargins(10, 6, 10, 6)
-        send_bar.addWidget(self.error_label, 1)
-        send_bar.addWidget(self.repeat_check)
-        send_bar.addWidget(self.interval_spin)
-        send_bar.addSpacing(8)
-        send_bar.addWidget(self.send_button)
+        send_bar.setSpacing(4)
+        send_bar.addWidget(self.error_label)
+        send_bar.addLayout(buttons)
         send_frame = QFrame()
         send_frame.setObjectName("sendBar")
         send_frame.setLayout(send_bar)
@@ -319,7 +325,7 @@ class Workbench(QWidget):
         self.command_help.setVisible(bool(help_text))
 
     def _update_send_state(self) -> None:
-        reason = ""
+        reason, listed = "", False
         pv = self._preview
         if self._command is None:
             reason = self.tr("Select a command first")
@@ -329,6 +335,7 @@ class Workbench(QWidget):
                 self.arming_exempt is not None and self.arming_exempt(self._command.code, self.form.body())):
             reason = self._armed[1] or self.tr("Motion commands are disarmed")
         elif self._problems:
+            listed = self.problem_list.isVisibleTo(self)
             path, msg = self._problems[0]
             first = f"{path}: {msg}" if path else msg
             reason = first if len(self._problems) == 1 else self.tr("{first} (and {n} more invalid field(s))").format(
@@ -338,9 +345,12 @@ class Workbench(QWidget):
         changed = reason != self._block_reason
         self._block_reason = reason
         self.send_button.setEnabled(not reason)
+        # the fields' reasons are listed (and linked) just above the bar: said once, there
+        # (the disabled Send says the first in its tooltip)
         self.error_label.setText(reason)
         self.error_label.setToolTip(reason)
-        self.error_label.setVisible(bool(reason))
+        self.error_label.setVisible(bool(reason) and not listed)
+        self.send_button.setToolTip(reason or self.tr("Send the request (Ctrl+Enter)"))
         if reason and self.repeat_check.isChecked():
             self.repeat_check.setChecked(False)
         if changed:
@@ -371,7 +381,7 @@ class Workbench(QWidget):
             self._tooltip_timer.start()
         else:
             self.form.set_errors(problems)
-            self.hex_panel.mark_error_path("body." + pv.error_path if pv.error_path else None)
+            self.hex_panel.show_unbuilt(pv.error)
         self._update_send_state()
 
     def problems(self) -> list[tuple[str, str]]:

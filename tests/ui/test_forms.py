@@ -64,14 +64,30 @@ def test_out_of_range_heading_marks_the_field_and_blocks_send(qtbot, window):
     wb = window.workbench
     assert not wb.send_button.isEnabled()
     assert "segments[0].heading" in wb.send_block_reason() and "0…3599 0.1°" in wb.send_block_reason()
-    assert wb.error_label.isVisible() and "out of range" in wb.error_label.text()
     assert wb.problem_list.isVisible() and "segments[0].heading" in wb.problem_list.text.text()
+    # the reason is said once, in the list (the disabled Send says it in its tooltip)
+    assert not wb.error_label.isVisible() and "out of range" in wb.send_button.toolTip()
+    # and no bytes: the last ones that could be built are not what is typed
+    assert wb.hex_panel.data() == b"" and not wb.hex_panel.copy_button.isEnabled()
+    assert "No datagram yet" in wb.hex_panel.status.text() and "segments[0].heading" in wb.hex_panel.status.text()
     assert heading.invalid() and "0…3599" in heading.toolTip()
     assert "border" in heading.styleSheet()
     with qtbot.assertNotEmitted(window.send_requested):
         wb.send()
     set_number(qtbot, heading, 3599)
     assert wb.send_button.isEnabled() and not heading.invalid()
+    assert wb.hex_panel.data() == p.encode_request(0xF5, wb.form.body(), sequence=wb.hex_panel.data()[0x12]
+                                                   | wb.hex_panel.data()[0x13] << 8, auth_code=wb.hex_panel.data()[:16])
+    assert wb.hex_panel.copy_button.isEnabled() and "No datagram" not in wb.hex_panel.status.text()
+
+
+def test_an_unbuildable_form_never_shows_the_previous_commands_bytes(qtbot, window):
+    window.select_command(0x17)
+    assert window.workbench.hex_panel.data()[0x15] == 0x17
+    window.select_command(0x16)  # its target point id is required and still empty
+    wb = window.workbench
+    assert not wb.send_button.isEnabled() and wb.problems()
+    assert wb.hex_panel.data() == b"" and not wb.hex_panel.copy_button.isEnabled()
 
 
 def test_error_in_an_unselected_row_marks_that_row(qtbot, window):

@@ -1037,6 +1037,10 @@ Help ▸ Create support bundle… collects it for support.</source>
         <translation>将整个报文以十六进制复制到剪贴板</translation>
     </message>
     <message>
+        <source>No datagram yet: {reason}</source>
+        <translation>尚无数据报：{reason}</translation>
+    </message>
+    <message>
         <source>{n} bytes: {h} header + {d} data</source>
         <translation>{n} 字节：报文头 {h} + 数据 {d}</translation>
     </message>
@@ -2982,6 +2986,10 @@ Help ▸ Create support bundle… collects it for support.</source>
         <source>{path}: a {kind} task does not belong here</source>
         <translation>{path}：{kind}任务不属于此编辑器</translation>
     </message>
+    <message>
+        <source>packet {n} of {total} not sent: {why}; upload stopped</source>
+        <translation>数据包 {n}/{total} 未下发：{why}；上传已停止</translation>
+    </message>
 </context>
 <context>
     <name>TextEditor</name>
@@ -3275,6 +3283,10 @@ Help ▸ Create support bundle… collects it for support.</source>
     <message>
         <source>{first} (and {n} more invalid field(s))</source>
         <translation>{first}（另有 {n} 个无效字段）</translation>
+    </message>
+    <message>
+        <source>Fix the field(s) listed above to send</source>
+        <translation>请先修正上方列出的字段再发送</translation>
     </message>
 </context>
 <context>

@@ -75,6 +75,8 @@ class HexPanel(QWidget):
         top.addWidget(self.size_label)
         top.addWidget(self.copy_button)
 
+        self._unbuilt = False  # the status line says why there are no bytes
+        self._reselect: str | None = None  # the field selected when the bytes went
         self.hex = HexView()
         self.hex.byte_hovered.connect(self.on_byte_hovered)
         self.hex.byte_clicked.connect(self.on_byte_clicked)
@@ -136,6 +138,14 @@ class HexPanel(QWidget):
             if hit is not None:
                 self.status.setText(self.describe(hit))
         self._update_size_label()
+        self.copy_button.setEnabled(bool(data))
+        if self._unbuilt:  # the "no datagram yet" line goes with the bytes that replace it
+            self._unbuilt = False
+            self.status.clear()
+            self.status.setToolTip("")
+            path, self._reselect = self._reselect, None
+            if path is not None:
+                self.highlight_path(path)
         self._explain_dirty = True
         self._refresh_explain()
 
@@ -147,6 +157,20 @@ class HexPanel(QWidget):
         self.explain.clear()
         self.status.clear()
         self._update_size_label()
+        self.copy_button.setEnabled(False)
+
+    def show_unbuilt(self, reason: str) -> None:
+        """No datagram can be built from what is typed: no bytes (the last ones that could be
+        built are not these, and Copy hex must not hand them on), and why, where the field
+        lines go."""
+        sel = self.hex.selection()
+        hit = next((sp for sp in reversed(self._spans) if sel and (sp.offset, sp.size) == sel), None)
+        if hit is not None:  # a field selected before this keystroke is selected again after it
+            self._reselect = hit.path
+        self.clear()
+        self._unbuilt = True
+        self.status.setText(self.tr("No datagram yet: {reason}").format(reason=reason))
+        self.status.setToolTip(self.status.text())
 
     def data(self) -> bytes:
         return self.hex.data()
