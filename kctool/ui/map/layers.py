@@ -108,6 +108,13 @@ REALIGN_MS = 150
 SUBPIXEL = 0.02  #: px: closer than this to where it was drawn is exact
 
 
+def _same_linear(a: tuple[float, ...] | None, b: tuple[float, ...] | None) -> bool:
+    """The same scale and rotation, to `SAME_SCALE`."""
+    if a is None or b is None:
+        return False
+    return all(abs(x - y) <= SAME_SCALE * max(abs(x), abs(y), 1e-12) for x, y in zip(a, b))
+
+
 class MapLayer(pg.GraphicsObject):
     """Base: a bounding rect set with the data, nothing drawn outside it.
 
@@ -123,6 +130,10 @@ class MapLayer(pg.GraphicsObject):
     (`SCALE_ONLY`) is the same picture moved — Qt blits it at the new place, at whole pixels;
     `REALIGN_MS` after a pan by a fraction of a pixel it is drawn again exactly where it belongs.
     Otherwise a pan draws the layer again, for the part in view.
+
+    While the view moves otherwise (a zoom, a pan zoomed in) the layer has no cache: it is drawn
+    straight to the view, as it would be drawn every frame anyway, without a viewport-sized pixmap
+    to fill and blit each time; `REALIGN_MS` after the last change it is cached again.
     """
 
     #: the drawing depends on the view's scale only, not on where the view is (false for the
@@ -136,6 +147,7 @@ class MapLayer(pg.GraphicsObject):
         #: the linear part of the transform the layer was last drawn whole with (None: culled)
         self._whole_at: tuple[float, float, float, float] | None = None
         self._whole_frac = (0.0, 0.0)  #: and the fraction of a pixel it was drawn at
+        self._last_linear: tuple[float, float, float, float] | None = None  #: at the last view change
         if QPixmapCache.cacheLimit() < PIXMAP_CACHE_KIB:
             QPixmapCache.setCacheLimit(PIXMAP_CACHE_KIB)
         self.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
@@ -146,13 +158,28 @@ class MapLayer(pg.GraphicsObject):
         # whole, whose cached pixmap Qt moves
         super().viewTransformChanged()
         t = self._device_transform()
-        if self._whole_at is not None and self.SCALE_ONLY and self._same_scale(t):
-            if self._off_pixel(t):  # moved by a fraction of a pixel: exact again once the view rests
-                self._realign_timer().start()
+        lin = None if t is None else (t.m11(), t.m12(), t.m21(), t.m22())
+        zoomed = not _same_linear(lin, self._last_linear)
+        self._last_linear = lin
+        if not zoomed and self._whole_at is not None and self.SCALE_ONLY and self.whole_in_cache():
+            if t is not None and self._off_pixel(t):  # moved by a fraction of a pixel: exact once at rest
+                self._rest_timer().start()
             return
         self._whole_at = None  # until a paint draws it whole again
         self._pad_to_pixels()
+        # in motion, drawn straight to the view: a cache made for one frame costs a fill and a
+        # blit of its pixmap for nothing; but a pan at a scale where the layer is drawn whole
+        # keeps (or makes) the cache, which the next frames move
+        keep = not zoomed and self.SCALE_ONLY and self._fits_cache()
+        self._set_cached(keep)
+        if not keep:
+            self._rest_timer().start()
         self.update()
+
+    def _set_cached(self, on: bool) -> None:
+        mode = QGraphicsItem.CacheMode.DeviceCoordinateCache if on else QGraphicsItem.CacheMode.NoCache
+        if self.cacheMode() is not mode:
+            self.setCacheMode(mode)
 
     def _device_transform(self) -> QTransform | None:
         """Item → viewport pixels, None while the item is in no view."""
@@ -165,32 +192,35 @@ class MapLayer(pg.GraphicsObject):
         fx, fy = self._whole_frac
         return any(abs((a - b + 0.5) % 1.0 - 0.5) > SUBPIXEL for a, b in ((t.dx(), fx), (t.dy(), fy)))
 
-    def _realign_timer(self) -> QTimer:
-        timer = getattr(self, "_realign", None)
+    def _rest_timer(self) -> QTimer:
+        """Fires `REALIGN_MS` after the last change of the view (restarted by each)."""
+        timer = getattr(self, "_rest", None)
         if timer is None:
-            timer = self._realign = QTimer()
+            timer = self._rest = QTimer()
             timer.setSingleShot(True)
             timer.setInterval(REALIGN_MS)
-            timer.timeout.connect(self._on_realign)
+            timer.timeout.connect(self._on_rest)
         return timer
 
-    def _on_realign(self) -> None:
+    def _on_rest(self) -> None:
+        """The view rests: cached again (so that a vehicle moving over it only blits), and drawn
+        again where a pan left it a fraction of a pixel off."""
+        if self.cacheMode() is not QGraphicsItem.CacheMode.DeviceCoordinateCache:
+            self._set_cached(True)
+            self.update()  # the cache filled now, not under the next vehicle that moves
+            return
         t = self._device_transform()
         if self._whole_at is not None and t is not None and self._off_pixel(t):
             self.update()
-
-    def _same_scale(self, t: QTransform | None) -> bool:
-        if t is None or self._whole_at is None:
-            return False
-        now = (t.m11(), t.m12(), t.m21(), t.m22())
-        return all(abs(a - b) <= SAME_SCALE * max(abs(a), abs(b), 1e-12) for a, b in zip(now, self._whole_at))
 
     def whole_in_cache(self) -> bool:
         """Does Qt's device cache hold the whole layer, not only the part in view? Qt's rule
         (QGraphicsScenePrivate::drawItemHelper): the cache covers the item's whole device rect
         unless the item is partly outside the view and 20 % wider or taller than it."""
-        if self.cacheMode() is not QGraphicsItem.CacheMode.DeviceCoordinateCache:
-            return False
+        return self.cacheMode() is QGraphicsItem.CacheMode.DeviceCoordinateCache and self._fits_cache()
+
+    def _fits_cache(self) -> bool:
+        """Would Qt's device cache hold the whole layer (`whole_in_cache`, the cache on or not)?"""
         view, t = self.getViewWidget(), self._device_transform()
         if view is None or t is None or not t.isAffine() or t.m12() or t.m21():
             return False

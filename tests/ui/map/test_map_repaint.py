@@ -154,6 +154,25 @@ def test_a_follow_pan_over_the_whole_map_moves_the_cached_map(warehouse_view, cl
     assert _off_by_a_pixel(moving, direct) <= 20
 
 
+def test_the_layers_are_cached_only_while_the_view_rests(warehouse_view, qtbot) -> None:  # noqa: ANN001
+    """In a zoom every frame draws the layers anew: a cache would be filled and blitted for one
+    frame. They are drawn straight to the view then, and cached again once the view rests."""
+    from PySide6.QtWidgets import QGraphicsItem
+
+    view = warehouse_view
+    cached = QGraphicsItem.CacheMode.DeviceCoordinateCache
+    shown = [x for x in (view.curves, view.arrows, view.labels, *view.points.values()) if x.boundingRect().isValid()]
+    _settle(qtbot)
+    assert shown and all(x.cacheMode() is cached for x in shown)
+    view.view_box.scaleBy((0.8, 0.8))
+    _settle(qtbot, rest=False)
+    assert all(x.cacheMode() is QGraphicsItem.CacheMode.NoCache for x in shown)
+    _sentinels(view)
+    _settle(qtbot)
+    assert all(x.cacheMode() is cached for x in shown)
+    assert view.curves.last_level is not None, "the cache was not filled when the view came to rest"
+
+
 def test_a_pan_by_whole_pixels_needs_no_redraw(warehouse_view, qtbot) -> None:  # noqa: ANN001
     """A drag moves the view by whole pixels: the moved pixmaps are exact, nothing is drawn again."""
     view = warehouse_view
