@@ -6,7 +6,7 @@ highlights its bytes; hovering bytes names the field, clicking them selects it i
 
 from __future__ import annotations
 
-from PySide6.QtCore import Qt, QTimer, Signal
+from PySide6.QtCore import QCoreApplication, QEvent, Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QCheckBox, QFrame, QHBoxLayout, QLabel, QPushButton, QScrollArea, QSizePolicy, QSpinBox, QSplitter,
     QToolButton, QVBoxLayout, QWidget,
@@ -261,6 +261,18 @@ class Workbench(QWidget):
         self._update_header()
         self.form.set_command(command, body)
         self.scroll.verticalScrollBar().setValue(0)
+        QTimer.singleShot(0, self, self._show_first_problem)  # after the new form's change is handled
+
+    def _show_first_problem(self) -> None:
+        """A command whose form starts with a field to fill (0x16's target point id) shows that
+        field: in Drive's short form it is below the fold (nothing is focused or selected)."""
+        if not self._problems or not self._problems[0][0]:
+            return
+        w = self.form.locate(self._problems[0][0], select=False)
+        inner = self.scroll.widget()
+        if w is not None and w.isVisibleTo(inner):
+            QCoreApplication.sendPostedEvents(None, QEvent.Type.LayoutRequest)  # the new form's geometry
+            self.scroll.ensureWidgetVisible(w, 4, max(4, self.scroll.viewport().height() // 4))
 
     def set_body(self, body: dict) -> None:
         self.form.set_body(body)

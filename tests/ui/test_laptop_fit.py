@@ -198,6 +198,11 @@ def test_drive_form_send_and_reply_banner_are_on_screen(qtbot, lang, drive):
     assert window.current_command().code == 0x16 and "0x16" in wb.drive_picker.currentText()
     qtbot.wait(50)
     assert in_window(window, wb.send_button) and wb.scroll.viewport().height() >= 4 * 28, wb.scroll.viewport().height()
+    # its field to fill (the target point id, below the fold of the short form) is scrolled into view
+    point_id = wb.form.locate("point_id", select=False)
+    assert wb.problems() and wb.problems()[0][0] == "point_id"
+    top = point_id.mapTo(wb.scroll.viewport(), QPoint(0, 0)).y()
+    assert 0 <= top and top + point_id.height() <= wb.scroll.viewport().height(), (lang, top)
 
 
 def test_drive_reply_tree_shows_whole_values(qtbot, lang, drive):
