@@ -139,6 +139,9 @@ class MapLayer(pg.GraphicsObject):
     #: the drawing depends on the view's scale only, not on where the view is (false for the
     #: labels: their overlap filter hangs from the view's corner)
     SCALE_ONLY = True
+    #: device pixels the layer draws beyond its map rect: to the right, and above and below (the
+    #: labels' boxes beside their points; Qt clips a cached layer to its bounding rect)
+    MARGIN_PX = (0.0, 0.0)
 
     def __init__(self) -> None:
         super().__init__()
@@ -259,6 +262,8 @@ class MapLayer(pg.GraphicsObject):
         rect = QRectF(self._rect)
         if t is not None and not rect.isEmpty() and not t.m12() and not t.m21() and t.m11() and t.m22():
             sx, sy = abs(t.m11()), abs(t.m22())
+            right, tall = self.MARGIN_PX
+            rect.adjust(0.0, -tall / sy, right / sx, tall / sy)
             w, h = rect.width() * sx, rect.height() * sy
             rect.adjust(0.0, 0.0, (math.ceil(w) - w) / sx, (math.ceil(h) - h) / sy)
         if rect != self._bounds:
@@ -785,6 +790,9 @@ class LabelLayer(MapLayer):
     """Point ids (and names when closer in) beside the points in view, only when few are."""
 
     SCALE_ONLY = False  # the overlap filter and the count threshold depend on the view
+    #: a label's box starts 6 px right of its point and rises ~20 px above it; an id with a name
+    #: is up to ~250 px wide (a longer name is cut where the layer ends)
+    MARGIN_PX = (260.0, 28.0)
 
     def __init__(self, text_spec: str, back_spec: str) -> None:
         super().__init__()

@@ -353,3 +353,26 @@ def test_labels_give_way_again_only_once_the_vehicle_moved_a_cell(warehouse_view
     _settle(qtbot)
     assert view.labels.last_count != -1, "the labels did not make room at the vehicle's new place"
     assert view.curves.last_level is None, "only the labels are drawn again, not the curves"
+
+
+def test_a_label_at_the_maps_edge_is_not_cut_by_its_layers_cache(warehouse_view, qtbot) -> None:  # noqa: ANN001
+    """Labels go right of and above their points, past the points' extent: the cached label layer
+    (clipped by Qt to its bounding rect) shows them whole, as drawing them straight does."""
+    from PySide6.QtWidgets import QGraphicsItem
+
+    view = warehouse_view
+    for key in ("points", "curves", "areas", "arrows", "vehicles", "trail", "route", "picks"):
+        view.set_layer_visible(key, False)
+    view.grid_lines.setVisible(False)
+    b = view.map_bounds()
+    view.view_box.setRange(xRange=(b.left() - 10, b.right() + 300), yRange=(b.top(), b.bottom()), padding=0)
+    _settle(qtbot)  # zoomed out: the labels' 3 m margin is a few pixels, a label is ~30 wide
+    assert view.labels.cacheMode() is QGraphicsItem.CacheMode.DeviceCoordinateCache
+    cached = _pixels(_image(view))
+    rightmost = max(view.labels.last_rects.values(), key=lambda r: r.right())
+    points_right = view.labels.mapRectToDevice(view.labels._rect).right()  # noqa: SLF001
+    assert rightmost.right() + view.view_box.sceneBoundingRect().left() > points_right, \
+        "no label reaches past the points' extent: the check would see nothing"
+    view.labels.setCacheMode(QGraphicsItem.CacheMode.NoCache)
+    QApplication.processEvents()
+    assert _off(cached, _pixels(_image(view))) == 0  # a cut label: a digit's column, ~10-30 pixels
