@@ -27,6 +27,12 @@ median over rounds.
 Goals (issue 6 and 18 §4, 10 §3): ≤ 1 s load-to-first-frame; every scenario ≤ 16 ms median and
 ≤ 50 ms max a frame; the longest GUI-thread stall while the 50k map is shown ≤ 100 ms. Each goal
 line prints PASS or MISS.
+
+Under a frame line that misses (every frame line with --explain), where its time goes, measured
+again on a fresh view after the timed rounds (so the timing above is not disturbed): the median
+per frame of each part of the canvas (each layer's paint, the axes, the grid), the rest (the range
+change, pyqtgraph's bookkeeping and Qt's compositing of the frame), the same frames with nothing
+drawn on the canvas (the floor no layer can go below), and a cProfile top list of the slowest frame.
 """
 
 from __future__ import annotations
@@ -112,6 +118,121 @@ def fresh(site, xy):  # noqa: ANN001, ANN201
     base.grab()
     base_load = (time.perf_counter() - t, time.process_time() - c)
     return view, base, load_model, base_load
+
+
+def _timed_paints(acc: dict[str, float]) -> list[tuple[type, str, object]]:
+    """Wrap the canvas parts' paint methods (and the axes' layout, which the grid asks for first)
+    to add their own process time to `acc` by name, a part called inside another not counted
+    twice; returns what to put back."""
+    from kctool.ui.map import axes, layers
+
+    parts = {"curves": (layers.CurveLayer, "paint"), "arrows": (layers.ArrowLayer, "paint"),
+             "points": (layers.PointLayer, "paint"), "labels": (layers.LabelLayer, "paint"),
+             "areas": (layers.AreaLayer, "paint"), "axes": (axes.MapAxis, "paint"),
+             "axes layout": (axes.MapAxis, "layout"), "grid": (axes.GridLayer, "paint")}
+    stack: list[str] = []
+    undo = []
+    for name, (cls, method) in parts.items():
+        orig = cls.__dict__[method]
+
+        def timed(self, *a, _orig=orig, _name=name):  # noqa: ANN001, ANN002, ANN202
+            t = time.process_time()
+            stack.append(_name)
+            try:
+                return _orig(self, *a)
+            finally:
+                stack.pop()
+                dt = time.process_time() - t
+                acc[_name] = acc.get(_name, 0.0) + dt
+                if stack:  # the caller's own time does not include it
+                    acc[stack[-1]] = acc.get(stack[-1], 0.0) - dt
+
+        setattr(cls, method, timed)
+        undo.append((cls, method, orig))
+    return undo
+
+
+def explain(site, xy, ranges) -> list[str]:  # noqa: ANN001
+    """Where a scenario's frame time goes (see the module docstring): lines to print."""
+    from _harness import profile_top
+
+    app = QApplication.instance()
+    acc: dict[str, float] = {}
+    per_frame: list[tuple[float, float, dict[str, float]]] = []  # (frame, range change, parts)
+    undo = _timed_paints(acc)
+    try:
+        view, base, _, _ = fresh(site, xy)
+        base.close()
+        for xr, yr in ranges:
+            acc.clear()
+            t = time.process_time()
+            view.view_box.setRange(xRange=xr, yRange=yr, padding=0)
+            r = time.process_time() - t
+            view.grab()
+            per_frame.append((time.process_time() - t, r, dict(acc)))
+    finally:
+        for cls, method, orig in undo:
+            setattr(cls, method, orig)
+    worst = max(range(len(per_frame)), key=lambda i: per_frame[i][0])
+    names = sorted({k for _, _, d in per_frame for k in d})
+    med = {k: statistics.median(d.get(k, 0.0) for _, _, d in per_frame) for k in names}
+    rest = statistics.median(f - sum(d.values()) - r for f, r, d in per_frame)
+    parts = " · ".join(f"{k} {v * 1000:.1f}" for k, v in sorted(med.items(), key=lambda kv: -kv[1]) if v >= 5e-5)
+    lines = [f"    where it goes, median ms a frame: {parts} · range change "
+             f"{statistics.median(r for _, r, _ in per_frame) * 1000:.1f} · rest (pyqtgraph, Qt compositing) "
+             f"{rest * 1000:.1f}"]
+    # the floor: the same frames with nothing on the canvas but its axes and grid
+    view.close()
+    empty, _, _, _ = fresh(site, xy)
+    for layer in _static_layers(empty):
+        layer.setVisible(False)
+    floor = []
+    for xr, yr in ranges:
+        t = time.process_time()
+        empty.view_box.setRange(xRange=xr, yRange=yr, padding=0)
+        empty.grab()
+        floor.append(time.process_time() - t)
+    bare = _bare_frames(ranges)
+    lines.append(f"    floor: the same frames with no map layer shown {statistics.median(floor) * 1000:.1f} ms median; "
+                 f"a bare PlotWidget, no item, no grid {statistics.median(bare) * 1000:.1f} ms")
+    # the slowest frame under cProfile, on a view brought to the frame before it
+    again, _, _, _ = fresh(site, xy)
+    for xr, yr in ranges[:worst]:
+        again.view_box.setRange(xRange=xr, yRange=yr, padding=0)
+        again.grab()
+    xr, yr = ranges[worst]
+    lines.append(f"    slowest frame ({worst + 1} of {len(ranges)}, {per_frame[worst][0] * 1000:.1f} ms), cProfile by own time:")
+    lines += profile_top(lambda: (again.view_box.setRange(xRange=xr, yRange=yr, padding=0), again.grab()), 1,
+                         top=8, indent="      ")
+    for w in (empty, again):
+        w.close()
+        w.deleteLater()
+    app.processEvents()
+    return lines
+
+
+def _static_layers(view) -> list:  # noqa: ANN001
+    s = view.site_layers
+    return [*s.areas.values(), s.curves, s.forbidden, s.arrows, *s.points.values(), s.labels]
+
+
+def _bare_frames(ranges) -> list[float]:  # noqa: ANN001
+    """Frame times of an empty PlotWidget of the same size (its two axes, nothing else)."""
+    w = pg.PlotWidget()
+    w.resize(*SIZE)
+    w.setAspectLocked(True)
+    w.show()
+    w.grab()
+    out = []
+    vb = w.getPlotItem().getViewBox()
+    for xr, yr in ranges:
+        t = time.process_time()
+        vb.setRange(xRange=xr, yRange=yr, padding=0)
+        w.grab()
+        out.append(time.process_time() - t)
+    w.close()
+    w.deleteLater()
+    return out
 
 
 class _Painted:
@@ -206,6 +327,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="6k points / 7k curves, one round")
     ap.add_argument("--rounds", type=int, default=None, help="fresh views per scenario (default 3)")
+    ap.add_argument("--explain", action="store_true", help="where the time goes under every frame line, not only a MISS")
     args = ap.parse_args(argv)
     app = QApplication.instance() or QApplication([])
     gc_guard.install(app)  # as the application does (kctool.ui.app): collections on this thread, by its rule
@@ -271,8 +393,8 @@ def main(argv: list[str] | None = None) -> int:
             view.deleteLater()
             base.deleteLater()
             app.processEvents()
-        rows.append((name, statistics.median(ours_all), max(ours_all), statistics.median(base_all),
-                     max(base_all), statistics.median(wall_all), max(wall_all)))
+        rows.append((name, min(ours_all), statistics.median(ours_all), max(ours_all), min(base_all),
+                     statistics.median(base_all), max(base_all), statistics.median(wall_all), max(wall_all)))
 
     # last: the stall rounds open the map from its file six times, and what they leave behind
     # (panels deleted later, the maps' objects) must not weigh on the frames above
@@ -286,13 +408,17 @@ def main(argv: list[str] | None = None) -> int:
     print(f"{'  .xmap file → frame (parse incl.), wall':40} {'':7} {load_file:7.3f} {base_wall:9.3f}  "
           f"info (parse alone {t_parse:.3f} s)")
     print()
-    print(f"{'frame (range change + repaint), CPU ms':38} {'med':>5} {'max':>6} {'base med':>8} {'base max':>8}"
+    print(f"{'frame (range change + repaint), CPU ms':38} {'min':>5} {'med':>5} {'max':>6} {'base min/med/max':>17}"
           f" {'ratio':>6} {'wall med/max':>13}  goal")
-    for name, med, worst, basemed, basemax, wmed, wmax in rows:
+    for (name, lo, med, worst, baselo, basemed, basemax, wmed, wmax), ranges in zip(rows, scenarios(b).values()):
         ok = med <= GOAL_FRAME and worst <= GOAL_MAX
-        print(f"{'  ' + name:38} {med * 1000:5.1f} {worst * 1000:6.1f} {basemed * 1000:8.1f} {basemax * 1000:8.1f}"
-              f" {med / basemed:6.2f} {wmed * 1000:6.1f}/{wmax * 1000:6.1f}  ≤ {GOAL_FRAME * 1000:.0f} ms median, "
+        print(f"{'  ' + name:38} {lo * 1000:5.1f} {med * 1000:5.1f} {worst * 1000:6.1f} "
+              f"{baselo * 1000:5.1f}/{basemed * 1000:5.1f}/{basemax * 1000:5.1f} {med / basemed:6.2f} "
+              f"{wmed * 1000:6.1f}/{wmax * 1000:6.1f}  ≤ {GOAL_FRAME * 1000:.0f} ms median, "
               f"≤ {GOAL_MAX * 1000:.0f} ms max  {'PASS' if ok else 'MISS'}")
+        if not ok or args.explain:
+            for line in explain(site, xy, ranges):
+                print(line)
     print()
     print(f"{'longest GUI-thread stall while the map is shown':48} {'min':>7} {'median':>7} {'GUI CPU':>8} "
           f"{'GC pass':>8}  goal")
