@@ -35,6 +35,7 @@ from kctool.protocol.fieldpath import parse_path
 from kctool.protocol.registry import Command
 from kctool.protocol.schema import FieldInfo, StructInfo, VariantInfo, pick_case, schema_of
 from kctool.ui import i18n
+from kctool.ui.fitting_label import FittingLabel
 from kctool.ui.forms import editors as E
 from kctool.ui.forms.numbers import invalid_values
 from kctool.ui.forms.required import missing_required
@@ -414,10 +415,8 @@ class TableEditor(QGroupBox):
         self.remove_button = self._button("list-remove", self.on_remove_clicked)
         self.up_button = self._button("go-up", self.on_up_clicked)
         self.down_button = self._button("go-down", self.on_down_clicked)
-        self.count_label = QLabel()
+        self.count_label = FittingLabel()  # "2 of up to 8 · forbidden_count = 2", or as much as fits
         self.count_label.setObjectName("dimLabel")
-        self.count_label.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
-        self.count_label.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         bar = QHBoxLayout()
         bar.setContentsMargins(0, 0, 0, 0)
         bar.setSpacing(2)
@@ -578,10 +577,9 @@ class TableEditor(QGroupBox):
                 self.tr("{n} of up to {hi}").format(n=n, hi=hi)
         else:
             count = self.tr("{n} rows").format(n=n)
-        if self.count_name:
-            count += f" · {self.count_name} = {n}"
-        self.count_label.setText(count)
-        self.count_label.setToolTip(self.tr("The count is derived from the rows when encoding"))
+        texts = (count + f" · {self.count_name} = {n}", count) if self.count_name else (count,)
+        self.count_label.set_texts(*texts, str(n), tooltip=texts[0] + "\n" + self.tr(
+            "The count is derived from the rows when encoding"))
         if has:
             self.detail_box.setTitle(self.tr("Row {row}").format(row=self._row)
                                      + (f" · {self.case.title}" if self.case is not None else ""))

@@ -17,6 +17,7 @@ from kctool.protocol.diagnostics import Span
 from kctool.protocol.explain import explain_text, spans_at, value_text
 from kctool.protocol.meta import FieldMeta
 from kctool.ui import i18n
+from kctool.ui.fitting_label import FittingLabel
 from kctool.ui.hexview.view import HexView
 
 
@@ -58,21 +59,17 @@ class HexPanel(QWidget):
 
         self.title = QLabel()
         self.title.setObjectName("panelTitle")
-        self.size_label = QLabel()
-        self.size_label.setObjectName("dimLabel")
         # a narrow pane (the task editor at 1280×720) shows the short size line ("92 bytes"), the
-        # whole one in its tooltip: never a second line of height, never widening the pane
-        self._size_texts = ("", "")
-        self.size_label.setMinimumWidth(10)  # its text is fitted (`_fit_size_label`), not its minimum
-        self.size_label.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+        # whole one in its tooltip
+        self.size_label = FittingLabel()
+        self.size_label.setObjectName("dimLabel")
         self.copy_button = QToolButton()
         self.copy_button.setAutoRaise(True)
         self.copy_button.clicked.connect(self.on_copy_clicked)
         top = QHBoxLayout()
         top.setContentsMargins(0, 0, 0, 0)
         top.addWidget(self.title)
-        top.addStretch(1)
-        top.addWidget(self.size_label)
+        top.addWidget(self.size_label, 1)  # the room between the title and the button
         top.addWidget(self.copy_button)
 
         self._unbuilt = False  # the status line says why there are no bytes
@@ -107,11 +104,9 @@ class HexPanel(QWidget):
     def set_title(self, title: str) -> None:
         self._title_text = title
         self.title.setText(title)
-        self._fit_size_label()
 
     def retranslate(self, *_args) -> None:
         self.title.setText(self._title_text)
-        self._size_texts = ("", "")
         self.tabs.setTabText(0, self.tr("Bytes"))
         self.tabs.setTabText(1, self.tr("Explain"))
         self.copy_button.setText(self.tr("Copy hex"))
@@ -194,19 +189,7 @@ class HexPanel(QWidget):
         short = self.tr("{n} bytes").format(n=n) if n else ""
         full = self.tr("{n} bytes: {h} header + {d} data").format(n=n, h=HEADER_SIZE, d=n - HEADER_SIZE) \
             if n >= HEADER_SIZE else short
-        self._size_texts = (full, short)
-        self.size_label.setToolTip(full)
-        self._fit_size_label()
-
-    def _fit_size_label(self) -> None:
-        full, short = self._size_texts
-        room = self.width() - self.title.sizeHint().width() - self.copy_button.sizeHint().width() - 24
-        fits = self.size_label.fontMetrics().horizontalAdvance(full) <= room
-        self.size_label.setText(full if fits else short)
-
-    def resizeEvent(self, event) -> None:
-        super().resizeEvent(event)
-        self._fit_size_label()
+        self.size_label.set_texts(full, short)
 
     def _refresh_explain(self) -> None:
         if not self._explain_dirty or self.tabs.currentWidget() is not self.explain:
