@@ -22,10 +22,18 @@ RANGES = [  # (x0, x1, y0, y1): whole map, zoomed, a few metres, a fraction of a
 
 
 def _set(view, r) -> None:  # noqa: ANN001
+    """Show range `r` and let the view rest (the layout settled: the axes' width follows their
+    labels; the layers moved by a layout shift drawn again at their exact place)."""
+    from PySide6.QtTest import QTest
+
+    from kctool.ui.map.layers import REALIGN_MS
+
     view.view_box.setRange(xRange=r[:2], yRange=r[2:], padding=0)
-    for _ in range(2):  # the axes' width follows their labels: let the layout settle
+    for _ in range(2):
         QApplication.processEvents()
         view.grab()
+    QTest.qWait(REALIGN_MS + 60)
+    QApplication.processEvents()
 
 
 def _specs(axis, reference: bool):  # noqa: ANN001, ANN202

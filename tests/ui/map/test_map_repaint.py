@@ -129,17 +129,26 @@ def _off_by_a_pixel(a: np.ndarray, b: np.ndarray) -> int:
     return int((best[1:-1, 1:-1] > 100).sum())
 
 
+def vp_width(view) -> int:  # noqa: ANN001
+    return view.viewport().width()
+
+
 def test_a_follow_pan_over_the_whole_map_moves_the_cached_map(warehouse_view, clock, qtbot) -> None:  # noqa: ANN001
     """The whole map in view: its layers were drawn whole, a pan only moves their pixmaps (the
     curves are not drawn again) — by whole pixels, so within a pixel of the map's new place, and
     once the view rests the layers are drawn again exactly there."""
     view = warehouse_view
+    view.view_box.scaleBy((0.8, 0.8))  # the map a little larger than the view: partly outside it,
+    view.view_box.translateBy(x=-5.0, y=0.0)  # its right-hand side
     _drive(view, clock, 5)
     _settle(qtbot)
-    assert view.curves.whole_in_cache()
+    dots = view.points["LandMark"]
+    assert view.curves.whole_in_cache() and dots.whole_in_cache()
+    shown = view.view_box.viewRect()
+    assert dots.in_view(shown) < dots.count, "every point is in view: a pan would reveal none"
     rec = PaintRecorder(view.viewport())
     _sentinels(view)
-    step = (round(3.0 / view.pixel_size()) + 0.5) * view.pixel_size()  # ~3 m, a pixel and a half over
+    step = (round(0.08 * vp_width(view)) + 0.5) * view.pixel_size()  # a pixel and a half over, revealing the edge
     view.view_box.translateBy(x=step, y=0.0)  # what Follow does when the vehicle moves
     _settle(qtbot, rest=False)
     vp = view.viewport()
@@ -151,7 +160,7 @@ def test_a_follow_pan_over_the_whole_map_moves_the_cached_map(warehouse_view, cl
     resting = _pixels(_image(view))
     direct = _direct(view)
     assert _off(resting, direct) <= 20
-    assert _off_by_a_pixel(moving, direct) <= 20
+    assert _off_by_a_pixel(moving, direct) == 0
 
 
 def test_the_layers_are_cached_only_while_the_view_rests(warehouse_view, qtbot) -> None:  # noqa: ANN001
@@ -171,6 +180,27 @@ def test_the_layers_are_cached_only_while_the_view_rests(warehouse_view, qtbot) 
     _settle(qtbot)
     assert all(x.cacheMode() is cached for x in shown)
     assert view.curves.last_level is not None, "the cache was not filled when the view came to rest"
+
+
+def test_a_pan_over_a_large_map_in_dots_moves_the_cached_dots(view, qtbot) -> None:  # noqa: ANN001
+    """6000 points, drawn as dots (one raster image of the layer): a pan of the whole map moves the
+    cached image; within a pixel while moving, exact once the view rests."""
+    from kctool.maps.demo_site import synthetic_site
+
+    view.load_map(synthetic_site(6000, 7000))
+    _settle(qtbot)
+    dots = view.points["LandMark"]
+    assert dots.mode == "dots" and dots.whole_in_cache()
+    _sentinels(view)
+    step = (round(8.0 / view.pixel_size()) + 0.5) * view.pixel_size()
+    view.view_box.translateBy(x=step, y=-step)
+    _settle(qtbot, rest=False)
+    assert view.curves.last_level is None
+    moving = _pixels(_image(view))
+    _settle(qtbot)
+    direct = _direct(view)
+    assert _off(_pixels(_image(view)), direct) <= 20
+    assert _off_by_a_pixel(moving, direct) == 0
 
 
 def test_a_pan_by_whole_pixels_needs_no_redraw(warehouse_view, qtbot) -> None:  # noqa: ANN001
@@ -198,7 +228,7 @@ def test_a_pan_zoomed_in_draws_the_map_again(warehouse_view, clock, qtbot) -> No
     _settle(qtbot)  # layers small enough to be cached whole (a class with few points) were moved
     direct = _direct(view)
     assert _off(_pixels(_image(view)), direct) <= 20
-    assert _off_by_a_pixel(moving, direct) <= 20
+    assert _off_by_a_pixel(moving, direct) == 0
 
 
 def test_a_pan_after_the_map_changed_shows_the_new_map(warehouse_view, qtbot) -> None:  # noqa: ANN001
