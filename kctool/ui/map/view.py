@@ -170,8 +170,8 @@ class MapView(pg.PlotWidget):
             ax.setPen(pg.mkPen(colour(self._theme.axis)))
             ax.setTextPen(pg.mkPen(colour(self._theme.axis)))
             ax.setStyle(tickLength=-5)
-            # the grid is drawn by the axes over the whole canvas: blitted from a cache when a
-            # vehicle moves, drawn again when the range or the pens change
+            # the axis (its line and labels; the grid lines are `grid_lines`'): blitted from a
+            # cache on other repaints, drawn again when the range or the pens change
             ax.setCacheMode(QGraphicsItem.CacheMode.DeviceCoordinateCache)
         self.setBackground(colour(self._theme.background))
 
