@@ -349,7 +349,8 @@ class MapGeometry:
         """The closest point to (x, y) and its distance in metres; None on an empty map."""
         if not len(self.point_xy):
             return None
-        d2 = (self.point_xy[:, 0] - x) ** 2 + (self.point_xy[:, 1] - y) ** 2
+        with np.errstate(over="ignore"):  # a position far beyond the map (a float near 1e308): inf
+            d2 = (self.point_xy[:, 0] - x) ** 2 + (self.point_xy[:, 1] - y) ** 2
         i = int(np.argmin(d2))
         return self.points[i], math.sqrt(float(d2[i]))
 
@@ -364,10 +365,10 @@ class MapGeometry:
         x0, y0, x1, y1 = px.x[:-1], px.y[:-1], px.x[1:], px.y[1:]
         dx, dy = x1 - x0, y1 - y0
         seg2 = dx * dx + dy * dy
-        with np.errstate(invalid="ignore", divide="ignore"):
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):  # far beyond the map: inf
             f = np.clip(((x - x0) * dx + (y - y0) * dy) / seg2, 0.0, 1.0)
-        f = np.where(seg2 > 0, f, 0.0)
-        d2 = (x0 + f * dx - x) ** 2 + (y0 + f * dy - y) ** 2
+            f = np.where(seg2 > 0, f, 0.0)
+            d2 = (x0 + f * dx - x) ** 2 + (y0 + f * dy - y) ** 2
         d2[~px.connect[:-1]] = np.inf  # the jump from one curve's end to the next's start
         d2[np.isnan(d2)] = np.inf  # curves whose endpoints are missing from the map
         if not np.isfinite(d2).any():
@@ -444,7 +445,7 @@ def points_in_polygon(x: np.ndarray, y: np.ndarray, poly: np.ndarray) -> np.ndar
     xj, yj = poly[-1]
     for xi, yi in poly:
         cond = (yi > y) != (yj > y)
-        with np.errstate(invalid="ignore", divide="ignore"):
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
             xc = (xj - xi) * (y - yi) / (yj - yi) + xi
         inside ^= cond & (x < xc)
         xj, yj = xi, yi
