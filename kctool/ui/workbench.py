@@ -218,8 +218,7 @@ class Workbench(QWidget):
         self.repeat_check.setText(self.tr("Repeat every"))
         self.repeat_check.setToolTip(self.tr("Send the current request again at this interval until "
                                              "unchecked or STOP"))
-        self.send_button.setText(self.tr("Send"))
-        self.send_button.setToolTip(self.tr("Send the request (Ctrl+Enter)"))
+        self.send_button.setText(self.tr("Send"))  # (its tooltip: _update_send_state, below)
         self.hex_panel.set_title(self.tr("Request"))
         self.arrangement.retranslate()
         self.problem_list.retranslate()
