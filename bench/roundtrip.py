@@ -48,6 +48,9 @@ What was measured on this machine (2 vCPUs of a shared KVM host) while writing t
   of our vCPU (a minimal echo has little code to reload; the session and simulator halves run
   a codec, a handler and a few dozen functions each). Per exchange that is ~20-25 µs of hot
   Python per side, ~0.15-0.3 ms per side cold. It shrinks only with less code per exchange.
+- On top of that, this vCPU runs all code about half as fast for seconds after it has slept
+  (hot halves 21-25 µs instead of 12-14; back to full speed after ~3 s busy, on either CPU):
+  paced at 50 ms it sleeps all the time, so both the raw echo and ours run at that speed.
 
 Second pass (less and less varied Python per exchange; paced added 0.63-0.64 ms → 0.33-0.34 ms
 median on the same loaded machine, back-to-back 0.26-0.45 → ~0.11 ms):
@@ -330,14 +333,17 @@ def log_lines(halves: Halves, n: int = 200) -> dict:
 
 
 def python_work(halves: Halves) -> dict:
-    """Hot: rounds of one block of 200 client halves then one of 200 simulator halves (process
-    CPU time), so both sides of a round met the same machine; min and median per side and of
-    the round's sum (this vCPU's speed moves with its host's other tenants from round to round,
-    1x-2x: the min is the quiet machine). Then single calls back to back, after 51 ms asleep
+    """Hot: after 3 s of busy spinning, rounds of one block of 200 client halves then one of 200
+    simulator halves (process CPU time), so both sides of a round met the same machine; min and
+    median per side and of the round's sum (the min is the quiet machine). Then single calls back to back, after 51 ms asleep
     and after 51 ms of busy spinning (wall time, interleaved). Without writing log lines
     (cores_not_logging)."""
     n = 12 if QUICK else 40
     hot: dict[str, list[float]] = {"client": [], "simulator": []}
+    # this vCPU runs code about half as fast for seconds after it slept (the paced rounds before
+    # this sleep ~1400 times; the same blocks take 21-25 µs then, 12-14 µs after 3 s busy, on
+    # either CPU, pinned or not): "hot" is the busy machine's speed, so busy first
+    _spin(1.0 if QUICK else 3.0)
     for _ in range(8 if QUICK else 30):
         for name, times in hot.items():
             fn = getattr(halves, name)
