@@ -220,6 +220,11 @@ class Session:
         return bool(self._in_flight)
 
     @property
+    def pending_sends(self) -> bool:
+        """Datagrams to hand out, or exchanges waiting for a send slot."""
+        return bool(self._outbox or self._queued)
+
+    @property
     def pending(self) -> int:
         """Exchanges queued or in flight."""
         return self._queued + len(self._in_flight)
@@ -281,7 +286,10 @@ class Session:
 
     def get_timer(self) -> float | None:
         """The next time `handle_timer` has work to do, or None."""
-        times = list(self._deadlines.values())
+        deadlines = self._deadlines
+        if not self._queued and not self._subs:  # the usual case: a reply awaited, or nothing
+            return min(deadlines.values()) if deadlines else None
+        times = list(deadlines.values())
         if self._queued:
             times.extend(self._urgent_slot(ep) for ep, q in self._urgent.items() if q)
             times.extend(self._next_slot[ep] for ep, q in self._queues.items()

@@ -115,7 +115,11 @@ class BlockingClient:
         while True:
             out = s.datagrams_to_send(now)
             if out:
-                self._send(out)
+                for data, addr in out:  # (_send, inline)
+                    try:
+                        sock.sendto(data, addr)
+                    except OSError:
+                        pass  # unreachable network: the exchange times out and says so
             evs = s.events()
             if evs:
                 self.events += evs
@@ -147,6 +151,15 @@ class BlockingClient:
                     self._note_refused()  # an ICMP error for an earlier datagram
                 else:
                     s.receive_datagram(data, addr, now)
+                    if ex is not None and ex.state in ENDED and not s.pending_sends:
+                        evs = s.events()  # its reply: nothing left to send, return at once
+                        self.events += evs
+                        if self.on_event is not None:
+                            self._dispatch(evs)
+                            out = s.datagrams_to_send(now)  # a callback may have queued a request
+                            if out:
+                                self._send(out)
+                        return
                     if timer is None or timer > now:
                         continue  # a reply completes, it starts no timer: nothing is due yet
             timer = s.get_timer()

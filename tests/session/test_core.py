@@ -37,6 +37,17 @@ def test_sequence_numbers_count_up_and_wrap():
     assert seqs == [65534, 65535, 0]
 
 
+def test_pending_sends_and_the_timer_of_one_exchange_in_flight():
+    s = Session(profile(pacing_ms=100, timeout_ms=300))
+    assert not s.pending_sends and s.get_timer() is None
+    s.request(0x17, now=1.0)
+    assert s.pending_sends  # in the outbox
+    assert len(s.datagrams_to_send(1.0)) == 1 and not s.pending_sends
+    assert s.get_timer() == pytest.approx(1.3)  # its reply's deadline, nothing queued
+    s.request(0x17, now=1.01)  # waits for the next slot at 1.1
+    assert s.pending_sends and s.get_timer() == pytest.approx(1.1)
+
+
 def test_pacing_spaces_requests_to_one_endpoint():
     s = Session(profile(pacing_ms=100))
     for _ in range(3):
