@@ -193,6 +193,33 @@ class RawClient:
         self.sock.close()
 
 
+class MinimalClient:
+    """The least a Python client does to hand a reply on: the datagram made with its sequence
+    number, `sendto`, a poll object's wait, `recvfrom`, `decode` and a sequence check — what
+    the session core and BlockingClient add beyond it is theirs."""
+
+    def __init__(self, addr) -> None:
+        self.addr, self.seq = addr, 0
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.setblocking(False)
+        self.poller = select.poll()
+        self.poller.register(self.sock.fileno(), select.POLLIN)
+        msg = p.encode_request(0x17, sequence=0)
+        self.head, self.tail = msg[:0x12], msg[0x14:]
+
+    def exchange(self) -> None:
+        self.seq = seq = (self.seq + 1) & 0xFFFF
+        self.sock.sendto(self.head + seq.to_bytes(2, "little") + self.tail, self.addr)
+        if not self.poller.poll(1000):
+            raise SystemExit("the peer did not answer 0x17")
+        packet = p.decode(self.sock.recvfrom(65535)[0])
+        if packet.header["sequence"] != seq:
+            raise SystemExit("the peer answered another sequence number")
+
+    def close(self) -> None:
+        self.sock.close()
+
+
 class SessionClient:
     """`BlockingClient.request(0x17)`, checked; `clock` jumps a slot per request when given."""
 
@@ -226,15 +253,23 @@ def _block(fn: Callable[[], None], n: int, paced: bool) -> list[float]:
 
 #: (name, client kind, peer): the baseline first, the subject second
 CASES = (("baseline", "raw", "echo"), ("subject", "session", "sim"), ("raw_to_sim", "raw", "sim"),
-         ("session_to_responder", "session", "responder"), ("sim_in_thread", "session", "thread"))
+         ("session_to_responder", "session", "responder"), ("sim_in_thread", "session", "thread"),
+         ("minimal_to_responder", "minimal", "responder"), ("minimal_to_sim", "minimal", "sim"))
+#: poll objects: the minimal client's wait (not on Windows, where the bench leaves it out)
+HAS_POLL = hasattr(select, "poll")
 
 
 def interleaved(addrs: dict, paced: bool) -> dict[str, list[float]]:
     """Every case in blocks, rotating who goes first; per-exchange wall times of each."""
     rounds, block = (PACED_ROUNDS, PACED_BLOCK) if paced else (B2B_ROUNDS, B2B_BLOCK)
-    clients = {name: (RawClient(addrs[peer]) if kind == "raw" else SessionClient(addrs[peer], None if paced
-                                                                                 else JumpClock()))
-               for name, kind, peer in CASES}
+    def make(kind: str, addr):  # noqa: ANN001, ANN202
+        if kind == "raw":
+            return RawClient(addr)
+        if kind == "minimal":
+            return MinimalClient(addr)
+        return SessionClient(addr, None if paced else JumpClock())
+
+    clients = {name: make(kind, addrs[peer]) for name, kind, peer in CASES if kind != "minimal" or HAS_POLL}
     times: dict[str, list[float]] = {name: [] for name in clients}
     try:
         for c in clients.values():
@@ -522,13 +557,19 @@ def print_breakdown(res: dict) -> None:
             ("raw_to_sim", "raw client ↔ kctool sim: the simulator process adds"),
             ("session_to_responder", "BlockingClient ↔ raw responder: the client side adds"),
             ("subject", "BlockingClient ↔ kctool sim: together they add"),
-            ("sim_in_thread", "BlockingClient ↔ SimServer thread in the client's process"))
+            ("sim_in_thread", "BlockingClient ↔ SimServer thread in the client's process"),
+            ("minimal_to_responder", "minimal Python client (send, poll, receive, decode) ↔ responder"),
+            ("minimal_to_sim", "minimal Python client ↔ kctool sim: the Python floor adds"))
+    rows = tuple(row for row in rows if row[0] in paced)
     for key, text in rows:
         r, q = paced[key], b2b[key]
         extra = "" if key == "baseline" else f"  +{r['added_median_ms']:.3f} (back-to-back +{q['added_median_ms']:.3f})"
         print(f"    {text:<58} {r['median_ms']:.3f}{extra}")
     parts = paced["raw_to_sim"]["added_median_ms"] + paced["session_to_responder"]["added_median_ms"]
     print(f"    {'the two sides added separately, summed':<58} +{parts:.3f}")
+    if "minimal_to_responder" in paced:
+        core = paced["session_to_responder"]["median_ms"] - paced["minimal_to_responder"]["median_ms"]
+        print(f"    {'the session core + BlockingClient beyond the minimal client':<58} {core:+.3f}")
     print(f"    {'idle pacing costs the raw echo itself (paced − back-to-back)':<58} "
           f"{paced['baseline']['median_ms'] - b2b['baseline']['median_ms']:+.3f}  (in the baseline)")
     print("  the same Python in process, sans-I/O (µs, median per call):")
@@ -555,7 +596,11 @@ def print_breakdown(res: dict) -> None:
               "  codec while nothing changed (a reused report), the session's per-request constants.\n"
               "  Left: a dozen Python calls per half (cold ~7-15 µs each: vehicle clock, report pack,\n"
               "  exchange record, reply decode ~50 µs in kctool/protocol, events); each call removed\n"
-              "  is worth ~10 µs paced.")
+              "  is worth ~10 µs paced. The minimal client's lines above are the floor of a Python\n"
+              "  client: what the session core and BlockingClient add beyond it (the exchange record,\n"
+              "  pacing, matching, events, retries, the deferred log lines, and one exchange in ~6 here\n"
+              "  writing the lines older than a second before it leaves) is the price of the sans-I/O\n"
+              "  core every adapter shares; writing those lines at other moments measured worse (A/B).")
     else:
         print(f"  after 51 ms of busy spinning the halves take {spin / hot:.1f}× their back-to-back time,\n"
               f"  after 51 ms asleep {sleep / hot:.1f}×: here part of the paced cost is the idle state itself.")
