@@ -115,19 +115,8 @@ class BlockingClient:
         while True:
             out = s.datagrams_to_send(now)
             if out:
-                for data, addr in out:  # (_send, inline)
-                    try:
-                        sock.sendto(data, addr)
-                    except OSError:
-                        pass  # unreachable network: the exchange times out and says so
-            evs = s.events()
-            if evs:
-                self.events += evs
-                if self.on_event is not None:
-                    self._dispatch(evs)
-                    out = s.datagrams_to_send(now)  # a callback may have queued a request whose slot is open now
-                    if out:
-                        self._send(out)
+                self._send(out)
+            self._hand_on(now)
             if (ex.state in ENDED if ex is not None else done()) or (end is not None and now >= end):
                 return
             timer = s.get_timer()
@@ -152,19 +141,26 @@ class BlockingClient:
                 else:
                     s.receive_datagram(data, addr, now)
                     if ex is not None and ex.state in ENDED and not s.pending_sends:
-                        evs = s.events()  # its reply: nothing left to send, return at once
-                        self.events += evs
-                        if self.on_event is not None:
-                            self._dispatch(evs)
-                            out = s.datagrams_to_send(now)  # a callback may have queued a request
-                            if out:
-                                self._send(out)
+                        self._hand_on(now)  # its reply, nothing left to send: return at once
                         return
                     if timer is None or timer > now:
                         continue  # a reply completes, it starts no timer: nothing is due yet
             timer = s.get_timer()
             if timer is not None and timer <= now:
                 s.handle_timer(now)
+
+    def _hand_on(self, now: float) -> None:
+        """The session's events to `events` and `on_event`; a request a callback queued goes
+        out at once if its slot is open."""
+        s = self.session
+        evs = s.events()
+        if evs:
+            self.events += evs
+            if self.on_event is not None:
+                self._dispatch(evs)
+                out = s.datagrams_to_send(now)
+                if out:
+                    self._send(out)
 
     def _note_refused(self) -> None:
         """Read the ICMP errors queued on the socket (Linux: with the address they were for)."""
