@@ -16,7 +16,9 @@ restricted to what the map canvas uses.
 
 from __future__ import annotations
 
+import contextlib
 import math
+from collections.abc import Iterator
 
 import numpy as np
 import pyqtgraph as pg
@@ -261,15 +263,20 @@ class MapAxis(pg.AxisItem):
         draw. Laid out once per change, the texts measured on a picture's painter as pyqtgraph
         measures them (the same sizes, so the same labels and the same axis width)."""
         if self._specs is None:
-            scratch = QPicture()
-            p = QPainter(scratch)
-            try:
-                if self.style["tickFont"] is not None:
-                    p.setFont(self.style["tickFont"])
+            with self._picture_painter(QPicture()) as p:
                 self._specs = self.generateDrawSpecs(p) or ()
-            finally:
-                p.end()
         return self._specs or None
+
+    @contextlib.contextmanager
+    def _picture_painter(self, picture: QPicture) -> Iterator[QPainter]:
+        """A painter on `picture` with the axis's tick font, as pyqtgraph paints an axis."""
+        p = QPainter(picture)
+        try:
+            if self.style["tickFont"] is not None:
+                p.setFont(self.style["tickFont"])
+            yield p
+        finally:
+            p.end()
 
     def paint(self, p: QPainter, *args: object) -> None:
         """pyqtgraph's picture of the specs, played onto `p`, without the grid lines when
@@ -279,16 +286,11 @@ class MapAxis(pg.AxisItem):
             return
         if self.picture is None:
             picture = QPicture()
-            painter = QPainter(picture)
-            try:
-                if self.style["tickFont"] is not None:
-                    painter.setFont(self.style["tickFont"])
+            with self._picture_painter(picture) as painter:
                 specs = self.layout()
                 if specs is not None:
                     axis, ticks, texts = specs
                     self.drawPicture(painter, axis, [] if self._grid_elsewhere() else ticks, texts)
-            finally:
-                painter.end()
             self.picture = picture
         self.picture.play(p)
 
