@@ -64,18 +64,24 @@ def test_a_long_endpoint_is_shown_whole_too(qtbot, lang, laptop_app):
     assert edit.fontMetrics().horizontalAdvance(edit.text()) <= text_room(edit)
 
 
-@pytest.mark.parametrize("kind", [TaskKind.QR, TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS, TaskKind.SPLICE_QR])
-def test_the_task_editor_fits_the_tasks_workspace(qtbot, lang, laptop_app, kind):
+def qr_editor_in_tasks(qtbot, laptop_app, kind, segments: int, row: int):  # noqa: ANN001, ANN201
+    """The Tasks workspace as reset, its QR editor of `kind` holding `segments` segments with
+    `row` selected: (editor, the scroll area it sits in, controller)."""
     window, controller = laptop_app
     window.workspaces.switch("tasks")
     window.reset_layout()
     docks = docks_of(controller)
     qr = docks.tasks.qr
     qr.set_kind(kind)
-    qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, speed=80) for i in range(3)])
-    qr.segment_list.select_row(1)
+    qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, speed=80) for i in range(segments)])
+    qr.segment_list.select_row(row)
     qtbot.wait(50)
-    area = docks.tasks.tabs.currentWidget()
+    return qr, docks.tasks.tabs.currentWidget(), controller
+
+
+@pytest.mark.parametrize("kind", [TaskKind.QR, TaskKind.LONG_QR, TaskKind.LONG_QR_ACTIONS, TaskKind.SPLICE_QR])
+def test_the_task_editor_fits_the_tasks_workspace(qtbot, lang, laptop_app, kind):
+    qr, area, _controller = qr_editor_in_tasks(qtbot, laptop_app, kind, 3, 1)
     assert area.widget() is qr
     assert not area.horizontalScrollBar().isVisible(), (lang, kind, qr.minimumSizeHint(), area.viewport().size())
     assert qr.width() <= area.viewport().width()
@@ -92,16 +98,7 @@ def hex_rows_shown(hexview) -> int:
 
 @pytest.mark.parametrize("kind", [TaskKind.QR, TaskKind.LONG_QR, TaskKind.SPLICE_QR])
 def test_the_qr_editor_shows_five_rows_and_the_packet_bytes(qtbot, lang, laptop_app, kind):
-    window, controller = laptop_app
-    window.workspaces.switch("tasks")
-    window.reset_layout()
-    docks = docks_of(controller)
-    qr = docks.tasks.qr
-    qr.set_kind(kind)
-    qr.segment_list.segments.replace_all([dict(end_tag_id=1001 + i, dx=1200, speed=80) for i in range(8)])
-    qr.segment_list.select_row(2)
-    qtbot.wait(50)
-    area = docks.tasks.tabs.currentWidget()
+    qr, area, _controller = qr_editor_in_tasks(qtbot, laptop_app, kind, 8, 2)
     lst = qr.segment_list
     assert lst.visible_rows() >= 5, (lang, kind, lst.view.viewport().height())
     for row in range(5):  # five whole rows of the table inside its viewport
