@@ -227,7 +227,7 @@ class OrderDraft:
         built, self._built = self._built, None
         if built is None or built[0] is not key:
             raise ValueError("mark_sent takes the key build_send returned last")
-        self.builder.keys, self.builder._next_order = built[1].keys, built[1]._next_order
+        self.builder = built[1]  # the copy that counted the key (build_send and this run back to back)
         if not extend:
             self.next_order_id = key.order_id + 1
             self.sent_rows = []
