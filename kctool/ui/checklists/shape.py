@@ -38,12 +38,7 @@ class DockShape(QObject):
         """Lay the dock out for its current size (nothing changes between the two thresholds)."""
         w, h = self.dock.width(), max(self.dock.height(), 1)
         ratio = w / h
-        if self.wide is None:
-            wide = ratio >= self.WIDE
-        elif self.wide:
-            wide = ratio > self.TALL
-        else:
-            wide = ratio >= self.WIDE
+        wide = ratio > self.TALL if self.wide else ratio >= self.WIDE  # (None: not laid out yet)
         if wide == self.wide:
             return
         self.wide = wide
